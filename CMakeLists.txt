@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.25)
+project(sharplines VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SHARPLINES_TESTS "Build the tests" ON)
+option(SHARPLINES_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
+option(SHARPLINES_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Every dependency comes from Debian's packages (see README, "Dependencies").
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nanoflann REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_library(sharplines_options INTERFACE)
+target_compile_options(sharplines_options INTERFACE -Wall -Wextra -Wpedantic)
+if(SHARPLINES_SANITIZE)
+  target_compile_options(sharplines_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(sharplines_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# The library is built from one static component per folder of src/, so that each part of
+# the method (and its tests) builds on its own. `sharplines` is the whole library.
+function(sharplines_component name)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  add_library(sharplines_${name} STATIC ${srcs})
+  target_include_directories(sharplines_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(sharplines_${name} PUBLIC sharplines_options Eigen3::Eigen ${ARGN})
+endfunction()
+
+sharplines_component(core)
+sharplines_component(io sharplines_core)
+sharplines_component(synth sharplines_core)
+sharplines_component(eval sharplines_io)
+sharplines_component(pipeline sharplines_core nanoflann::nanoflann OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+sharplines_component(render sharplines_core PkgConfig::STB)
+
+add_library(sharplines INTERFACE)
+target_link_libraries(sharplines INTERFACE sharplines_core sharplines_io sharplines_synth sharplines_eval sharplines_pipeline sharplines_render)
+
+file(GLOB app_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp)
+add_executable(sharplines_cli ${app_srcs})
+set_target_properties(sharplines_cli PROPERTIES OUTPUT_NAME sharplines)
+target_link_libraries(sharplines_cli PRIVATE sharplines CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+if(SHARPLINES_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SHARPLINES_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

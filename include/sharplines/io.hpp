@@ -1,0 +1,74 @@
+// Reading and writing point clouds and line files.
+//
+// Points: PLY (ascii, binary little/big endian), text (.xyz .txt .csv), PCD (ascii,
+// binary), OBJ (`v` lines). Lines: OBJ (`v` then `l`, grouped `g sharp` / `g border`)
+// and PLY (vertex + edge elements, with a `kind` per edge).
+//
+// Every reader throws InputError naming the file and what is wrong. Every writer writes a
+// temporary file beside the target and renames it when complete, so a failed write never
+// leaves a partial or clobbered output.
+#pragma once
+
+#include "sharplines/types.hpp"
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sharplines {
+
+struct ReadOptions {
+  // NaN or infinite coordinates are an error instead of being dropped with a warning.
+  bool strict = false;
+  // Refuse clouds with more points than this before allocating for them.
+  std::uint64_t max_points = 200'000'000;
+};
+
+struct ReadStats {
+  std::uint64_t dropped_non_finite = 0;  // points dropped because a coordinate was NaN/inf
+};
+
+// Reads the points of any supported format, chosen by extension (case-insensitive).
+PointCloud read_points(const std::filesystem::path& path, const ReadOptions& options = {},
+                       ReadStats* stats = nullptr);
+
+// Reads the points and one scalar vertex property by name (e.g. "sharp" or "cluster"),
+// aligned with the points (rows dropped for NaN are dropped from both). The property is
+// empty when the file does not have it; only PLY and PCD carry named properties.
+struct PointsWithProperty {
+  PointCloud cloud;
+  std::vector<double> property;
+};
+PointsWithProperty read_points_with_property(const std::filesystem::path& path,
+                                             const std::string& property,
+                                             const ReadOptions& options = {},
+                                             ReadStats* stats = nullptr);
+
+// Per-point attributes written beside the coordinates; empty vectors are not written.
+struct PointAttributes {
+  std::vector<Vec3> normals;                  // nx ny nz (float)
+  std::vector<std::int32_t> cluster;          // cluster (int)
+  std::vector<std::uint8_t> small;            // small (uchar, 0/1)
+  std::vector<std::uint8_t> border;           // border (uchar, 0/1)
+  std::vector<std::uint8_t> sharp;            // sharp (uchar, 0/1): point-detector output
+  std::vector<std::array<std::uint8_t, 3>> rgb;  // red green blue (uchar)
+};
+
+// Binary little-endian PLY, coordinates as double.
+void write_points_ply(const std::filesystem::path& path, const PointCloud& cloud,
+                      const PointAttributes& attributes = {});
+
+// Writes lines as OBJ or PLY, chosen by extension. OBJ records `# spacing S` when known.
+void write_curves(const std::filesystem::path& path, const Curves& curves);
+
+// Reads a line file written by write_curves (or by MeshLab, CloudCompare, Blender: OBJ
+// `l` lines; PLY edge elements). Curves of a PLY are one per edge run as stored.
+Curves read_curves(const std::filesystem::path& path);
+
+// True when the extension is one read_curves understands (.obj, .ply).
+bool is_curve_file(const std::filesystem::path& path);
+
+}  // namespace sharplines

@@ -1,0 +1,73 @@
+// The few data types passed between the parts of sharplines.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace sharplines {
+
+using Vec3 = Eigen::Vector3d;
+
+// Points as read from a file, in double so that scans with large offsets keep precision.
+struct PointCloud {
+  std::vector<Vec3> points;
+
+  std::size_t size() const { return points.size(); }
+  bool empty() const { return points.empty(); }
+};
+
+// Working coordinates of the pipeline: the cloud re-centred on its bounding-box centre, in
+// float (half the memory; precision is relative to the part's size once the offset is gone).
+// A point of the input is origin + p[i].
+struct WorkingPoints {
+  std::vector<Eigen::Vector3f> p;
+  Vec3 origin = Vec3::Zero();
+
+  std::size_t size() const { return p.size(); }
+  static WorkingPoints from(const PointCloud& cloud);
+};
+
+// Compressed per-point neighbour lists (CSR): the neighbours of point i are
+// indices[offsets[i] .. offsets[i+1]). Used for k nearest neighbours and for rings.
+struct Adjacency {
+  std::vector<std::uint64_t> offsets{0};
+  std::vector<std::uint32_t> indices;
+
+  std::size_t size() const { return offsets.size() - 1; }
+  std::span<const std::uint32_t> operator[](std::size_t i) const {
+    return {indices.data() + offsets[i], indices.data() + offsets[i + 1]};
+  }
+};
+
+// What kind of feature a line follows: a sharp crease, or the border of an open scan.
+enum class CurveKind : std::uint8_t { sharp = 0, border = 1 };
+
+const char* to_string(CurveKind kind);
+
+// A set of polylines over shared vertices, as written to and read from line files.
+// A closed curve lists its first vertex once; `closed` says the last joins the first.
+struct Curve {
+  std::vector<std::uint32_t> vertices;
+  bool closed = false;
+  CurveKind kind = CurveKind::sharp;
+};
+
+struct Curves {
+  std::vector<Vec3> positions;
+  std::vector<Curve> curves;
+  // Mean point spacing of the cloud the curves belong to (0 when unknown). Ground-truth
+  // files record it so the evaluator can pick its tolerance.
+  double spacing = 0.0;
+
+  // Total length of all curves (closing segments included).
+  double length() const;
+  // Number of line segments (closing segments included).
+  std::size_t segment_count() const;
+};
+
+}  // namespace sharplines

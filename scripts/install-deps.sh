@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Installs, from Debian 12's packages, whatever the build and the tests need and this machine
+# lacks. Run as root (or with sudo). Does nothing when everything is there.
+set -euo pipefail
+packages=(g++ cmake make pkg-config libeigen3-dev libnanoflann-dev libcli11-dev nlohmann-json3-dev
+          libstb-dev libgtest-dev libbenchmark-dev libomp-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
+  $SUDO apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q "${missing[@]}"
+fi

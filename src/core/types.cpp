@@ -1,0 +1,41 @@
+#include "sharplines/types.hpp"
+
+namespace sharplines {
+
+const char* to_string(CurveKind kind) { return kind == CurveKind::border ? "border" : "sharp"; }
+
+WorkingPoints WorkingPoints::from(const PointCloud& cloud) {
+  WorkingPoints w;
+  if (cloud.empty()) return w;
+  Vec3 lo = cloud.points[0], hi = cloud.points[0];
+  for (const Vec3& q : cloud.points) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  w.origin = 0.5 * (lo + hi);
+  w.p.resize(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) w.p[i] = (cloud.points[i] - w.origin).cast<float>();
+  return w;
+}
+
+double Curves::length() const {
+  double total = 0.0;
+  for (const Curve& c : curves) {
+    for (std::size_t i = 1; i < c.vertices.size(); ++i)
+      total += (positions[c.vertices[i]] - positions[c.vertices[i - 1]]).norm();
+    if (c.closed && c.vertices.size() > 2)
+      total += (positions[c.vertices.front()] - positions[c.vertices.back()]).norm();
+  }
+  return total;
+}
+
+std::size_t Curves::segment_count() const {
+  std::size_t n = 0;
+  for (const Curve& c : curves) {
+    if (c.vertices.size() >= 2) n += c.vertices.size() - 1;
+    if (c.closed && c.vertices.size() > 2) ++n;
+  }
+  return n;
+}
+
+}  // namespace sharplines

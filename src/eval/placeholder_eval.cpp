@@ -1,0 +1,1 @@
+// (component eval: sources land here)

@@ -1,0 +1,1 @@
+// (component io: sources land here)

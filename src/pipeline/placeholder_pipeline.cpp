@@ -1,0 +1,1 @@
+// (component pipeline: sources land here)

@@ -1,0 +1,1 @@
+// (component synth: sources land here)

@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# tests/<component>/test_<stage>.cpp becomes the executable test_<stage>, linked to the
+# component it tests (and everything below it). tests/e2e/ links the whole library and
+# the command-line tool, which it runs as a subprocess.
+file(GLOB components RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(component ${components})
+  if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${component} OR component STREQUAL "data")
+    continue()
+  endif()
+  file(GLOB test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/test_*.cpp)
+  foreach(src ${test_srcs})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+    if(component STREQUAL "e2e")
+      target_link_libraries(${name} PRIVATE sharplines GTest::gtest_main)
+      add_dependencies(${name} sharplines_cli)
+    else()
+      target_link_libraries(${name} PRIVATE sharplines_${component} sharplines_synth GTest::gtest_main)
+    endif()
+    target_compile_definitions(${name} PRIVATE
+      SHARPLINES_CLI="$<TARGET_FILE:sharplines_cli>"
+      SHARPLINES_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${component})
+  endforeach()
+endforeach()
