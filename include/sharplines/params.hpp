@@ -1,0 +1,32 @@
+// All parameters of the method, with the paper's names and defaults (ALGORITHM.md).
+#pragma once
+
+namespace sharplines {
+
+enum class SmoothMethod { none, taubin, snap };
+
+struct Params {
+  // Step 1.
+  int k = 20;                   // nearest neighbours the Delaunay 1-ring is built from (paper: 20)
+  double alpha_max_deg = 8.0;   // max angle between normals of adjacent points of a cluster (paper: 8)
+  // Step 5.
+  int d_max = 5;                // branch depth, in edges, below which a side branch is pruned (paper: 5)
+  // Step 6. 0 means automatic (derived from the graph; see close.hpp for the rule).
+  int n = 0;                    // vertices searched around an endpoint when closing
+  int d = 0;                    // min path length, in edges, between two vertices that get joined
+  // Step 7.
+  SmoothMethod smooth = SmoothMethod::taubin;
+  int smooth_iterations = 20;   // Taubin passes (ALGORITHM.md reference: 20)
+  double taubin_lambda = 0.5;   // Taubin shrink step
+  double taubin_mu = -0.53;     // Taubin inflate step (|mu| > lambda: no shrinking)
+  // Open clouds.
+  bool border = true;           // extract the border of open scans and join it to the lines
+  double border_angle_deg = 90; // angular gap in the ring above which a point is on the border
+  // Execution.
+  int threads = 0;              // 0: all cores. Results do not depend on it.
+
+  // Throws InputError (with an empty file name) naming the first invalid parameter.
+  void validate() const;
+};
+
+}  // namespace sharplines

@@ -1,0 +1,35 @@
+// The whole method (the paper's Algorithm 1), chaining the stages of src/pipeline/.
+#pragma once
+
+#include "sharplines/graph.hpp"
+#include "sharplines/params.hpp"
+#include "sharplines/report.hpp"
+#include "sharplines/types.hpp"
+
+#include <vector>
+
+namespace sharplines {
+
+// Step 1's products, all indexed by point of the WorkingPoints they came from.
+struct Step1Result {
+  Adjacency rings;                      // Delaunay 1-ring of each point
+  Adjacency adjacency;                  // symmetrised rings (p ~ q when either has the other)
+  std::vector<Eigen::Vector3f> normals; // unit, unoriented
+  std::vector<float> variation;         // local normal variation (seed order of the growth)
+  Clustering clustering;
+};
+
+// Step 1: neighbours, rings, normals, region growing. Fills report.segmentation and the
+// step-1 timings (neighbours, rings, normals, region_growing).
+Step1Result run_step1(const WorkingPoints& points, const Params& params, Report& report);
+
+struct PipelineResult {
+  Step1Result step1;
+  std::vector<ClusterGraph> stages;  // G_all .. G_smooth, in order (positions re-centred)
+  Curves curves;                     // final lines, in input coordinates
+};
+
+// Steps 1-7. Fills report (stages, timings.graph, lines, resolved parameters).
+PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Report& report);
+
+}  // namespace sharplines

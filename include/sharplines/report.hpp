@@ -1,0 +1,52 @@
+// What a run measured: counts per stage, timings, the resolved parameters. Written as JSON
+// by `--report`; every key is always present.
+#pragma once
+
+#include "sharplines/params.hpp"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace sharplines {
+
+struct StageStats {
+  std::string name;  // G_all, G_extended, G_pruned_mst, G_pruned_branches, G_closed, G_smooth
+  std::size_t vertices = 0;
+  std::size_t edges = 0;
+  double seconds = 0.0;
+};
+
+struct Report {
+  std::string input_file;
+  std::size_t input_points = 0;
+  std::size_t dropped_non_finite = 0;
+
+  Params params;          // as resolved (automatic n and d filled in)
+  bool n_auto = false;
+  bool d_auto = false;
+
+  struct Segmentation {
+    std::size_t clusters_small = 0;
+    std::size_t clusters_large = 0;
+    double small_avg_size = 0.0;
+    double ring_avg_size = 0.0;   // mean number of Delaunay neighbours per point
+  } segmentation;
+
+  std::vector<StageStats> stages;
+
+  struct Timings {              // seconds
+    double read = 0, neighbours = 0, rings = 0, normals = 0, region_growing = 0;
+    double graph = 0, write = 0, total = 0;
+  } timings;
+
+  struct Lines {
+    std::size_t curves = 0, closed_loops = 0, endpoints = 0, junctions = 0, cycles = 0;
+    std::size_t border_curves = 0;
+    double length = 0.0;
+  } lines;
+
+  std::string to_json(int indent = 2) const;
+};
+
+}  // namespace sharplines
