@@ -1,1 +1,0 @@
-// (component synth: sources land here)
