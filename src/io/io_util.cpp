@@ -1,0 +1,105 @@
+#include "io/io_util.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <system_error>
+
+#include <unistd.h>
+
+namespace sharplines::io_detail {
+
+namespace fs = std::filesystem;
+
+FileBuffer read_whole_file(const fs::path& path) {
+  const std::string name = path.string();
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) throw InputError(name, "file does not exist");
+  if (!fs::is_regular_file(status)) throw InputError(name, "not a regular file");
+  std::FILE* f = std::fopen(name.c_str(), "rb");
+  if (!f) throw InputError(name, std::string("cannot open: ") + std::strerror(errno));
+  // The size comes from the open file, not a second stat, so a concurrent change cannot
+  // make us read past what we allocated.
+  FileBuffer buf;
+  if (std::fseek(f, 0, SEEK_END) != 0) {
+    std::fclose(f);
+    throw InputError(name, "cannot seek");
+  }
+  const long size = std::ftell(f);
+  std::rewind(f);
+  if (size < 0) {
+    std::fclose(f);
+    throw InputError(name, "cannot tell its size");
+  }
+  buf.size = static_cast<std::size_t>(size);
+  buf.bytes = std::make_unique_for_overwrite<char[]>(buf.size + 1);
+  const std::size_t got = std::fread(buf.bytes.get(), 1, buf.size, f);
+  std::fclose(f);
+  if (got != buf.size) throw InputError(name, "read error");
+  buf.bytes[buf.size] = '\0';
+  if (buf.size == 0) throw InputError(name, "empty file");
+  return buf;
+}
+
+void write_atomically(const fs::path& target, std::string_view content) {
+  const std::string name = target.string();
+  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) throw InputError(name, "output folder does not exist");
+  if (fs::is_directory(target, ec)) throw InputError(name, "is a folder");
+
+  fs::path tmp = target;
+  tmp += ".tmp-" + std::to_string(::getpid());
+  std::FILE* f = std::fopen(tmp.string().c_str(), "wb");
+  if (!f) throw InputError(name, std::string("cannot write: ") + std::strerror(errno));
+  bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
+  ok = (std::fflush(f) == 0) && ok;
+  const int saved_errno = errno;
+  ok = (std::fclose(f) == 0) && ok;
+  if (!ok) {
+    fs::remove(tmp, ec);
+    throw InputError(name, std::string("write failed: ") + std::strerror(saved_errno));
+  }
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw InputError(name, "cannot rename the temporary file onto it: " + ec.message());
+  }
+}
+
+std::string lower_extension(const fs::path& path) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+PointsWithProperty finish_points(RawPoints raw, const std::string& file,
+                                 const ReadOptions& options, ReadStats* stats) {
+  const bool with_property = !raw.property.empty();
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < raw.points.size(); ++i) {
+    if (!raw.points[i].allFinite()) continue;
+    raw.points[kept] = raw.points[i];
+    if (with_property) raw.property[kept] = raw.property[i];
+    ++kept;
+  }
+  const std::uint64_t dropped = raw.points.size() - kept;
+  if (dropped > 0 && options.strict)
+    throw InputError(file, std::to_string(dropped) + " point" + (dropped == 1 ? "" : "s") +
+                               " with NaN or infinite coordinates (strict mode)");
+  raw.points.resize(kept);
+  if (with_property) raw.property.resize(kept);
+  if (stats) stats->dropped_non_finite += dropped;
+  if (kept == 0)
+    throw InputError(file, dropped > 0 ? "no points (all " + std::to_string(dropped) +
+                                             " have NaN or infinite coordinates)"
+                                       : std::string("no points"));
+  PointsWithProperty out;
+  out.cloud.points = std::move(raw.points);
+  out.property = std::move(raw.property);
+  return out;
+}
+
+}  // namespace sharplines::io_detail

@@ -1,0 +1,112 @@
+// Internal helpers shared by the readers and writers of src/io/: whole-file reads,
+// atomic writes, number parsing and formatting.
+#pragma once
+
+#include "sharplines/error.hpp"
+#include "sharplines/io.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <charconv>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sharplines::io_detail {
+
+// A file's whole content, read in one go (no zero-initialisation of the buffer).
+struct FileBuffer {
+  std::unique_ptr<char[]> bytes;
+  std::size_t size = 0;
+  std::string_view view() const { return {bytes.get(), size}; }
+};
+
+// Throws InputError for a missing, unreadable or empty file.
+FileBuffer read_whole_file(const std::filesystem::path& path);
+
+// Writes `content` to `<target>.tmp-<pid>` and renames it onto `target`; on any failure the
+// temporary file is removed and the target is left as it was.
+void write_atomically(const std::filesystem::path& target, std::string_view content);
+
+// Lower-case extension with its dot (".ply"), or "" when there is none.
+std::string lower_extension(const std::filesystem::path& path);
+
+// Parses a whole token as a double (accepts a leading '+', nan and inf). False on failure.
+inline bool parse_double(std::string_view token, double& out) {
+  const char* first = token.data();
+  const char* last = first + token.size();
+  if (first != last && *first == '+') ++first;
+  if (first == last) return false;
+  auto [ptr, ec] = std::from_chars(first, last, out);
+  if (ec == std::errc::result_out_of_range) {
+    // from_chars refuses values that overflow or underflow; keep their sign and magnitude.
+    const bool negative = *first == '-';
+    const char* e = std::find_if(first, last, [](char c) { return c == 'e' || c == 'E'; });
+    const bool tiny = e != last && e + 1 != last && e[1] == '-';
+    out = tiny ? (negative ? -0.0 : 0.0)
+               : (negative ? -std::numeric_limits<double>::infinity()
+                           : std::numeric_limits<double>::infinity());
+    return ptr == last;
+  }
+  return ec == std::errc() && ptr == last;
+}
+
+// Appends the shortest text that reads back as exactly `v`.
+inline void append_double(std::string& out, double v) {
+  char buf[32];
+  auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, ptr);
+}
+inline void append_uint(std::string& out, std::uint64_t v) {
+  char buf[24];
+  auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, ptr);
+}
+
+// Unaligned load of a T stored with the given byte order.
+template <class T>
+inline T load(const char* p, bool swap) {
+  char b[sizeof(T)];
+  std::memcpy(b, p, sizeof(T));
+  if (swap)
+    for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
+  T v;
+  std::memcpy(&v, b, sizeof(T));
+  return v;
+}
+
+// Appends T in little-endian byte order.
+template <class T>
+inline void store_le(char* p, T v) {
+  std::memcpy(p, &v, sizeof(T));
+  if constexpr (std::endian::native == std::endian::big)
+    for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(p[i], p[sizeof(T) - 1 - i]);
+}
+
+// Points as decoded by one format reader, before non-finite rows are dropped.
+struct RawPoints {
+  std::vector<Vec3> points;
+  std::vector<double> property;  // empty, or one value per point
+};
+
+// Drops rows with a non-finite coordinate (or refuses them with options.strict), counts
+// them into stats, and refuses an empty result ("no points").
+PointsWithProperty finish_points(RawPoints raw, const std::string& file,
+                                 const ReadOptions& options, ReadStats* stats);
+
+// The format readers. `property` may be empty (no property wanted).
+RawPoints read_ply_points(std::string_view data, const std::string& file,
+                          const std::string& property, const ReadOptions& options);
+RawPoints read_pcd_points(std::string_view data, const std::string& file,
+                          const std::string& property, const ReadOptions& options);
+RawPoints read_text_points(std::string_view data, const std::string& file,
+                           const ReadOptions& options);
+RawPoints read_obj_points(std::string_view data, const std::string& file,
+                          const ReadOptions& options);
+
+}  // namespace sharplines::io_detail

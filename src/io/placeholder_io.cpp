@@ -1,1 +1,0 @@
-// (component io: sources land here)

@@ -1,0 +1,127 @@
+// Text point clouds (.xyz .txt .csv) and the `v` lines of OBJ files.
+#include "io/io_util.hpp"
+
+namespace sharplines::io_detail {
+
+namespace {
+
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+bool is_sep(char c) { return c == ',' || c == ';'; }
+
+// Splits one line into fields: whitespace runs separate, and so does one comma or
+// semicolon (with optional whitespace around it), so "1, 2, 3" and "1 2 3" both give three.
+// Stops after `max_fields` fields. Returns how many it found.
+std::size_t split_fields(std::string_view line, std::string_view* fields, std::size_t max_fields) {
+  std::size_t n = 0, i = 0;
+  while (n < max_fields) {
+    while (i < line.size() && is_blank(line[i])) ++i;
+    if (i == line.size()) break;
+    std::size_t j = i;
+    while (j < line.size() && !is_blank(line[j]) && !is_sep(line[j])) ++j;
+    fields[n++] = line.substr(i, j - i);
+    while (j < line.size() && is_blank(line[j])) ++j;
+    if (j < line.size() && is_sep(line[j])) {
+      ++j;
+      // A separator at the very end leaves no field behind it.
+    }
+    i = j;
+  }
+  return n;
+}
+
+std::string lower_unquoted(std::string_view s) {
+  std::string out;
+  for (char c : s)
+    if (c != '"' && c != '\'') out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+// Calls f(line, line_no) for every line that is neither blank nor a # comment.
+template <class F>
+void for_each_line(std::string_view data, F&& f) {
+  std::size_t pos = 0;
+  std::uint64_t line_no = 0;
+  while (pos < data.size()) {
+    const void* nl = std::memchr(data.data() + pos, '\n', data.size() - pos);
+    const std::size_t eol = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - data.data()) : data.size();
+    std::string_view line = data.substr(pos, eol - pos);
+    pos = eol + 1;
+    ++line_no;
+    std::size_t i = 0;
+    while (i < line.size() && is_blank(line[i])) ++i;
+    if (i == line.size() || line[i] == '#') continue;
+    f(line, line_no);
+  }
+}
+
+}  // namespace
+
+RawPoints read_text_points(std::string_view data, const std::string& file,
+                           const ReadOptions& options) {
+  RawPoints raw;
+  std::size_t col[3] = {0, 1, 2};
+  std::size_t need = 3;
+  bool first = true;
+  std::string_view fields[64];
+  for_each_line(data, [&](std::string_view line, std::uint64_t line_no) {
+    const std::size_t n = split_fields(line, fields, need);
+    Vec3 p;
+    bool ok = n == need;
+    for (int k = 0; k < 3 && ok; ++k) ok = parse_double(fields[col[k]], p[k]);
+    if (!ok && first) {
+      // A header line: if it names x, y and z, those are the columns to read.
+      std::string_view names[64];
+      const std::size_t m = split_fields(line, names, 64);
+      std::size_t found[3] = {SIZE_MAX, SIZE_MAX, SIZE_MAX};
+      for (std::size_t i = 0; i < m; ++i) {
+        const std::string name = lower_unquoted(names[i]);
+        for (int k = 0; k < 3; ++k)
+          if (name == std::string(1, static_cast<char>('x' + k)) && found[k] == SIZE_MAX) found[k] = i;
+      }
+      if (found[0] != SIZE_MAX && found[1] != SIZE_MAX && found[2] != SIZE_MAX) {
+        need = 0;
+        for (int k = 0; k < 3; ++k) {
+          col[k] = found[k];
+          need = std::max(need, found[k] + 1);
+        }
+      }
+      first = false;
+      return;
+    }
+    first = false;
+    if (!ok)
+      throw InputError(file, "line " + std::to_string(line_no) + ": expected " +
+                                 (need == 3 ? std::string("three numbers (x y z)")
+                                            : "numbers in columns " + std::to_string(col[0] + 1) + ", " +
+                                                  std::to_string(col[1] + 1) + ", " + std::to_string(col[2] + 1)) +
+                                 ", got '" + std::string(line.substr(0, 60)) + "'");
+    if (raw.points.size() >= options.max_points)
+      throw InputError(file, "more than the limit of " + std::to_string(options.max_points) + " points");
+    raw.points.push_back(p);
+  });
+  return raw;
+}
+
+RawPoints read_obj_points(std::string_view data, const std::string& file,
+                          const ReadOptions& options) {
+  RawPoints raw;
+  std::string_view fields[4];
+  for_each_line(data, [&](std::string_view line, std::uint64_t line_no) {
+    std::size_t i = 0;
+    while (i < line.size() && is_blank(line[i])) ++i;
+    if (i + 1 >= line.size() || line[i] != 'v' || !is_blank(line[i + 1])) return;  // vt, vn, f, l...
+    const std::size_t n = split_fields(line.substr(i + 1), fields, 3);
+    Vec3 p;
+    bool ok = n == 3;
+    for (int k = 0; k < 3 && ok; ++k) ok = parse_double(fields[k], p[k]);
+    if (!ok)
+      throw InputError(file, "line " + std::to_string(line_no) + ": expected 'v x y z', got '" +
+                                 std::string(line.substr(0, 60)) + "'");
+    if (raw.points.size() >= options.max_points)
+      throw InputError(file, "more than the limit of " + std::to_string(options.max_points) + " points");
+    raw.points.push_back(p);
+  });
+  return raw;
+}
+
+}  // namespace sharplines::io_detail

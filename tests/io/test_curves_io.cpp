@@ -1,0 +1,168 @@
+#include "io/io_test_util.hpp"
+
+#include <algorithm>
+#include <tuple>
+#include "sharplines/error.hpp"
+#include "sharplines/io.hpp"
+
+using namespace sharplines;
+using sharplines::test::TempDir;
+
+namespace {
+
+// A closed square (sharp), an open polyline (border) and an open sharp line sharing a vertex.
+Curves sample_curves() {
+  Curves c;
+  c.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.1, 0.2, 0.3}, {5e10, -1e-7, 1.0 / 3.0}};
+  c.curves.push_back(Curve{{0, 1, 2, 3}, true, CurveKind::sharp});
+  c.curves.push_back(Curve{{3, 4, 5}, false, CurveKind::border});
+  c.curves.push_back(Curve{{5, 0}, false, CurveKind::sharp});
+  c.spacing = 0.1 + 0.2;  // not exactly 0.3: must survive printing
+  return c;
+}
+
+void expect_same(const Curves& a, const Curves& b) {
+  ASSERT_EQ(a.positions.size(), b.positions.size());
+  for (std::size_t i = 0; i < a.positions.size(); ++i) EXPECT_EQ(a.positions[i], b.positions[i]) << i;
+  ASSERT_EQ(a.curves.size(), b.curves.size());
+  // Both formats may regroup curves by kind; compare as multisets keyed by content.
+  auto key = [](const Curve& c) { return std::make_tuple(c.kind, c.closed, c.vertices); };
+  std::vector<decltype(key(a.curves[0]))> ka, kb;
+  for (const Curve& c : a.curves) ka.push_back(key(c));
+  for (const Curve& c : b.curves) kb.push_back(key(c));
+  std::sort(ka.begin(), ka.end());
+  std::sort(kb.begin(), kb.end());
+  EXPECT_EQ(ka, kb);
+  EXPECT_EQ(a.spacing, b.spacing);
+}
+
+}  // namespace
+
+TEST(CurvesIo, ObjRoundTripIsExact) {
+  TempDir dir;
+  const Curves c = sample_curves();
+  write_curves(dir / "lines.obj", c);
+  expect_same(c, read_curves(dir / "lines.obj"));
+  EXPECT_EQ(dir.file_count(), 1u);  // no temporary file left behind
+}
+
+TEST(CurvesIo, PlyRoundTripIsExact) {
+  TempDir dir;
+  const Curves c = sample_curves();
+  write_curves(dir / "lines.PLY", c);
+  expect_same(c, read_curves(dir / "lines.PLY"));
+}
+
+TEST(CurvesIo, ObjLayoutHasGroupsClosingIndexAndSpacing) {
+  TempDir dir;
+  write_curves(dir / "l.obj", sample_curves());
+  const std::string text = test::read_file(dir / "l.obj");
+  EXPECT_NE(text.find("# spacing 0.30000000000000004\n"), std::string::npos) << text;
+  const auto sharp = text.find("g sharp\nl 1 2 3 4 1\nl 6 1\n");
+  const auto border = text.find("g border\nl 4 5 6\n");
+  EXPECT_NE(sharp, std::string::npos) << text;
+  EXPECT_NE(border, std::string::npos) << text;
+  EXPECT_LT(sharp, border);
+  EXPECT_LT(text.find("v 0 0 0\n"), sharp);
+}
+
+TEST(CurvesIo, PlyHeaderDeclaresEdgesWithKindAndSpacing) {
+  TempDir dir;
+  write_curves(dir / "l.ply", sample_curves());
+  const std::string bytes = test::read_file(dir / "l.ply");
+  const std::string header = bytes.substr(0, bytes.find("end_header\n") + 11);
+  EXPECT_NE(header.find("format binary_little_endian 1.0\n"), std::string::npos);
+  EXPECT_NE(header.find("comment spacing 0.30000000000000004\n"), std::string::npos);
+  EXPECT_NE(header.find("element vertex 6\nproperty double x\nproperty double y\nproperty double z\n"), std::string::npos);
+  // 4 edges of the square (closing one included) + 2 + 1.
+  EXPECT_NE(header.find("element edge 7\nproperty int vertex1\nproperty int vertex2\nproperty uchar kind\n"), std::string::npos);
+  EXPECT_EQ(bytes.size(), header.size() + 6 * 24 + 7 * 9);
+}
+
+TEST(CurvesIo, ObjReaderHandlesNegativeIndicesGroupsAndForeignGroupNames) {
+  TempDir dir;
+  test::write_file(dir / "f.obj",
+                   "# made by hand\r\nv 0 0 0\r\nv 1 0 0\nv 2 0 0\nvn 0 0 1\n"
+                   "o thing\ng border\nl -3 -2 -1\ng mesh_edges\nl 1/1 3\n"
+                   "v 0 5 0\ng sharp\nl 4 1 2 4\n");
+  const Curves c = read_curves(dir / "f.obj");
+  ASSERT_EQ(c.positions.size(), 4u);
+  EXPECT_EQ(c.spacing, 0.0);
+  ASSERT_EQ(c.curves.size(), 3u);
+  EXPECT_EQ(c.curves[0].vertices, (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_EQ(c.curves[0].kind, CurveKind::border);
+  EXPECT_FALSE(c.curves[0].closed);
+  EXPECT_EQ(c.curves[1].vertices, (std::vector<std::uint32_t>{0, 2}));
+  EXPECT_EQ(c.curves[1].kind, CurveKind::sharp);
+  EXPECT_EQ(c.curves[2].vertices, (std::vector<std::uint32_t>{3, 0, 1}));
+  EXPECT_TRUE(c.curves[2].closed);
+}
+
+TEST(CurvesIo, ObjBadIndexIsInputErrorWithLine) {
+  TempDir dir;
+  test::write_file(dir / "bad.obj", "v 0 0 0\nv 1 0 0\nl 1 3\n");
+  test::expect_input_error([&] { read_curves(dir / "bad.obj"); }, "line 3");
+  test::write_file(dir / "bad2.obj", "v 0 0 0\nv 1 0 0\nl 1 x\n");
+  test::expect_input_error([&] { read_curves(dir / "bad2.obj"); }, "bad vertex index");
+}
+
+TEST(CurvesIo, AsciiPlyEdgesWithoutKindBecomeSharpChains) {
+  TempDir dir;
+  // Edges 0-1, 1-2 continue each other; 3-0 does not continue 1-2; 2-3 after it starts anew.
+  test::write_file(dir / "e.ply",
+                   "ply\nformat ascii 1.0\ncomment made by hand\nelement vertex 4\n"
+                   "property float x\nproperty float y\nproperty float z\n"
+                   "element edge 4\nproperty int vertex1\nproperty int vertex2\nend_header\n"
+                   "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 1\n1 2\n3 0\n2 3\n");
+  const Curves c = read_curves(dir / "e.ply");
+  ASSERT_EQ(c.positions.size(), 4u);
+  EXPECT_EQ(c.positions[2], Vec3(1, 1, 0));
+  ASSERT_EQ(c.curves.size(), 3u);
+  EXPECT_EQ(c.curves[0].vertices, (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_EQ(c.curves[1].vertices, (std::vector<std::uint32_t>{3, 0}));
+  EXPECT_EQ(c.curves[2].vertices, (std::vector<std::uint32_t>{2, 3}));
+  for (const Curve& k : c.curves) {
+    EXPECT_EQ(k.kind, CurveKind::sharp);
+    EXPECT_FALSE(k.closed);
+  }
+}
+
+TEST(CurvesIo, PlyEdgeIndexOutOfRangeIsInputError) {
+  TempDir dir;
+  test::write_file(dir / "e.ply",
+                   "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+                   "property float z\nelement edge 1\nproperty int vertex1\nproperty int vertex2\n"
+                   "end_header\n0 0 0\n1 0 0\n0 2\n");
+  test::expect_input_error([&] { read_curves(dir / "e.ply"); }, "out of range");
+}
+
+TEST(CurvesIo, WriteIntoMissingFolderIsInputErrorAndCreatesNothing) {
+  TempDir dir;
+  const auto target = dir / "no_such_folder" / "l.obj";
+  test::expect_input_error([&] { write_curves(target, sample_curves()); }, "output folder does not exist");
+  EXPECT_FALSE(std::filesystem::exists(dir / "no_such_folder"));
+}
+
+TEST(CurvesIo, FailedWriteLeavesExistingTargetUntouched) {
+  TempDir dir;
+  test::write_file(dir / "l.obj", "old content\n");
+  Curves bad = sample_curves();
+  bad.curves[0].vertices.push_back(99);  // index out of range: refused before writing
+  EXPECT_THROW(write_curves(dir / "l.obj", bad), std::invalid_argument);
+  EXPECT_EQ(test::read_file(dir / "l.obj"), "old content\n");
+  EXPECT_EQ(dir.file_count(), 1u);
+  // A target that is a folder: the rename fails, the temporary file is removed.
+  std::filesystem::create_directory(dir / "d.obj");
+  EXPECT_THROW(write_curves(dir / "d.obj", sample_curves()), InputError);
+  EXPECT_EQ(dir.file_count(), 2u);
+}
+
+TEST(CurvesIo, ExtensionsAreCheckedCaseInsensitively) {
+  EXPECT_TRUE(is_curve_file("a/b.OBJ"));
+  EXPECT_TRUE(is_curve_file("b.ply"));
+  EXPECT_FALSE(is_curve_file("b.xyz"));
+  EXPECT_FALSE(is_curve_file("obj"));
+  TempDir dir;
+  test::expect_input_error([&] { write_curves(dir / "l.svg", sample_curves()); }, "unknown line format '.svg'");
+  test::expect_input_error([&] { read_curves(dir / "missing.obj"); }, "does not exist");
+}
