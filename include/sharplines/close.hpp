@@ -1,0 +1,61 @@
+// Step 6 of the method: G_closed (connect the endpoints, then prune what stays open).
+#pragma once
+
+#include "sharplines/graph.hpp"
+
+#include <cstddef>
+
+namespace sharplines {
+
+struct CloseParams {
+  int n = 10;  // vertices searched around an endpoint (nearest, representative positions)
+  int d = 15;  // a join p-q is refused when a path of d or fewer edges already links them
+  // Known weakness of the method: an open line (a crease fading out) is deleted whole by
+  // the final pruning. With this on, a deleted piece at least min_open_length long (sum of
+  // its edge lengths, in working units) is put back and stays open. Off by default.
+  bool keep_open_lines = false;
+  double min_open_length = 0.0;
+};
+
+// What close_lines did, to measure the weakness above.
+struct CloseStats {
+  std::size_t joined_endpoints = 0;  // case 1 joins (endpoint to endpoint)
+  std::size_t joined_lines = 0;      // case 2 joins (endpoint to a vertex of degree > 1)
+  std::size_t open_endpoints = 0;    // endpoints left after joining
+  std::size_t removed_vertices = 0;  // deleted by the final pruning (after any put back)
+  double removed_length = 0.0;       // sum of the lengths of the deleted edges
+  std::size_t kept_open_pieces = 0;  // pieces put back by keep_open_lines
+};
+
+// Joins endpoints, then prunes. Endpoints (degree 1 at that moment) are taken in id order;
+// for each, N is the set of its n nearest other vertices (ties by id).
+//  - Case 1, N holds another endpoint: join p to the closest endpoint q of N that no path
+//    of d or fewer edges links to p (breadth-first search from p to depth d); if none
+//    qualifies, p stays an endpoint.
+//  - Case 2, N holds no endpoint: join p to the closest vertex of N of degree > 1 under the
+//    same path condition, or leave it. There is no fall-back from case 1 to case 2.
+// Afterwards vertices of degree < 2 are removed repeatedly, so every line is closed
+// (unless keep_open_lines puts long open pieces back).
+//
+// Inputs:  pruned  G_pruned_branches (any graph works)
+//          params  n >= 1, d >= 0, the open-line option
+// Output:  G_closed: every vertex of degree >= 2 (without keep_open_lines), renumbered in
+//          increasing order; *stats filled when given
+// Throws std::invalid_argument when n < 1 or d < 0.
+ClusterGraph close_lines(const ClusterGraph& pruned, const CloseParams& params,
+                         CloseStats* stats = nullptr);
+
+// Automatic n and d, derived from the pruned graph (the paper set them by hand per model).
+// Rule: e = median edge length of `pruned` (the spacing of representatives along lines).
+// The widest gaps to bridge come from step 5: it may cut a stub of up to d_max - 1 edges
+// beyond a junction, plus the edge the spanning tree left out, so gaps reach about
+// (d_max + 1) e. Let R = (d_max + 1) e and b = the median, over vertices of degree >= 1,
+// of the number of other vertices within R (about 2 (d_max + 1) on a thin line, more where
+// lines are wide or close together). Then n = max(2 d_max, b), so that N reaches across
+// such a gap even with the endpoint's own line filling half of N, and d = n + d_max: the n
+// nearest vertices of the endpoint's own line are at most about n edges away, the extra
+// d_max absorbs zigzag, and a join into its own line is refused. On a graph without edges:
+// n = 2 d_max, d = 3 d_max. (Cube reference: n = 10 or 20 with d in 5..40 all closed it.)
+CloseParams automatic_close_params(const ClusterGraph& pruned, int d_max);
+
+}  // namespace sharplines

@@ -1,0 +1,22 @@
+// The lines of a graph as curves: the output of the method.
+#pragma once
+
+#include "sharplines/graph.hpp"
+#include "sharplines/types.hpp"
+
+namespace sharplines {
+
+// Splits a graph into curves: maximal chains between junctions (vertices of degree != 2),
+// and loops of degree-2 vertices without a junction as closed curves. A chain that leaves a
+// junction and comes back to it is a closed curve starting at that junction. Order: chains
+// by their start junction (increasing id) and then by the start neighbour (increasing id);
+// then the junction-free loops by their smallest vertex, walked towards its smaller neighbour.
+// A curve is of kind border when all its vertices are, else sharp.
+//
+// Inputs:  g       the final graph (G_smooth), positions in working coordinates
+//          origin  added to every position (WorkingPoints::origin) to give input coordinates
+// Output:  positions of the vertices of degree >= 1 (in increasing id order) and the curves
+//          over them; spacing left at 0
+Curves to_curves(const ClusterGraph& g, const Vec3& origin);
+
+}  // namespace sharplines

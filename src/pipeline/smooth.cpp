@@ -1,0 +1,179 @@
+#include "sharplines/smooth.hpp"
+
+#include <Eigen/Dense>
+#include <nanoflann.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace sharplines {
+
+namespace {
+
+// One umbrella step on the degree-2 vertices that are not fixed (Jacobi: all from old positions).
+void umbrella_step(ClusterGraph& g, const std::vector<std::uint8_t>& fixed, double factor,
+                   std::vector<Vec3>& next) {
+  next = g.position;
+  for (std::uint32_t v = 0; v < g.vertex_count(); ++v) {
+    if (g.degree(v) != 2 || fixed[v]) continue;
+    const Vec3 mean = 0.5 * (g.position[g.neighbours[v][0]] + g.position[g.neighbours[v][1]]);
+    next[v] += factor * (mean - g.position[v]);
+  }
+  g.position.swap(next);
+}
+
+void taubin(ClusterGraph& g, const std::vector<std::uint8_t>& fixed, double lambda, double mu, int iterations) {
+  std::vector<Vec3> next;
+  for (int it = 0; it < iterations; ++it) {
+    umbrella_step(g, fixed, lambda, next);
+    umbrella_step(g, fixed, mu, next);
+  }
+}
+
+struct PointCloudAdaptor {
+  const WorkingPoints* pts;
+  std::size_t kdtree_get_point_count() const { return pts->size(); }
+  float kdtree_get_pt(std::size_t i, std::size_t dim) const { return pts->p[i][static_cast<Eigen::Index>(dim)]; }
+  template <class BBox> bool kdtree_get_bbox(BBox&) const { return false; }
+};
+using PointTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointCloudAdaptor>,
+                                                      PointCloudAdaptor, 3, std::uint32_t>;
+
+struct Plane {
+  Vec3 normal;
+  double offset;  // normal . x = offset
+};
+
+Plane fit_plane(const WorkingPoints& pts, const std::vector<std::uint32_t>& ids) {
+  Vec3 centre = Vec3::Zero();
+  for (std::uint32_t i : ids) centre += pts.p[i].cast<double>();
+  centre /= static_cast<double>(ids.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (std::uint32_t i : ids) {
+    const Vec3 q = pts.p[i].cast<double>() - centre;
+    cov += q * q.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  const Vec3 n = eig.eigenvectors().col(0);  // smallest eigenvalue first
+  return {n, n.dot(centre)};
+}
+
+double mean_adjacency_length(const WorkingPoints& pts, const Adjacency& adjacency) {
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < adjacency.size() && i < pts.size(); ++i)
+    for (std::uint32_t j : adjacency[i])
+      if (j < pts.size() && i < j) sum += (pts.p[i] - pts.p[j]).cast<double>().norm(), ++count;
+  return count ? sum / static_cast<double>(count) : 0.0;
+}
+
+}  // namespace
+
+ClusterGraph smooth_taubin(const ClusterGraph& lines, double lambda, double mu, int iterations) {
+  ClusterGraph g = lines;
+  taubin(g, std::vector<std::uint8_t>(g.vertex_count(), 0), lambda, mu, iterations);
+  return g;
+}
+
+ClusterGraph smooth_snap(const ClusterGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
+                         const Adjacency& adjacency, const Clustering& clustering,
+                         const SnapParams& params, SnapStats* stats) {
+  if (clustering.label.size() != points.size() || all.vertex_count() != clustering.count())
+    throw std::invalid_argument("smooth_snap: G_all, points and clustering do not match");
+  SnapStats local;
+  SnapStats& st = stats ? *stats : local;
+  st = SnapStats{};
+  ClusterGraph g = lines;
+  const double spacing = params.spacing > 0.0 ? params.spacing : mean_adjacency_length(points, adjacency);
+  std::vector<std::uint8_t> fixed(g.vertex_count(), 0);
+  if (!(spacing > 0.0) || points.size() == 0) {
+    taubin(g, fixed, params.lambda, params.mu, params.iterations);
+    st.fell_back = g.vertex_count();
+    return g;
+  }
+  const double radius = params.radius * spacing, max_move = params.max_move * spacing;
+  const double min_sin = std::sin(params.min_angle_deg * std::numbers::pi / 180.0);
+
+  PointCloudAdaptor cloud{&points};
+  PointTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  std::vector<std::pair<std::uint32_t, float>> found;
+  const nanoflann::SearchParams unsorted(32, 0.0f, false);
+  std::vector<std::int32_t> slot(all.vertex_count(), -1);  // candidate index of a large cluster
+  std::vector<std::vector<std::uint32_t>> members;
+  std::vector<std::uint32_t> candidates, order;
+  std::vector<Vec3> target(g.vertex_count());
+  std::vector<std::uint8_t> snapped(g.vertex_count(), 0);
+
+  for (std::uint32_t v = 0; v < g.vertex_count(); ++v) {
+    const std::int32_t c = g.cluster[v];
+    const bool junction = g.degree(v) >= 3;
+    if (c < 0 || static_cast<std::size_t>(c) >= all.vertex_count() || all.large[static_cast<std::size_t>(c)]) {
+      if (junction) fixed[v] = 1;
+      else ++st.fell_back;
+      continue;
+    }
+    candidates.clear();
+    for (std::uint32_t w : all.neighbours[static_cast<std::size_t>(c)])
+      if (all.large[w]) slot[w] = static_cast<std::int32_t>(candidates.size()), candidates.push_back(w);
+    members.assign(candidates.size(), {});
+    const Eigen::Vector3f q = g.position[v].cast<float>();
+    found.clear();
+    tree.radiusSearch(q.data(), static_cast<float>(radius * radius), found, unsorted);
+    for (const auto& [i, d2] : found) {
+      const std::int32_t s = slot[static_cast<std::size_t>(clustering.label[i])];
+      if (s >= 0) members[static_cast<std::size_t>(s)].push_back(i);
+    }
+    for (std::uint32_t w : candidates) slot[w] = -1;
+    order.clear();
+    for (std::uint32_t k = 0; k < candidates.size(); ++k)
+      if (members[k].size() >= static_cast<std::size_t>(std::max(params.min_points, 3))) order.push_back(k);
+    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return members[a].size() > members[b].size();  // candidates are in id order: ties stay by id
+    });
+    const std::size_t planes = junction ? 3 : 2;
+    bool ok = order.size() >= planes;
+    Vec3 x = g.position[v];
+    if (ok) {
+      for (std::uint32_t k : order) std::sort(members[k].begin(), members[k].end());  // sums in a fixed order
+      Eigen::Matrix<double, 3, Eigen::Dynamic> N(3, static_cast<Eigen::Index>(planes));
+      Eigen::VectorXd off(static_cast<Eigen::Index>(planes));
+      for (std::size_t k = 0; k < planes; ++k) {
+        const Plane pl = fit_plane(points, members[order[k]]);
+        N.col(static_cast<Eigen::Index>(k)) = pl.normal;
+        off[static_cast<Eigen::Index>(k)] = pl.offset;
+      }
+      for (std::size_t a = 0; a < planes && ok; ++a)
+        for (std::size_t b = a + 1; b < planes && ok; ++b)
+          ok = N.col(static_cast<Eigen::Index>(a)).cross(N.col(static_cast<Eigen::Index>(b))).norm() >= min_sin;
+      if (ok && planes == 3) {
+        const Eigen::Matrix3d M = N;
+        ok = std::abs(M.determinant()) >= min_sin * min_sin;
+        if (ok) x = M.transpose().fullPivLu().solve(Vec3(off));
+      } else if (ok) {
+        // Closest point of {N^T x = off} to v: x = v - N (N^T N)^-1 (N^T v - off).
+        const Eigen::Matrix2d gram = N.transpose() * N;
+        const Eigen::Vector2d lambda = gram.ldlt().solve(N.transpose() * g.position[v] - off);
+        x = g.position[v] - N * lambda;
+      }
+      ok = ok && (x - g.position[v]).norm() <= max_move;
+    }
+    if (ok) {
+      target[v] = x;
+      fixed[v] = snapped[v] = 1;
+      ++st.snapped;
+    } else if (junction) {
+      fixed[v] = 1;
+    } else {
+      ++st.fell_back;
+    }
+  }
+  for (std::uint32_t v = 0; v < g.vertex_count(); ++v)
+    if (snapped[v]) g.position[v] = target[v];
+  taubin(g, fixed, params.lambda, params.mu, params.iterations);
+  taubin(g, std::vector<std::uint8_t>(g.vertex_count(), 0), params.lambda, params.mu, params.light_iterations);
+  return g;
+}
+
+}  // namespace sharplines
