@@ -4,6 +4,8 @@
 
 #include "sharplines/synth.hpp"
 
+#include <Eigen/Geometry>
+
 #include <cstddef>
 #include <cstdint>
 #include <functional>
