@@ -274,9 +274,6 @@ PlyTable read_ply_element(const PlyHeader& header, std::string_view data, std::s
   std::vector<int> slot(e.properties.size(), -1);
   for (std::size_t c = 0; c < columns.size(); ++c) slot[static_cast<std::size_t>(columns[c])] = static_cast<int>(c);
 
-  if (e.count > max_rows)
-    throw InputError(file, "header says " + std::to_string(e.count) + " " + noun +
-                               ", more than the limit of " + std::to_string(max_rows));
   const std::uint64_t min_bytes = min_row_bytes(e, w.ascii());
   const std::uint64_t can_hold = min_bytes == 0 ? e.count : (w.remaining() + 1) / min_bytes;
   bool fixed = !w.ascii();
@@ -288,6 +285,9 @@ PlyTable read_ply_element(const PlyHeader& header, std::string_view data, std::s
   if (fixed && stride > 0 && e.count > w.remaining() / stride)
     throw InputError(file, truncated(e, noun, w.remaining() / stride, false));
   if (e.count > can_hold) throw InputError(file, truncated(e, noun, can_hold, true));
+  if (e.count > max_rows)
+    throw InputError(file, "header says " + std::to_string(e.count) + " " + noun +
+                               ", more than the limit of " + std::to_string(max_rows));
 
   table.values.resize(static_cast<std::size_t>(e.count) * table.width);
   if (fixed) {
