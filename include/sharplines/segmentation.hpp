@@ -1,0 +1,33 @@
+// Steps 1.5 and 1.6 of the method: the symmetric adjacency of the points, and the region
+// growing that splits them into clusters of consistent normals.
+#pragma once
+
+#include "sharplines/graph.hpp"
+#include "sharplines/types.hpp"
+
+#include <Eigen/Core>
+
+#include <span>
+
+namespace sharplines {
+
+// Step 1.5 (decision: symmetrised): p ~ q when q is in ring(p) or p is in ring(q).
+//
+// Inputs:  rings  N lists, each sorted by index, without self entries
+// Output:  N lists, each sorted and without repeats; q in list p exactly when p in list q
+Adjacency symmetrise(const Adjacency& rings);
+
+// Step 1.6: region growing. The seed is the unassigned point of smallest variation (ties
+// by index); the cluster grows breadth-first over the adjacency, taking q from an adjacent
+// cluster point p when angle(n_p, n_q) = acos(|n_p . n_q|) <= alpha_max. Repeated until
+// every point has a cluster. Linear time after one sort of the seeds.
+//
+// Inputs:  adjacency      N symmetric lists (symmetrise)
+//          normals        N unit normals (unoriented)
+//          variation      N seed priorities (smaller first)
+//          alpha_max_deg  max angle between normals of adjacent points of one cluster
+// Output:  labels 0 .. count-1 numbered in seed order, and the size of each cluster
+Clustering grow_regions(const Adjacency& adjacency, std::span<const Eigen::Vector3f> normals,
+                        std::span<const float> variation, double alpha_max_deg);
+
+}  // namespace sharplines

@@ -1,0 +1,116 @@
+#include "sharplines/neighbours.hpp"
+
+#include <nanoflann.hpp>
+
+#include <limits>
+
+namespace sharplines {
+
+namespace {
+
+struct PointsAdaptor {
+  std::span<const Eigen::Vector3f> pts;
+  std::size_t kdtree_get_point_count() const { return pts.size(); }
+  float kdtree_get_pt(std::uint32_t i, std::size_t dim) const { return pts[i][static_cast<int>(dim)]; }
+  template <class BBox>
+  bool kdtree_get_bbox(BBox&) const { return false; }
+};
+
+// Keeps the k smallest (dist2, index) pairs, sorted. nanoflann visits a leaf point only
+// when dist < worstDist(); reporting the k-th distance rounded up one ulp lets points at
+// exactly the k-th distance reach addPoint, which settles the tie by index. So the answer
+// does not depend on the tree's visiting order.
+class TieBreakingResultSet {
+ public:
+  using DistanceType = float;
+  TieBreakingResultSet(std::uint32_t* index, float* dist2, int capacity, std::uint32_t self)
+      : index_(index), dist2_(dist2), capacity_(capacity), self_(self) {}
+
+  bool full() const { return count_ == capacity_; }
+  int size() const { return count_; }
+  float worstDist() const {
+    return full() ? std::nextafter(dist2_[capacity_ - 1], std::numeric_limits<float>::infinity())
+                  : std::numeric_limits<float>::max();
+  }
+  bool addPoint(float d, std::uint32_t i) {
+    if (i == self_) return true;
+    if (full() && !less(d, i, dist2_[capacity_ - 1], index_[capacity_ - 1])) return true;
+    int j = full() ? capacity_ - 1 : count_++;
+    for (; j > 0 && less(d, i, dist2_[j - 1], index_[j - 1]); --j) {
+      dist2_[j] = dist2_[j - 1];
+      index_[j] = index_[j - 1];
+    }
+    dist2_[j] = d;
+    index_[j] = i;
+    return true;
+  }
+
+ private:
+  static bool less(float da, std::uint32_t ia, float db, std::uint32_t ib) {
+    return da < db || (da == db && ia < ib);
+  }
+  std::uint32_t* index_;
+  float* dist2_;
+  int capacity_;
+  int count_ = 0;
+  std::uint32_t self_;
+};
+
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<
+    nanoflann::L2_Simple_Adaptor<float, PointsAdaptor, float, std::uint32_t>, PointsAdaptor, 3,
+    std::uint32_t>;
+
+}  // namespace
+
+struct NeighbourSearch::Tree {
+  PointsAdaptor adaptor;
+  KdTree index;
+  // Leaves of 16: measured a little faster than nanoflann's 10 for k = 20 queries.
+  explicit Tree(std::span<const Eigen::Vector3f> pts)
+      : adaptor{pts}, index(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {}
+};
+
+NeighbourSearch::NeighbourSearch(std::span<const Eigen::Vector3f> points)
+    : points_(points), tree_(std::make_unique<Tree>(points)) {
+  if (!points.empty()) tree_->index.buildIndex();
+}
+
+NeighbourSearch::~NeighbourSearch() = default;
+
+static int run_query(const KdTree& index, std::size_t n, const float* position, std::uint32_t self, int k,
+                     std::uint32_t* out_index, float* out_dist2) {
+  if (k <= 0 || n == 0) return 0;
+  TieBreakingResultSet result(out_index, out_dist2, k, self);
+  index.findNeighbors(result, position, nanoflann::SearchParams(32, 0.0f, true));
+  return result.size();
+}
+
+int NeighbourSearch::query(std::uint32_t i, int k, std::uint32_t* index, float* dist2) const {
+  return run_query(tree_->index, points_.size(), points_[i].data(), i, k, index, dist2);
+}
+
+int NeighbourSearch::query(const Eigen::Vector3f& position, int k, std::uint32_t* index, float* dist2) const {
+  return run_query(tree_->index, points_.size(), position.data(), std::numeric_limits<std::uint32_t>::max(), k,
+                   index, dist2);
+}
+
+Adjacency k_nearest_neighbours(std::span<const Eigen::Vector3f> points, int k) {
+  Adjacency out;
+  const std::size_t n = points.size();
+  const int kk = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(std::max(k, 0)), n ? n - 1 : 0));
+  out.offsets.resize(n + 1);
+  for (std::size_t i = 0; i <= n; ++i) out.offsets[i] = i * static_cast<std::size_t>(kk);
+  out.indices.resize(n * static_cast<std::size_t>(kk));
+  if (kk == 0) return out;
+  NeighbourSearch search(points);
+#pragma omp parallel
+  {
+    std::vector<float> d2(static_cast<std::size_t>(kk));
+#pragma omp for schedule(static)
+    for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i)
+      search.query(static_cast<std::uint32_t>(i), kk, out.indices.data() + out.offsets[i], d2.data());
+  }
+  return out;
+}
+
+}  // namespace sharplines

@@ -1,1 +1,0 @@
-// (component pipeline: sources land here)

@@ -1,0 +1,62 @@
+#include "sharplines/report.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace sharplines {
+
+namespace {
+
+const char* smooth_name(SmoothMethod m) {
+  switch (m) {
+    case SmoothMethod::none: return "none";
+    case SmoothMethod::taubin: return "taubin";
+    case SmoothMethod::snap: return "snap";
+  }
+  return "none";
+}
+
+}  // namespace
+
+std::string Report::to_json(int indent) const {
+  using nlohmann::ordered_json;
+  ordered_json j;
+  j["input"] = {{"file", input_file}, {"points", input_points}, {"dropped_non_finite", dropped_non_finite}};
+  j["parameters"] = {{"k", params.k},
+                     {"alpha_max_deg", params.alpha_max_deg},
+                     {"d_max", params.d_max},
+                     {"n", params.n},
+                     {"d", params.d},
+                     {"n_auto", n_auto},
+                     {"d_auto", d_auto},
+                     {"smooth", smooth_name(params.smooth)},
+                     {"smooth_iterations", params.smooth_iterations},
+                     {"border", params.border},
+                     {"border_angle_deg", params.border_angle_deg},
+                     {"threads", params.threads}};
+  j["segmentation"] = {{"clusters_small", segmentation.clusters_small},
+                       {"clusters_large", segmentation.clusters_large},
+                       {"small_avg_size", segmentation.small_avg_size},
+                       {"ring_avg_size", segmentation.ring_avg_size}};
+  ordered_json stage_list = ordered_json::array();
+  for (const StageStats& s : stages)
+    stage_list.push_back({{"name", s.name}, {"vertices", s.vertices}, {"edges", s.edges}, {"seconds", s.seconds}});
+  j["stages"] = std::move(stage_list);
+  j["timings"] = {{"read", timings.read},
+                  {"neighbours", timings.neighbours},
+                  {"rings", timings.rings},
+                  {"normals", timings.normals},
+                  {"region_growing", timings.region_growing},
+                  {"graph", timings.graph},
+                  {"write", timings.write},
+                  {"total", timings.total}};
+  j["lines"] = {{"curves", lines.curves},
+                {"closed_loops", lines.closed_loops},
+                {"endpoints", lines.endpoints},
+                {"junctions", lines.junctions},
+                {"cycles", lines.cycles},
+                {"border_curves", lines.border_curves},
+                {"length", lines.length}};
+  return j.dump(indent);
+}
+
+}  // namespace sharplines

@@ -1,0 +1,163 @@
+#include "sharplines/ring.hpp"
+
+#include "sharplines/normals.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sharplines {
+
+namespace {
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+enum : std::uint8_t { interior = 0, vertex = 1, member = 2 };
+
+}  // namespace
+
+// Tolerance (why it is sound): the inputs are floats, so every position is only known to
+// within `tolerance` (a few half-ulps). Moving q by e moves its image w = q/|q|^2 by at
+// most e/|q|^2 = e |w|^2; that is t_w below. An image nearer a hull line than its own t
+// plus the line's endpoints' t is on that line for some input within float noise of the
+// given one: the points are co-circular up to rounding, and every ring we may return is
+// exact for a perturbation of the input the floats cannot tell apart. The hull itself is
+// computed in double from the float differences, so its own rounding (1e-16 relative) sits
+// far below t; the 1e-12 relative floor only covers exact (tolerance 0) input.
+void delaunay_ring_of_origin(std::span<const Eigen::Vector2d> q, double tolerance,
+                             std::vector<std::uint32_t>& ring, RingScratch& s) {
+  ring.clear();
+  double r2max = 0.0;
+  for (const Eigen::Vector2d& x : q) r2max = std::max(r2max, x.squaredNorm());
+  const double dup = std::max(4.0 * tolerance, 1e-12 * std::sqrt(r2max));
+
+  // Images (the origin last), their tolerances and their positions in q.
+  s.w.clear();
+  s.tol.clear();
+  s.order.clear();
+  for (std::uint32_t j = 0; j < q.size(); ++j) {
+    const double r2 = q[j].squaredNorm();
+    if (r2 <= dup * dup) {
+      ring.push_back(j);  // a duplicate of p: a neighbour, but not inverted
+      continue;
+    }
+    const Eigen::Vector2d w = q[j] / r2;
+    s.w.push_back(w);
+    s.tol.push_back(tolerance / r2 + 1e-12 * std::sqrt(w.squaredNorm()));
+    s.order.push_back(j);
+  }
+  const std::uint32_t images = static_cast<std::uint32_t>(s.w.size());
+  if (images == 0) return;
+  const std::uint32_t origin = images;
+  s.w.emplace_back(0.0, 0.0);
+  s.tol.push_back(0.0);
+  const std::uint32_t n = images + 1;
+
+  // Strict convex hull (Andrew's monotone chain), near-collinear middle points dropped.
+  std::vector<std::uint32_t>& idx = s.sorted;
+  idx.resize(n);
+  for (std::uint32_t j = 0; j < n; ++j) idx[j] = j;
+  std::sort(idx.begin(), idx.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return s.w[a].x() < s.w[b].x() || (s.w[a].x() == s.w[b].x() && (s.w[a].y() < s.w[b].y() || (s.w[a].y() == s.w[b].y() && a < b)));
+  });
+  s.state.assign(n, interior);
+  std::vector<std::uint32_t>& chain = s.hull;
+  chain.clear();
+  auto turns_left = [&](std::uint32_t o, std::uint32_t a, std::uint32_t b) {
+    const Eigen::Vector2d ob = s.w[b] - s.w[o];
+    return cross(s.w[a] - s.w[o], ob) > (s.tol[a] + std::max(s.tol[o], s.tol[b])) * ob.norm();
+  };
+  for (std::uint32_t j : idx) {
+    while (chain.size() >= 2 && !turns_left(chain[chain.size() - 2], chain.back(), j)) chain.pop_back();
+    chain.push_back(j);
+  }
+  const std::size_t lower = chain.size() + 1;
+  for (std::size_t t = n - 1; t-- > 0;) {
+    const std::uint32_t j = idx[t];
+    while (chain.size() >= lower && !turns_left(chain[chain.size() - 2], chain.back(), j)) chain.pop_back();
+    chain.push_back(j);
+  }
+  if (chain.size() > 1) chain.pop_back();  // the first point again
+  const std::size_t h = chain.size();
+  for (std::uint32_t j : chain) s.state[j] = vertex;
+
+  // Other images on a hull edge are co-circular with p: members, unless that edge passes
+  // through the origin (they then hide behind the edge's far vertex, on a ray from p).
+  for (std::size_t e = 0; e < h && h >= 2; ++e) {
+    const std::uint32_t a = chain[e], b = chain[(e + 1) % h];
+    const Eigen::Vector2d ab = s.w[b] - s.w[a];
+    const double len = ab.norm();
+    if (len == 0.0) continue;
+    const double edge_tol = std::max(s.tol[a], s.tol[b]);
+    bool through_origin = a == origin || b == origin;
+    if (!through_origin) {
+      const Eigen::Vector2d ao = -s.w[a];
+      const double along = ao.dot(ab);
+      through_origin = std::abs(cross(ab, ao)) <= edge_tol * len && along >= 0.0 && along <= len * len;
+    }
+    if (through_origin) continue;
+    for (std::uint32_t j = 0; j < images; ++j) {
+      if (s.state[j] != interior) continue;
+      if (std::abs(cross(ab, s.w[j] - s.w[a])) <= (s.tol[j] + edge_tol) * len) s.state[j] = member;
+    }
+  }
+  for (std::uint32_t j = 0; j < images; ++j)
+    if (s.state[j] != interior) ring.push_back(s.order[j]);
+  std::sort(ring.begin(), ring.end());
+}
+
+std::vector<std::uint32_t> delaunay_ring_of_origin(std::span<const Eigen::Vector2d> q, double tolerance) {
+  RingScratch scratch;
+  std::vector<std::uint32_t> ring;
+  delaunay_ring_of_origin(q, tolerance, ring, scratch);
+  return ring;
+}
+
+void local_delaunay_ring(const Eigen::Vector3f& p, std::span<const Eigen::Vector3f> neighbours, double tolerance,
+                         std::vector<std::uint32_t>& ring, RingScratch& s) {
+  const LocalPlane plane = fit_local_plane(p, neighbours);
+  const Eigen::Vector3d origin = p.cast<double>();
+  s.q.resize(neighbours.size());
+  for (std::size_t j = 0; j < neighbours.size(); ++j) {
+    const Eigen::Vector3d d = neighbours[j].cast<double>() - origin;
+    s.q[j] = Eigen::Vector2d(d.dot(plane.u), d.dot(plane.v));
+  }
+  delaunay_ring_of_origin(s.q, tolerance, ring, s);
+}
+
+double position_tolerance(std::span<const Eigen::Vector3f> points) {
+  float m = 0.0f;
+  for (const Eigen::Vector3f& x : points) m = std::max(m, x.cwiseAbs().maxCoeff());
+  // Each of p and q is off by up to 2^-24 |x| per coordinate; their 2D difference by at
+  // most 2 * sqrt(3) of that. Rounded up to 4.
+  return 4.0 * std::ldexp(static_cast<double>(m), -24);
+}
+
+Adjacency delaunay_rings(std::span<const Eigen::Vector3f> points, const Adjacency& knn) {
+  const std::size_t n = points.size();
+  const double tolerance = position_tolerance(points);
+  std::vector<std::vector<std::uint32_t>> rings(n);
+#pragma omp parallel
+  {
+    RingScratch scratch;
+    std::vector<Eigen::Vector3f> nb;
+    std::vector<std::uint32_t> ring;
+#pragma omp for schedule(dynamic, 256)
+    for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
+      const auto ids = knn[i];
+      nb.clear();
+      for (std::uint32_t j : ids) nb.push_back(points[j]);
+      local_delaunay_ring(points[i], nb, tolerance, ring, scratch);
+      auto& out = rings[i];
+      for (std::uint32_t j : ring) out.push_back(ids[j]);
+      std::sort(out.begin(), out.end());
+    }
+  }
+  Adjacency adj;
+  adj.offsets.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) adj.offsets[i + 1] = adj.offsets[i] + rings[i].size();
+  adj.indices.reserve(adj.offsets[n]);
+  for (auto& r : rings) adj.indices.insert(adj.indices.end(), r.begin(), r.end());
+  return adj;
+}
+
+}  // namespace sharplines

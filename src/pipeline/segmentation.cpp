@@ -1,0 +1,104 @@
+#include "sharplines/segmentation.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <cmath>
+#include <cstring>
+
+namespace sharplines {
+
+Adjacency symmetrise(const Adjacency& rings) {
+  const std::size_t n = rings.size();
+  // Most ring relations are mutual; only the one-sided entries add a reverse entry. Their
+  // count is known up front, so the output is allocated once at its final size.
+  std::vector<std::uint8_t> one_sided(rings.indices.size());
+  std::vector<std::uint32_t> extra(n, 0);
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (std::int64_t v = 0; v < static_cast<std::int64_t>(n); ++v) {
+    for (std::uint64_t e = rings.offsets[v]; e < rings.offsets[v + 1]; ++e) {
+      const std::uint32_t u = rings.indices[e];
+      const auto ru = rings[u];
+      if (!std::binary_search(ru.begin(), ru.end(), static_cast<std::uint32_t>(v))) {
+        one_sided[e] = 1;
+        std::atomic_ref<std::uint32_t>(extra[u]).fetch_add(1, std::memory_order_relaxed);
+      }
+    }
+  }
+  Adjacency adj;
+  adj.offsets.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) adj.offsets[i + 1] = adj.offsets[i] + rings[i].size() + extra[i];
+  adj.indices.resize(adj.offsets[n]);
+  // extra[] becomes the fill cursor of the reverse entries.
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
+    const auto r = rings[i];
+    std::copy(r.begin(), r.end(), adj.indices.begin() + static_cast<std::ptrdiff_t>(adj.offsets[i]));
+    extra[i] = static_cast<std::uint32_t>(r.size());
+  }
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (std::int64_t v = 0; v < static_cast<std::int64_t>(n); ++v) {
+    for (std::uint64_t e = rings.offsets[v]; e < rings.offsets[v + 1]; ++e) {
+      if (!one_sided[e]) continue;
+      const std::uint32_t u = rings.indices[e];
+      const std::uint32_t slot = std::atomic_ref<std::uint32_t>(extra[u]).fetch_add(1, std::memory_order_relaxed);
+      adj.indices[adj.offsets[u] + slot] = static_cast<std::uint32_t>(v);
+    }
+  }
+  // The fill order above depends on the threads; sorting makes the result not.
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i)
+    if (adj.offsets[i + 1] - adj.offsets[i] > rings[i].size())
+      std::sort(adj.indices.begin() + static_cast<std::ptrdiff_t>(adj.offsets[i]),
+                adj.indices.begin() + static_cast<std::ptrdiff_t>(adj.offsets[i + 1]));
+  return adj;
+}
+
+namespace {
+
+// Float bits mapped so that unsigned order is numeric order (negative values included).
+std::uint32_t sortable_bits(float x) {
+  const std::uint32_t b = std::bit_cast<std::uint32_t>(x == 0.0f ? 0.0f : x);
+  return (b & 0x80000000u) ? ~b : (b | 0x80000000u);
+}
+
+}  // namespace
+
+Clustering grow_regions(const Adjacency& adjacency, std::span<const Eigen::Vector3f> normals,
+                        std::span<const float> variation, double alpha_max_deg) {
+  const std::size_t n = adjacency.size();
+  // Seeds by (variation, index) in one sort of 64-bit keys.
+  std::vector<std::uint64_t> seeds(n);
+  for (std::size_t i = 0; i < n; ++i) seeds[i] = (std::uint64_t{sortable_bits(variation[i])} << 32) | i;
+  std::sort(seeds.begin(), seeds.end());
+
+  // angle <= alpha  <=>  |cos angle| >= cos alpha (acos is decreasing on [0, 1]).
+  const double min_cos = std::cos(alpha_max_deg * (3.14159265358979323846 / 180.0));
+  Clustering c;
+  c.label.assign(n, -1);
+  std::vector<std::uint32_t> queue;
+  queue.reserve(1024);
+  for (std::uint64_t key : seeds) {
+    const auto seed = static_cast<std::uint32_t>(key & 0xffffffffu);
+    if (c.label[seed] >= 0) continue;
+    const auto id = static_cast<std::int32_t>(c.size.size());
+    c.label[seed] = id;
+    queue.clear();
+    queue.push_back(seed);
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const std::uint32_t p = queue[head];
+      const Eigen::Vector3f np = normals[p];
+      for (std::uint32_t q : adjacency[p]) {
+        if (c.label[q] >= 0) continue;
+        if (std::abs(static_cast<double>(np.dot(normals[q]))) >= min_cos) {
+          c.label[q] = id;
+          queue.push_back(q);
+        }
+      }
+    }
+    c.size.push_back(static_cast<std::uint32_t>(queue.size()));
+  }
+  return c;
+}
+
+}  // namespace sharplines

@@ -1,0 +1,307 @@
+// Step 1 of the method, fused: one pass over the points does neighbours, plane,
+// projection, ring and normal for each point, without storing the k neighbours of all.
+#include "sharplines/error.hpp"
+#include "sharplines/neighbours.hpp"
+#include "sharplines/normals.hpp"
+#include "sharplines/pipeline.hpp"
+#include "sharplines/ring.hpp"
+#include "sharplines/segmentation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+namespace sharplines {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Sets the OpenMP team size for the duration of step 1 and restores it after.
+class ThreadCount {
+ public:
+  explicit ThreadCount(int threads) : saved_(omp_get_max_threads()) {
+    if (threads > 0) omp_set_num_threads(threads);
+  }
+  ~ThreadCount() { omp_set_num_threads(saved_); }
+  ThreadCount(const ThreadCount&) = delete;
+  ThreadCount& operator=(const ThreadCount&) = delete;
+
+ private:
+  int saved_;
+};
+
+std::uint64_t spread_bits(std::uint64_t x) {  // 21 bits -> every third bit of 63
+  x &= 0x1fffff;
+  x = (x | x << 32) & 0x1f00000000ffffULL;
+  x = (x | x << 16) & 0x1f0000ff0000ffULL;
+  x = (x | x << 8) & 0x100f00f00f00f00fULL;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+  x = (x | x << 2) & 0x1249249249249249ULL;
+  return x;
+}
+
+// The points without exact duplicates, in Morton (Z-order) order, so that the tree, the
+// per-point pass and the region growing touch memory in a local order whatever the input
+// order. The order is fixed by the coordinates alone (ties between equal Morton codes by
+// x, y, z), so it does not depend on the input order or on duplicates.
+struct MortonOrder {
+  std::vector<Eigen::Vector3f> points;       // unique points, Morton order
+  std::vector<std::uint32_t> first;          // per unique point: lowest input index with it
+  std::vector<std::uint32_t> unique_of;      // per input point: its unique point
+  bool has_duplicates = false;
+};
+
+MortonOrder morton_order(const std::vector<Eigen::Vector3f>& p) {
+  const std::size_t n = p.size();
+  Eigen::Vector3f lo = p[0], hi = p[0];
+  for (const Eigen::Vector3f& x : p) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  const float extent = std::max((hi - lo).maxCoeff(), 1e-30f);
+  const double scale = 2097151.0 / extent;
+  struct Key {
+    std::uint64_t code;
+    std::uint32_t index;
+  };
+  std::vector<Key> keys(n);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
+    std::uint64_t code = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double t = std::clamp((static_cast<double>(p[i][a]) - lo[a]) * scale, 0.0, 2097151.0);
+      code |= spread_bits(static_cast<std::uint64_t>(t)) << a;
+    }
+    keys[i] = {code, static_cast<std::uint32_t>(i)};
+  }
+  std::sort(keys.begin(), keys.end(), [&](const Key& a, const Key& b) {
+    if (a.code != b.code) return a.code < b.code;
+    const Eigen::Vector3f& x = p[a.index];
+    const Eigen::Vector3f& y = p[b.index];
+    for (int c = 0; c < 3; ++c)
+      if (x[c] != y[c]) return x[c] < y[c];
+    return a.index < b.index;
+  });
+  MortonOrder m;
+  m.unique_of.resize(n);
+  m.points.reserve(n);
+  m.first.reserve(n);
+  for (std::size_t s = 0; s < n; ++s) {
+    const std::uint32_t i = keys[s].index;
+    if (s > 0 && p[i] == p[keys[s - 1].index]) {
+      m.has_duplicates = true;  // equal coordinates sort together; the first has the lowest index
+    } else {
+      m.points.push_back(p[i]);
+      m.first.push_back(i);
+    }
+    m.unique_of[i] = static_cast<std::uint32_t>(m.points.size() - 1);
+  }
+  m.points.shrink_to_fit();
+  m.first.shrink_to_fit();
+  return m;
+}
+
+// Maps CSR lists over unique points to input points: the duplicates of a point get its
+// lists. Used for the rings.
+Adjacency to_input_order(const Adjacency& lists, const MortonOrder& m) {
+  const std::size_t n = m.unique_of.size();
+  Adjacency out;
+  out.offsets.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) out.offsets[i + 1] = out.offsets[i] + lists[m.unique_of[i]].size();
+  out.indices.resize(out.offsets[n]);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
+    auto dst = out.indices.begin() + static_cast<std::ptrdiff_t>(out.offsets[i]);
+    const auto src = lists[m.unique_of[i]];
+    for (std::size_t j = 0; j < src.size(); ++j) dst[static_cast<std::ptrdiff_t>(j)] = m.first[src[j]];
+    std::sort(dst, dst + static_cast<std::ptrdiff_t>(src.size()));
+  }
+  return out;
+}
+
+// The adjacency in input order: a unique point's representative (its first copy) keeps its
+// neighbours' representatives; every other copy is adjacent to its representative only.
+// Duplicates thus join their point's cluster's graph without changing anything else, and
+// the relation stays symmetric.
+Adjacency adjacency_to_input_order(const Adjacency& adj, const MortonOrder& m) {
+  if (!m.has_duplicates) return to_input_order(adj, m);
+  const std::size_t n = m.unique_of.size();
+  const std::size_t u_count = m.first.size();
+  std::vector<std::uint32_t> copies(u_count + 1, 0);  // CSR of the other copies of each point
+  for (std::size_t i = 0; i < n; ++i)
+    if (m.first[m.unique_of[i]] != i) ++copies[m.unique_of[i] + 1];
+  for (std::size_t u = 0; u < u_count; ++u) copies[u + 1] += copies[u];
+  std::vector<std::uint32_t> copy_list(copies[u_count]);
+  {
+    std::vector<std::uint32_t> cursor(copies.begin(), copies.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+      if (m.first[m.unique_of[i]] != i) copy_list[cursor[m.unique_of[i]]++] = static_cast<std::uint32_t>(i);
+  }
+  Adjacency out;
+  out.offsets.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t u = m.unique_of[i];
+    out.offsets[i + 1] = out.offsets[i] + (m.first[u] == i ? adj[u].size() + (copies[u + 1] - copies[u]) : 1);
+  }
+  out.indices.resize(out.offsets[n]);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t u = m.unique_of[i];
+    auto dst = out.indices.begin() + static_cast<std::ptrdiff_t>(out.offsets[i]);
+    if (m.first[u] != i) {
+      *dst = m.first[u];
+      continue;
+    }
+    auto at = dst;
+    for (std::uint32_t v : adj[u]) *at++ = m.first[v];
+    for (std::uint32_t c = copies[u]; c < copies[u + 1]; ++c) *at++ = copy_list[c];
+    std::sort(dst, at);
+  }
+  return out;
+}
+
+}  // namespace
+
+Step1Result run_step1(const WorkingPoints& points, const Params& params, Report& report) {
+  params.validate();
+  const std::size_t n = points.size();
+  for (std::size_t i = 0; i < n; ++i)
+    if (!points.p[i].allFinite())
+      throw InputError("", "point " + std::to_string(i) + " has a non-finite coordinate");
+  if (n >= std::size_t{0xffffffffu}) throw InputError("", "too many points for 32-bit indices");
+  const ThreadCount thread_count(params.threads);
+  Step1Result r;
+  if (n == 0) return r;
+
+  // Neighbours: order, duplicates, tree.
+  auto t = Clock::now();
+  const MortonOrder m = morton_order(points.p);
+  const std::size_t u_count = m.points.size();
+  double prepare = seconds_since(t);
+  t = Clock::now();
+  const NeighbourSearch search(m.points);
+  prepare += seconds_since(t);
+
+  // The fused pass, in blocks of points (dynamic schedule: border points cost more). Every
+  // result depends only on the point, so any thread count gives the same bits. One point
+  // in 8 is timed by part, to split the pass's wall time among neighbours, rings, normals.
+  t = Clock::now();
+  const double tolerance = position_tolerance(m.points);
+  const int k = params.k;
+  constexpr std::size_t block = 1024;
+  const std::size_t blocks = (u_count + block - 1) / block;
+  std::vector<std::vector<std::uint32_t>> block_rings(blocks);
+  std::vector<std::uint32_t> ring_size(u_count);
+  std::vector<Eigen::Vector3f> normals_m(u_count);
+  std::vector<float> variation_m(u_count);
+  double part_knn = 0, part_ring = 0, part_normal = 0;
+#pragma omp parallel reduction(+ : part_knn, part_ring, part_normal)
+  {
+    std::vector<std::uint32_t> nb(static_cast<std::size_t>(k));
+    std::vector<float> d2(static_cast<std::size_t>(k));
+    std::vector<Eigen::Vector3f> nb_pos(static_cast<std::size_t>(k));
+    std::vector<std::uint32_t> ring;
+    ring.reserve(static_cast<std::size_t>(k));
+    RingScratch scratch;
+#pragma omp for schedule(dynamic, 1)
+    for (std::int64_t b = 0; b < static_cast<std::int64_t>(blocks); ++b) {
+      const std::size_t lo = static_cast<std::size_t>(b) * block, hi = std::min(u_count, lo + block);
+      auto& out = block_rings[static_cast<std::size_t>(b)];
+      out.reserve((hi - lo) * 7);
+      for (std::size_t u = lo; u < hi; ++u) {
+        const bool timed = (u & 7) == 0;
+        const Clock::time_point t0 = timed ? Clock::now() : Clock::time_point{};
+        const int found = search.query(static_cast<std::uint32_t>(u), k, nb.data(), d2.data());
+        for (int j = 0; j < found; ++j) nb_pos[static_cast<std::size_t>(j)] = m.points[nb[static_cast<std::size_t>(j)]];
+        const std::span<const Eigen::Vector3f> neighbours(nb_pos.data(), static_cast<std::size_t>(found));
+        const Clock::time_point t1 = timed ? Clock::now() : Clock::time_point{};
+        local_delaunay_ring(m.points[u], neighbours, tolerance, ring, scratch);
+        const Clock::time_point t2 = timed ? Clock::now() : Clock::time_point{};
+        const LocalPlane plane = fit_local_plane(m.points[u], neighbours, ring);
+        normals_m[u] = plane.normal.cast<float>();
+        variation_m[u] = static_cast<float>(plane.variation());
+        const std::size_t first = out.size();
+        for (std::uint32_t j : ring) out.push_back(nb[j]);
+        std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+        ring_size[u] = static_cast<std::uint32_t>(ring.size());
+        if (timed) {
+          const Clock::time_point t3 = Clock::now();
+          part_knn += std::chrono::duration<double>(t1 - t0).count();
+          part_ring += std::chrono::duration<double>(t2 - t1).count();
+          part_normal += std::chrono::duration<double>(t3 - t2).count();
+        }
+      }
+    }
+  }
+  const double pass = seconds_since(t);
+  const double parts = std::max(part_knn + part_ring + part_normal, 1e-300);
+
+  // Rings and adjacency over the unique points.
+  t = Clock::now();
+  Adjacency rings_m;
+  rings_m.offsets.assign(u_count + 1, 0);
+  for (std::size_t u = 0; u < u_count; ++u) rings_m.offsets[u + 1] = rings_m.offsets[u] + ring_size[u];
+  rings_m.indices.reserve(rings_m.offsets[u_count]);
+  for (auto& br : block_rings) {
+    rings_m.indices.insert(rings_m.indices.end(), br.begin(), br.end());
+    std::vector<std::uint32_t>().swap(br);
+  }
+  std::vector<std::uint32_t>().swap(ring_size);
+  const Adjacency adjacency_m = symmetrise(rings_m);
+  double rings_time = seconds_since(t);
+
+  // Region growing over the unique points (sequential: linear and memory-local).
+  t = Clock::now();
+  const Clustering clusters_m = grow_regions(adjacency_m, normals_m, variation_m, params.alpha_max_deg);
+  r.clustering.label.resize(n);
+  r.clustering.size.assign(clusters_m.count(), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t c = clusters_m.label[m.unique_of[i]];
+    r.clustering.label[i] = c;
+    ++r.clustering.size[static_cast<std::size_t>(c)];  // duplicates counted: sizes match labels
+  }
+  const double growing_time = seconds_since(t);
+
+  // Back to input order.
+  t = Clock::now();
+  r.rings = to_input_order(rings_m, m);
+  rings_m = Adjacency();
+  r.adjacency = adjacency_to_input_order(adjacency_m, m);
+  rings_time += seconds_since(t);
+  t = Clock::now();
+  r.normals.resize(n);
+  r.variation.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    r.normals[i] = normals_m[m.unique_of[i]];
+    r.variation[i] = variation_m[m.unique_of[i]];
+  }
+  const double normals_time = seconds_since(t);
+
+  // Neighbours and rings share one pass; each gets its measured share of it.
+  report.timings.neighbours = prepare + pass * part_knn / parts;
+  report.timings.rings = rings_time + pass * part_ring / parts;
+  report.timings.normals = normals_time + pass * part_normal / parts;
+  report.timings.region_growing = growing_time;
+
+  auto& seg = report.segmentation;
+  seg = {};
+  const double mean = static_cast<double>(n) / static_cast<double>(r.clustering.count());
+  std::size_t small_points = 0;
+  for (std::uint32_t s : r.clustering.size) {
+    if (static_cast<double>(s) >= mean) {
+      ++seg.clusters_large;
+    } else {
+      ++seg.clusters_small;
+      small_points += s;
+    }
+  }
+  seg.small_avg_size = seg.clusters_small ? static_cast<double>(small_points) / static_cast<double>(seg.clusters_small) : 0.0;
+  seg.ring_avg_size = static_cast<double>(r.rings.indices.size()) / static_cast<double>(n);
+  return r;
+}
+
+}  // namespace sharplines
