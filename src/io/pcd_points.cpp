@@ -138,9 +138,12 @@ RawPoints read_pcd_points(std::string_view data, const std::string& file,
   if (fx < 0 || fy < 0 || fz < 0) throw InputError(file, "PCD has no x, y or z field");
   const int fp = property.empty() ? -1 : find(property);
   if (points == 0) throw InputError(file, "no points");
-  if (points > options.max_points)
-    throw InputError(file, "header says " + std::to_string(points) + " points, more than the limit of " +
-                               std::to_string(options.max_points));
+  // The file-size checks below come first: a count the data cannot hold is a broken file.
+  auto check_limit = [&] {
+    if (points > options.max_points)
+      throw InputError(file, "header says " + std::to_string(points) + " points, more than the limit of " +
+                                 std::to_string(options.max_points));
+  };
 
   const std::size_t remaining = data.size() - pos;
   RawPoints raw;
@@ -148,6 +151,7 @@ RawPoints read_pcd_points(std::string_view data, const std::string& file,
     if (points > remaining / row_bytes)
       throw InputError(file, "truncated: header says " + std::to_string(points) + " points, data holds " +
                                  std::to_string(remaining / row_bytes));
+    check_limit();
     raw.points.resize(static_cast<std::size_t>(points));
     if (fp >= 0) raw.property.resize(static_cast<std::size_t>(points));
     const PcdField &X = fields[static_cast<std::size_t>(fx)], &Y = fields[static_cast<std::size_t>(fy)],
@@ -171,6 +175,7 @@ RawPoints read_pcd_points(std::string_view data, const std::string& file,
   if (points > can_hold)
     throw InputError(file, "truncated: header says " + std::to_string(points) + " points, data holds at most " +
                                std::to_string(can_hold));
+  check_limit();
   raw.points.reserve(static_cast<std::size_t>(points));
   if (fp >= 0) raw.property.reserve(static_cast<std::size_t>(points));
   const std::size_t ix = first_value[static_cast<std::size_t>(fx)], iy = first_value[static_cast<std::size_t>(fy)],

@@ -1,0 +1,89 @@
+#include "io/io_test_util.hpp"
+#include "sharplines/io.hpp"
+
+using namespace sharplines;
+using sharplines::test::TempDir;
+
+namespace {
+const std::vector<Vec3> kPoints = {{0.5, -1.25, 2.0}, {3.75, 0.0, -4.5}, {-6.125, 7.5, 8.25}};
+}
+
+TEST(TextRead, CsvHeaderNamesTheColumns) {
+  // Columns: id, Z, "x", y, label: the header maps them, the label column is ignored.
+  EXPECT_EQ(read_points(test::data_file("header.csv")).points, kPoints);
+}
+
+TEST(TextRead, SeparatorsCommentsBlankLinesAndExtraColumns) {
+  TempDir dir;
+  const std::string body =
+      "# a comment\n\n0.5 -1.25 2 9 9\n  3.75,0.0 , -4.5\r\n\t# indented comment\n-6.125;7.5;+8.25;x\n\n";
+  for (const std::string ext : {".xyz", ".txt", ".CSV"}) {
+    test::write_file(dir / ("p" + ext), body);
+    EXPECT_EQ(read_points(dir / ("p" + ext)).points, kPoints) << ext;
+  }
+}
+
+TEST(TextRead, HeaderWithoutXyzNamesKeepsTheFirstThreeColumns) {
+  TempDir dir;
+  test::write_file(dir / "h.txt", "east north height intensity\n0.5 -1.25 2 1\n3.75 0 -4.5 1\n-6.125 7.5 8.25 1\n");
+  EXPECT_EQ(read_points(dir / "h.txt").points, kPoints);
+}
+
+TEST(TextRead, NonNumericLineAfterTheFirstNamesItsLine) {
+  TempDir dir;
+  test::write_file(dir / "b.xyz", "x y z\n1 2 3\n\n4 five 6\n");
+  test::expect_input_error([&] { read_points(dir / "b.xyz"); }, "line 4");
+  test::write_file(dir / "c.xyz", "1 2 3\n4 5\n");
+  test::expect_input_error([&] { read_points(dir / "c.xyz"); }, "line 2");
+  test::write_file(dir / "d.xyz", "1 2 3\nx y z\n");
+  test::expect_input_error([&] { read_points(dir / "d.xyz"); }, "line 2");
+}
+
+TEST(TextRead, EmptyHeaderOnlyAndCommentOnlyFilesHaveNoPoints) {
+  TempDir dir;
+  test::write_file(dir / "e.xyz", "");
+  test::expect_input_error([&] { read_points(dir / "e.xyz"); }, "empty file");
+  test::write_file(dir / "h.csv", "x,y,z\n");
+  test::expect_input_error([&] { read_points(dir / "h.csv"); }, "no points");
+  test::write_file(dir / "c.txt", "# nothing\n\n");
+  test::expect_input_error([&] { read_points(dir / "c.txt"); }, "no points");
+}
+
+TEST(TextRead, NonFiniteRowsAreDroppedAndCountedOrRefusedWhenStrict) {
+  TempDir dir;
+  test::write_file(dir / "n.xyz", "0.5 -1.25 2\nnan 0 0\n3.75 0 -4.5\n1 inf 1\n1 1 -Infinity\n-6.125 7.5 8.25\n");
+  ReadStats stats;
+  EXPECT_EQ(read_points(dir / "n.xyz", {}, &stats).points, kPoints);
+  EXPECT_EQ(stats.dropped_non_finite, 3u);
+  ReadOptions strict;
+  strict.strict = true;
+  test::expect_input_error([&] { read_points(dir / "n.xyz", strict); }, "3 points with NaN or infinite");
+  test::write_file(dir / "all.xyz", "nan nan nan\n");
+  test::expect_input_error([&] { read_points(dir / "all.xyz"); }, "no points");
+}
+
+TEST(TextRead, MaxPointsIsEnforced) {
+  TempDir dir;
+  test::write_file(dir / "m.xyz", "1 2 3\n4 5 6\n7 8 9\n");
+  ReadOptions o;
+  o.max_points = 2;
+  test::expect_input_error([&] { read_points(dir / "m.xyz", o); }, "limit of 2");
+  o.max_points = 3;
+  EXPECT_EQ(read_points(dir / "m.xyz", o).size(), 3u);
+}
+
+TEST(TextRead, ExactDecimalRoundTripOfShortestDigits) {
+  TempDir dir;
+  // 0.1 and 1e-300 are not exact binary values; from_chars must give the nearest double.
+  test::write_file(dir / "d.xyz", "0.1 1e-300 123456789.123456789\n");
+  const PointCloud c = read_points(dir / "d.xyz");
+  EXPECT_EQ(c.points[0], Vec3(0.1, 1e-300, 123456789.123456789));
+}
+
+TEST(TextRead, PropertyIsEmptyForText) {
+  TempDir dir;
+  test::write_file(dir / "p.xyz", "1 2 3\n");
+  const auto r = read_points_with_property(dir / "p.xyz", "sharp");
+  EXPECT_EQ(r.cloud.size(), 1u);
+  EXPECT_TRUE(r.property.empty());
+}
