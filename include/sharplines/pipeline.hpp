@@ -27,6 +27,7 @@ struct PipelineResult {
   Step1Result step1;
   std::vector<ClusterGraph> stages;  // G_all .. G_smooth, in order (positions re-centred)
   Curves curves;                     // final lines, in input coordinates
+  Vec3 origin = Vec3::Zero();        // input position of working coordinate 0
 };
 
 // Steps 1-7. Fills report (stages, timings.graph, lines, resolved parameters).

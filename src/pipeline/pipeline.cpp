@@ -66,6 +66,7 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   report.params = params;
 
   const WorkingPoints points = WorkingPoints::from(cloud);
+  result.origin = points.origin;
   result.step1 = run_step1(points, params, report);
   const Step1Result& step1 = result.step1;
 
