@@ -1,0 +1,84 @@
+// Prints a markdown table of the method's quality on the generated parts: for each shape,
+// noise level and sampling, curve precision / recall / F1 against the exact ground truth,
+// endpoints and cycles of the result, and the graph sizes per stage.
+//
+//   quality_table [--shapes cube,cylinders] [--noise 0,0.1,0.3] [--sampling uniform,scanner]
+//                 [--smooth taubin|snap|none] [--stages]
+#include "sharplines/eval.hpp"
+#include "sharplines/pipeline.hpp"
+#include "sharplines/synth.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace sharplines;
+
+static std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');) out.push_back(item);
+  return out;
+}
+
+int main(int argc, char** argv) {
+  std::vector<std::string> shapes = {"cube", "cylinders", "lblock", "cone", "brick"};
+  std::vector<std::string> noises = {"0", "0.1", "0.3"};
+  std::vector<std::string> samplings = {"uniform", "scanner"};
+  std::string smooth = "taubin";
+  bool stages = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (a == "--shapes" && has_value) shapes = split(argv[++i]);
+    else if (a == "--noise" && has_value) noises = split(argv[++i]);
+    else if (a == "--sampling" && has_value) samplings = split(argv[++i]);
+    else if (a == "--smooth" && has_value) smooth = argv[++i];
+    else if (a == "--stages") stages = true;
+    else {
+      std::fprintf(stderr, "usage: quality_table [--shapes a,b] [--noise 0,0.1] [--sampling uniform,scanner] "
+                           "[--smooth taubin|snap|none] [--stages]\n");
+      return 2;
+    }
+  }
+  Params params;
+  params.smooth = smooth == "snap" ? SmoothMethod::snap : smooth == "none" ? SmoothMethod::none : SmoothMethod::taubin;
+
+  std::printf("| shape | sampling | noise | points | large | small | P | R | F1 | chamfer/spacing | endpoints | cycles | curves | seconds |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::vector<std::string> stage_rows;
+  for (const std::string& shape : shapes)
+    for (const std::string& sampling : samplings)
+      for (const std::string& noise : noises) {
+        SynthOptions o;
+        o.noise = std::stod(noise);
+        o.sampling = sampling == "scanner" ? Sampling::scanner : Sampling::uniform;
+        const SynthShape s = generate_shape(shape, o);
+        Report report;
+        const PipelineResult result = run_pipeline(s.cloud, params, report);
+        EvalOptions eval;
+        eval.which = CurveKind::sharp;
+        const EvalResult e = evaluate_curves(result.curves, s.ground_truth, eval);
+        std::printf("| %s | %s | %s | %zu | %zu | %zu | %.3f | %.3f | %.3f | %.3f | %zu | %zu | %zu | %.2f |\n",
+                    shape.c_str(), sampling.c_str(), noise.c_str(), s.cloud.size(),
+                    report.segmentation.clusters_large, report.segmentation.clusters_small, e.precision,
+                    e.recall, e.f1, e.chamfer / s.spacing, report.lines.endpoints, report.lines.cycles,
+                    report.lines.curves, report.timings.total);
+        std::fflush(stdout);
+        if (stages) {
+          std::string row = "| " + shape + " | " + sampling + " | " + noise + " |";
+          for (const StageStats& st : report.stages)
+            row += " " + std::to_string(st.vertices) + " / " + std::to_string(st.edges) + " |";
+          stage_rows.push_back(row + " n=" + std::to_string(report.params.n) + " d=" +
+                               std::to_string(report.params.d) + " |");
+        }
+      }
+  if (stages) {
+    std::printf("\n| shape | sampling | noise | G_all | G_extended | G_pruned_mst | G_pruned_branches | G_closed | G_smooth | auto n, d |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+    for (const std::string& row : stage_rows) std::printf("%s\n", row.c_str());
+  }
+  return 0;
+}
