@@ -32,7 +32,8 @@ LocalPlane fit_local_plane(const Eigen::Vector3f& p, std::span<const Eigen::Vect
 LocalPlane fit_local_plane(const Eigen::Vector3f& p, std::span<const Eigen::Vector3f> points,
                            std::span<const std::uint32_t> subset);
 
-// Angle in degrees between two unoriented unit normals: acos(|a . b|), in [0, 90].
+// Angle in degrees between two unoriented unit normals: acos(|a . b|), in [0, 90]
+// (computed as atan2(|a x b|, |a . b|), accurate for small angles).
 double normal_angle_deg(const Eigen::Vector3f& a, const Eigen::Vector3f& b);
 
 // Step 1.4 for every point (the plain, non-fused form; run_step1 does the same per point).

@@ -58,8 +58,10 @@ LocalPlane fit_local_plane(const Eigen::Vector3f& p, std::span<const Eigen::Vect
 }
 
 double normal_angle_deg(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
-  const double c = std::min(1.0, std::abs(static_cast<double>(a.dot(b))));
-  return std::acos(c) * (180.0 / 3.14159265358979323846);
+  // atan2 of |cross| and |dot| in double: acos of a float dot cannot resolve angles below
+  // about 0.02 degrees (one ulp of 1 in float).
+  const Eigen::Vector3d x = a.cast<double>(), y = b.cast<double>();
+  return std::atan2(x.cross(y).norm(), std::abs(x.dot(y))) * (180.0 / 3.14159265358979323846);
 }
 
 void ring_normals(std::span<const Eigen::Vector3f> points, const Adjacency& rings,
