@@ -114,9 +114,19 @@ ClusterGraph smooth_snap(const ClusterGraph& lines, const ClusterGraph& all, con
       else ++st.fell_back;
       continue;
     }
+    // Large clusters beside c: adjacent to it, or to a small cluster adjacent to it (a
+    // small cluster on one side of a crease often touches only the face on its side).
     candidates.clear();
-    for (std::uint32_t w : all.neighbours[static_cast<std::size_t>(c)])
-      if (all.large[w]) slot[w] = static_cast<std::int32_t>(candidates.size()), candidates.push_back(w);
+    auto add_candidate = [&](std::uint32_t w) {
+      if (all.large[w] && slot[w] < 0) slot[w] = 0, candidates.push_back(w);
+    };
+    for (std::uint32_t w : all.neighbours[static_cast<std::size_t>(c)]) {
+      add_candidate(w);
+      if (params.second_ring && !all.large[w])
+        for (std::uint32_t x : all.neighbours[w]) add_candidate(x);
+    }
+    std::sort(candidates.begin(), candidates.end());
+    for (std::uint32_t k = 0; k < candidates.size(); ++k) slot[candidates[k]] = static_cast<std::int32_t>(k);
     members.assign(candidates.size(), {});
     const Eigen::Vector3f q = g.position[v].cast<float>();
     found.clear();
