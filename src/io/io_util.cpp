@@ -4,12 +4,33 @@
 #include <cmath>
 #include <cstdio>
 #include <system_error>
+#include <utility>
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace sharplines::io_detail {
 
 namespace fs = std::filesystem;
+
+FileBuffer& FileBuffer::operator=(FileBuffer&& o) noexcept {
+  if (this != &o) {
+    this->~FileBuffer();
+    data_ = std::exchange(o.data_, nullptr);
+    size_ = std::exchange(o.size_, 0);
+    mapped_ = std::exchange(o.mapped_, false);
+    owned_ = std::move(o.owned_);
+  }
+  return *this;
+}
+
+FileBuffer::~FileBuffer() {
+  if (mapped_) ::munmap(const_cast<char*>(data_), size_);
+  mapped_ = false;
+  data_ = nullptr;
+}
 
 FileBuffer read_whole_file(const fs::path& path) {
   const std::string name = path.string();
@@ -17,28 +38,38 @@ FileBuffer read_whole_file(const fs::path& path) {
   const fs::file_status status = fs::status(path, ec);
   if (ec || !fs::exists(status)) throw InputError(name, "file does not exist");
   if (!fs::is_regular_file(status)) throw InputError(name, "not a regular file");
-  std::FILE* f = std::fopen(name.c_str(), "rb");
-  if (!f) throw InputError(name, std::string("cannot open: ") + std::strerror(errno));
-  // The size comes from the open file, not a second stat, so a concurrent change cannot
-  // make us read past what we allocated.
-  FileBuffer buf;
-  if (std::fseek(f, 0, SEEK_END) != 0) {
-    std::fclose(f);
-    throw InputError(name, "cannot seek");
-  }
-  const long size = std::ftell(f);
-  std::rewind(f);
-  if (size < 0) {
-    std::fclose(f);
+  const int fd = ::open(name.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw InputError(name, std::string("cannot open: ") + std::strerror(errno));
+  // The size comes from the open file, so a concurrent rename cannot mislead us.
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || st.st_size < 0) {
+    ::close(fd);
     throw InputError(name, "cannot tell its size");
   }
-  buf.size = static_cast<std::size_t>(size);
-  buf.bytes = std::make_unique_for_overwrite<char[]>(buf.size + 1);
-  const std::size_t got = std::fread(buf.bytes.get(), 1, buf.size, f);
-  std::fclose(f);
-  if (got != buf.size) throw InputError(name, "read error");
-  buf.bytes[buf.size] = '\0';
-  if (buf.size == 0) throw InputError(name, "empty file");
+  FileBuffer buf;
+  buf.size_ = static_cast<std::size_t>(st.st_size);
+  if (buf.size_ == 0) {
+    ::close(fd);
+    throw InputError(name, "empty file");
+  }
+  void* m = ::mmap(nullptr, buf.size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+  if (m != MAP_FAILED) {
+    buf.data_ = static_cast<const char*>(m);
+    buf.mapped_ = true;
+    ::close(fd);
+    return buf;
+  }
+  buf.owned_ = std::make_unique_for_overwrite<char[]>(buf.size_);
+  std::size_t got = 0;
+  while (got < buf.size_) {
+    const ssize_t r = ::read(fd, buf.owned_.get() + got, buf.size_ - got);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) break;
+    got += static_cast<std::size_t>(r);
+  }
+  ::close(fd);
+  if (got != buf.size_) throw InputError(name, "read error (the file shrank while being read?)");
+  buf.data_ = buf.owned_.get();
   return buf;
 }
 
@@ -78,8 +109,10 @@ std::string lower_extension(const fs::path& path) {
 PointsWithProperty finish_points(RawPoints raw, const std::string& file,
                                  const ReadOptions& options, ReadStats* stats) {
   const bool with_property = !raw.property.empty();
+  // Compact only from the first dropped row on: the common all-finite cloud is not copied.
   std::size_t kept = 0;
-  for (std::size_t i = 0; i < raw.points.size(); ++i) {
+  while (kept < raw.points.size() && raw.points[kept].allFinite()) ++kept;
+  for (std::size_t i = kept; i < raw.points.size(); ++i) {
     if (!raw.points[i].allFinite()) continue;
     raw.points[kept] = raw.points[i];
     if (with_property) raw.property[kept] = raw.property[i];

@@ -19,11 +19,23 @@
 
 namespace sharplines::io_detail {
 
-// A file's whole content, read in one go (no zero-initialisation of the buffer).
-struct FileBuffer {
-  std::unique_ptr<char[]> bytes;
-  std::size_t size = 0;
-  std::string_view view() const { return {bytes.get(), size}; }
+// A file's whole content: mapped read-only with its pages populated up front (on this kind
+// of machine per-page faults, not decoding, dominate reading a large file), or read into
+// memory when mapping is not possible.
+class FileBuffer {
+ public:
+  FileBuffer() = default;
+  FileBuffer(FileBuffer&& o) noexcept { *this = std::move(o); }
+  FileBuffer& operator=(FileBuffer&& o) noexcept;
+  ~FileBuffer();
+  std::string_view view() const { return {data_, size_}; }
+
+ private:
+  friend FileBuffer read_whole_file(const std::filesystem::path& path);
+  const char* data_ = nullptr;
+  std::size_t size_ = 0;
+  bool mapped_ = false;
+  std::unique_ptr<char[]> owned_;
 };
 
 // Throws InputError for a missing, unreadable or empty file.

@@ -245,6 +245,24 @@ PlyHeader parse_ply_header(std::string_view data, const std::string& file) {
 PlyTable read_ply_element(const PlyHeader& header, std::string_view data, std::size_t element,
                           const std::vector<int>& columns, std::uint64_t max_rows,
                           const std::string& file, const std::string& noun) {
+  struct TableSink : PlyRowSink {
+    PlyTable t;
+    void begin(std::uint64_t rows) override {
+      t.rows = rows;
+      t.values.resize(static_cast<std::size_t>(rows) * t.width);
+    }
+    void row(std::uint64_t i, const double* v) override {
+      std::copy(v, v + t.width, t.values.begin() + static_cast<std::ptrdiff_t>(i * t.width));
+    }
+  } sink;
+  sink.t.width = columns.size();
+  decode_ply_element(header, data, element, columns, max_rows, file, noun, sink);
+  return std::move(sink.t);
+}
+
+void decode_ply_element(const PlyHeader& header, std::string_view data, std::size_t element,
+                        const std::vector<int>& columns, std::uint64_t max_rows,
+                        const std::string& file, const std::string& noun, PlyRowSink& sink) {
   Walker w(header, data, file);
   // Skip the elements stored before the wanted one.
   for (std::size_t i = 0; i < element; ++i) {
@@ -269,8 +287,8 @@ PlyTable read_ply_element(const PlyHeader& header, std::string_view data, std::s
   }
 
   const PlyElement& e = header.elements[element];
-  PlyTable table;
-  table.width = columns.size();
+  const std::size_t width = columns.size();
+  std::vector<double> values(width);
   std::vector<int> slot(e.properties.size(), -1);
   for (std::size_t c = 0; c < columns.size(); ++c) slot[static_cast<std::size_t>(columns[c])] = static_cast<int>(c);
 
@@ -289,29 +307,29 @@ PlyTable read_ply_element(const PlyHeader& header, std::string_view data, std::s
     throw InputError(file, "header says " + std::to_string(e.count) + " " + noun +
                                ", more than the limit of " + std::to_string(max_rows));
 
-  table.values.resize(static_cast<std::size_t>(e.count) * table.width);
+  sink.begin(e.count);
   if (fixed) {
     // Fast path: every row has the same layout; decode straight from the buffer.
-    std::vector<std::size_t> offset(columns.size());
-    for (std::size_t c = 0; c < columns.size(); ++c) {
+    std::vector<std::size_t> offset(width);
+    std::vector<PlyType> type(width);
+    for (std::size_t c = 0; c < width; ++c) {
       std::size_t off = 0;
       for (int p = 0; p < columns[c]; ++p) off += ply_type_size(e.properties[static_cast<std::size_t>(p)].type);
       offset[c] = off;
+      type[c] = e.properties[static_cast<std::size_t>(columns[c])].type;
     }
     const char* base = w.raw();
-    double* out = table.values.data();
     const bool swap = w.swap();
-    for (std::uint64_t r = 0; r < e.count; ++r, base += stride)
-      for (std::size_t c = 0; c < columns.size(); ++c)
-        *out++ = load_binary(e.properties[static_cast<std::size_t>(columns[c])].type, base + offset[c], swap);
-    table.rows = e.count;
-    return table;
+    for (std::uint64_t r = 0; r < e.count; ++r, base += stride) {
+      for (std::size_t c = 0; c < width; ++c) values[c] = load_binary(type[c], base + offset[c], swap);
+      sink.row(r, values.data());
+    }
+    return;
   }
-  for (std::uint64_t r = 0; r < e.count; ++r)
-    if (!read_row(w, e, slot, table.values.data() + r * table.width, file))
-      throw InputError(file, truncated(e, noun, r, false));
-  table.rows = e.count;
-  return table;
+  for (std::uint64_t r = 0; r < e.count; ++r) {
+    if (!read_row(w, e, slot, values.data(), file)) throw InputError(file, truncated(e, noun, r, false));
+    sink.row(r, values.data());
+  }
 }
 
 }  // namespace sharplines::io_detail

@@ -50,6 +50,20 @@ struct PlyTable {
   std::vector<double> values;
 };
 
+// Receives the decoded rows of one element: begin(rows) once (rows already checked against
+// the file size and the limit), then row(i, values) for each row, values in column order.
+class PlyRowSink {
+ public:
+  virtual ~PlyRowSink() = default;
+  virtual void begin(std::uint64_t rows) = 0;
+  virtual void row(std::uint64_t i, const double* values) = 0;
+};
+
+// As read_ply_element, but hands each row to `sink` instead of keeping a table.
+void decode_ply_element(const PlyHeader& header, std::string_view data, std::size_t element,
+                        const std::vector<int>& columns, std::uint64_t max_rows,
+                        const std::string& file, const std::string& noun, PlyRowSink& sink);
+
 // Decodes element `element` (skipping the elements stored before it), keeping the scalar
 // properties whose indices are in `columns`, in that order. Refuses, before allocating, a
 // count above max_rows or larger than the data could hold; a short file is "truncated:

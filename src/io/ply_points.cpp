@@ -22,16 +22,22 @@ RawPoints read_ply_points(std::string_view data, const std::string& file,
   if (prop >= 0) columns.push_back(prop);
   if (e.count == 0) throw InputError(file, "no points");
 
-  const PlyTable t = read_ply_element(h, data, static_cast<std::size_t>(v), columns,
-                                      options.max_points, file, "vertices");
-  RawPoints raw;
-  raw.points.resize(static_cast<std::size_t>(t.rows));
-  if (prop >= 0) raw.property.resize(static_cast<std::size_t>(t.rows));
-  const double* row = t.values.data();
-  for (std::size_t i = 0; i < raw.points.size(); ++i, row += t.width) {
-    raw.points[i] = Vec3(row[0], row[1], row[2]);
-    if (prop >= 0) raw.property[i] = row[3];
-  }
+  // Rows go straight into the points: no intermediate table (page faults are the cost).
+  struct Sink : PlyRowSink {
+    RawPoints raw;
+    bool with_property = false;
+    void begin(std::uint64_t rows) override {
+      raw.points.resize(static_cast<std::size_t>(rows));
+      if (with_property) raw.property.resize(static_cast<std::size_t>(rows));
+    }
+    void row(std::uint64_t i, const double* v) override {
+      raw.points[static_cast<std::size_t>(i)] = Vec3(v[0], v[1], v[2]);
+      if (with_property) raw.property[static_cast<std::size_t>(i)] = v[3];
+    }
+  } sink;
+  sink.with_property = prop >= 0;
+  decode_ply_element(h, data, static_cast<std::size_t>(v), columns, options.max_points, file, "vertices", sink);
+  RawPoints raw = std::move(sink.raw);
   return raw;
 }
 
