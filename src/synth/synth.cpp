@@ -4,6 +4,7 @@
 #include "sharplines/error.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <numbers>
 
@@ -33,6 +34,12 @@ ShapeSpec make_spec(const std::string& name, bool equal_radii) {
   throw InputError("", "unknown shape '" + name + "' (valid shapes: " + list + ")");
 }
 
+std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 // Acceptance probability of scanner sampling: stripes across d = (1,1,1)/sqrt(3).
 double scanner_acceptance(const Vec3& p, double spacing) {
   const double u = p.sum() / std::sqrt(3.0);
@@ -48,7 +55,7 @@ SynthShape generate_shape(const std::string& name, const SynthOptions& options) 
   if (options.points != 0 && options.points < 10)
     throw InputError("", "--points must be at least 10 (got " + std::to_string(options.points) + ")");
   if (!(options.noise >= 0.0) || !std::isfinite(options.noise))
-    throw InputError("", "--noise must be a finite number >= 0 (got " + std::to_string(options.noise) + ")");
+    throw InputError("", "--noise must be a finite number >= 0 (got " + format_number(options.noise) + ")");
   const std::size_t n = options.points != 0 ? options.points : spec.default_points;
 
   SynthShape out;
