@@ -41,7 +41,7 @@ endfunction()
 sharplines_component(core)
 sharplines_component(io sharplines_core)
 sharplines_component(synth sharplines_core)
-sharplines_component(eval sharplines_io)
+sharplines_component(eval sharplines_io nanoflann::nanoflann)
 sharplines_component(pipeline sharplines_core nanoflann::nanoflann OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 sharplines_component(render sharplines_core PkgConfig::STB)
 

@@ -1,9 +1,17 @@
 // Scores feature lines (or per-point sharp labels) against ground-truth curves.
+//
+// Both sides are sampled every T/4 along their segments (T: the tolerance); every sample is
+// measured to the other side's SEGMENTS (exact point-to-segment distance, through a uniform
+// grid with a k-d tree fall-back for far samples), so a line lying on the ground truth
+// scores exactly 1 whatever the two samplings. Conventions for empty sides: a share of
+// nothing is 1 (an empty prediction has precision 1, recall 0, F1 0); a distance to nothing
+// is infinite.
 #pragma once
 
 #include "sharplines/types.hpp"
 
 #include <cstddef>
+#include <filesystem>
 #include <optional>
 #include <vector>
 
@@ -18,11 +26,17 @@ struct GraphStats {
   std::size_t cycles = 0;       // independent cycles: E - V + C
 };
 
+// Vertices are the positions the curves use, merged when exactly equal; edges are the
+// curves' segments (closing segment of a closed curve of >= 3 vertices included), each
+// once, zero-length ones (both ends merged) dropped. Positions no curve uses do not count.
+//
+// Inputs:  curves  any line set (indices must be valid)
+// Output:  its vertex, edge, endpoint, junction, component and cycle counts
 GraphStats graph_stats(const Curves& curves);
 
 struct EvalOptions {
   double tolerance = 0.0;               // 0: 2 x gt.spacing
-  std::optional<CurveKind> which;       // GT group scored; nullopt: all
+  std::optional<CurveKind> which;       // GT group scored; nullopt: all (prediction: always all)
 };
 
 struct EvalResult {
@@ -35,14 +49,41 @@ struct EvalResult {
   double predicted_length = 0.0, gt_length = 0.0;
   std::size_t predicted_points = 0;     // point mode only
   GraphStats predicted;     // topology of the prediction (curve mode)
+  GraphStats ground_truth;  // topology of the scored GT group
+  bool point_mode = false;  // the prediction was a set of points
 };
 
+// The tolerance `options` asks for: options.tolerance, else 2 x gt.spacing. Throws
+// InputError("", ...) when it is not a positive finite number or none can be chosen.
+double resolve_tolerance(const Curves& gt, const EvalOptions& options);
+
 // Both sets are sampled densely (step T/4) and compared. Throws InputError("", ...) when no
-// tolerance can be chosen (none given and gt.spacing unknown).
+// tolerance can be chosen (none given and gt.spacing unknown), for a vertex index out of
+// range or a non-finite position, and when T is so small the sampling would not fit.
+//
+// Inputs:  predicted  lines found (all of them are scored)
+//          gt         ground-truth lines; options.which selects the group scored
+// Output:  scores; precision and chamfer are length-weighted
 EvalResult evaluate_curves(const Curves& predicted, const Curves& gt, const EvalOptions& options = {});
 
 // Point mode: the prediction is a set of points labelled sharp (a per-point detector).
+// Precision is the share of points within T of GT; recall the share of GT length within T
+// of some point; chamfer's pred->gt half is the mean over points.
 EvalResult evaluate_points(const std::vector<Vec3>& sharp_points, const Curves& gt,
                            const EvalOptions& options = {});
+
+// The curves of one kind (positions kept as they are; spacing kept).
+Curves select_kind(const Curves& curves, CurveKind kind);
+
+// True when `path` holds lines rather than points: a .ply with an `edge` element, a .obj
+// with `l` lines. Other extensions: false. Throws InputError when it cannot be read.
+bool is_line_file(const std::filesystem::path& path);
+
+// `sharplines eval` on files: GT is read with read_curves; PRED with read_curves when
+// is_line_file(PRED), else with read_points_with_property(PRED, "sharp") and scored in
+// point mode (only points with sharp != 0 when the property exists). Errors name the file
+// (InputError(gt, ...) when no tolerance is given and GT records no spacing).
+EvalResult evaluate_files(const std::filesystem::path& predicted, const std::filesystem::path& gt,
+                          const EvalOptions& options = {});
 
 }  // namespace sharplines

@@ -1,0 +1,181 @@
+#include "sharplines/eval.hpp"
+
+#include "eval/segment_index.hpp"
+#include "sharplines/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace sharplines {
+
+namespace {
+
+using eval_detail::Segment;
+using eval_detail::SegmentIndex;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kMaxSamples = 5e7;  // per side; past it the tolerance is absurdly small
+
+void validate(const Curves& curves, const char* what) {
+  for (const Vec3& p : curves.positions)
+    if (!p.allFinite()) throw InputError("", std::string(what) + " has a non-finite vertex position");
+  for (const Curve& c : curves.curves)
+    for (std::uint32_t v : c.vertices)
+      if (v >= curves.positions.size())
+        throw InputError("", std::string(what) + ": curve vertex " + std::to_string(v) + " out of range (" +
+                                 std::to_string(curves.positions.size()) + " positions)");
+}
+
+// Segments of the curves (closing segments of closed curves of >= 3 vertices included,
+// as Curves::length counts them).
+std::vector<Segment> segments_of(const Curves& curves) {
+  std::vector<Segment> out;
+  out.reserve(curves.segment_count());
+  auto add = [&](std::uint32_t a, std::uint32_t b) {
+    out.push_back({curves.positions[a], curves.positions[b] - curves.positions[a]});
+  };
+  for (const Curve& c : curves.curves) {
+    for (std::size_t i = 1; i < c.vertices.size(); ++i) add(c.vertices[i - 1], c.vertices[i]);
+    if (c.closed && c.vertices.size() > 2) add(c.vertices.back(), c.vertices.front());
+  }
+  return out;
+}
+
+std::vector<Segment> points_as_segments(const std::vector<Vec3>& points) {
+  std::vector<Segment> out;
+  out.reserve(points.size());
+  for (const Vec3& p : points) out.push_back({p, Vec3::Zero()});
+  return out;
+}
+
+// One direction of the comparison: how much of `from` lies within T of `to`.
+struct Side {
+  double weight = 0;         // total length (or number of points)
+  double within = 0;         // of it, within T
+  double weighted_sum = 0;   // sum of weight x distance
+  double max_distance = 0;
+
+  double share() const { return weight > 0 ? within / weight : 1.0; }
+  double mean() const { return weight > 0 ? weighted_sum / weight : 0.0; }
+};
+
+// Samples `from` at the midpoints of pieces <= step (each weighted by its length, so the
+// shares are exact length shares) and at its vertices (weight 0: for the maximum only).
+Side measure(const std::vector<Segment>& from, SegmentIndex& to, double tolerance, double step) {
+  Side side;
+  double samples = 0;
+  for (const Segment& s : from) samples += std::ceil(s.d.norm() / step) + 1;
+  if (samples > kMaxSamples)
+    throw InputError("", "tolerance " + std::to_string(tolerance) + " is too small for these lines (more than " +
+                             std::to_string(std::int64_t(kMaxSamples)) + " samples)");
+  auto visit = [&](const Vec3& q, double w) {
+    const double d = to.distance(q);
+    side.weight += w;
+    if (d <= tolerance) side.within += w;
+    if (w > 0) side.weighted_sum += w * d;  // 0 x inf would be NaN
+    side.max_distance = std::max(side.max_distance, d);
+  };
+  for (const Segment& s : from) {
+    const double len = s.d.norm();
+    visit(s.a, 0.0);
+    if (len <= 0) continue;
+    const std::uint64_t n = std::max<std::uint64_t>(1, std::uint64_t(std::ceil(len / step)));
+    const double w = len / double(n);
+    for (std::uint64_t i = 0; i < n; ++i) visit(Vec3(s.a + ((double(i) + 0.5) / double(n)) * s.d), w);
+    visit(Vec3(s.a + s.d), 0.0);
+  }
+  return side;
+}
+
+Side measure_points(const std::vector<Vec3>& points, SegmentIndex& to, double tolerance) {
+  Side side;
+  for (const Vec3& q : points) {
+    const double d = to.distance(q);
+    side.weight += 1;
+    if (d <= tolerance) side.within += 1;
+    side.weighted_sum += d;
+    side.max_distance = std::max(side.max_distance, d);
+  }
+  return side;
+}
+
+void finish(EvalResult& r, const Side& pred_to_gt, const Side& gt_to_pred) {
+  r.precision = pred_to_gt.share();
+  r.recall = gt_to_pred.share();
+  r.f1 = r.precision + r.recall > 0 ? 2 * r.precision * r.recall / (r.precision + r.recall) : 0.0;
+  r.chamfer = 0.5 * (pred_to_gt.mean() + gt_to_pred.mean());
+  r.hausdorff = std::max(pred_to_gt.max_distance, gt_to_pred.max_distance);
+}
+
+Curves scored_group(const Curves& gt, const EvalOptions& options) {
+  return options.which ? select_kind(gt, *options.which) : gt;
+}
+
+}  // namespace
+
+double resolve_tolerance(const Curves& gt, const EvalOptions& options) {
+  if (!std::isfinite(options.tolerance) || options.tolerance < 0)
+    throw InputError("", "tolerance must be a positive number, not " + std::to_string(options.tolerance));
+  if (options.tolerance > 0) return options.tolerance;
+  if (!(gt.spacing > 0) || !std::isfinite(gt.spacing))
+    throw InputError("", "no tolerance: the ground truth records no point spacing; give one (--tol)");
+  return 2.0 * gt.spacing;
+}
+
+Curves select_kind(const Curves& curves, CurveKind kind) {
+  Curves out;
+  out.positions = curves.positions;
+  out.spacing = curves.spacing;
+  for (const Curve& c : curves.curves)
+    if (c.kind == kind) out.curves.push_back(c);
+  return out;
+}
+
+EvalResult evaluate_curves(const Curves& predicted, const Curves& gt_all, const EvalOptions& options) {
+  EvalResult r;
+  r.tolerance = resolve_tolerance(gt_all, options);
+  validate(predicted, "prediction");
+  validate(gt_all, "ground truth");
+  const Curves gt = scored_group(gt_all, options);
+  const double step = r.tolerance / 4;
+
+  const std::vector<Segment> pred_segments = segments_of(predicted);
+  const std::vector<Segment> gt_segments = segments_of(gt);
+  SegmentIndex gt_index(gt_segments, r.tolerance, step, kMaxSamples);
+  SegmentIndex pred_index(pred_segments, r.tolerance, step, kMaxSamples);
+  const Side pred_to_gt = measure(pred_segments, gt_index, r.tolerance, step);
+  const Side gt_to_pred = measure(gt_segments, pred_index, r.tolerance, step);
+  finish(r, pred_to_gt, gt_to_pred);
+  r.predicted_length = pred_to_gt.weight;
+  r.gt_length = gt_to_pred.weight;
+  r.predicted = graph_stats(predicted);
+  r.ground_truth = graph_stats(gt);
+  return r;
+}
+
+EvalResult evaluate_points(const std::vector<Vec3>& sharp_points, const Curves& gt_all,
+                           const EvalOptions& options) {
+  EvalResult r;
+  r.point_mode = true;
+  r.tolerance = resolve_tolerance(gt_all, options);
+  validate(gt_all, "ground truth");
+  for (const Vec3& p : sharp_points)
+    if (!p.allFinite()) throw InputError("", "prediction has a non-finite point");
+  const Curves gt = scored_group(gt_all, options);
+  const double step = r.tolerance / 4;
+
+  const std::vector<Segment> gt_segments = segments_of(gt);
+  SegmentIndex gt_index(gt_segments, r.tolerance, step, kMaxSamples);
+  SegmentIndex point_index(points_as_segments(sharp_points), r.tolerance, step, kMaxSamples);
+  const Side pred_to_gt = measure_points(sharp_points, gt_index, r.tolerance);
+  const Side gt_to_pred = measure(gt_segments, point_index, r.tolerance, step);
+  finish(r, pred_to_gt, gt_to_pred);
+  r.predicted_points = sharp_points.size();
+  r.gt_length = gt_to_pred.weight;
+  r.ground_truth = graph_stats(gt);
+  return r;
+}
+
+}  // namespace sharplines

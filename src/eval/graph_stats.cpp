@@ -1,0 +1,93 @@
+#include "sharplines/eval.hpp"
+
+#include "sharplines/error.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <string>
+#include <utility>
+
+namespace sharplines {
+
+namespace {
+
+std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t v) {
+  while (parent[v] != v) v = parent[v] = parent[parent[v]];
+  return v;
+}
+
+}  // namespace
+
+GraphStats graph_stats(const Curves& curves) {
+  // Vertex ids: one per distinct position among those the curves use. Sorting the used
+  // indices by position puts equal positions side by side (no hashing of doubles needed;
+  // == also merges -0.0 with 0.0).
+  std::vector<std::uint32_t> used;
+  std::vector<std::uint8_t> seen(curves.positions.size(), 0);
+  for (const Curve& c : curves.curves)
+    for (std::uint32_t v : c.vertices) {
+      if (v >= curves.positions.size())
+        throw InputError("", "curve vertex " + std::to_string(v) + " out of range (" +
+                                 std::to_string(curves.positions.size()) + " positions)");
+      if (seen[v]) continue;
+      if (curves.positions[v].hasNaN()) throw InputError("", "curve vertex " + std::to_string(v) + " has a NaN position");
+      used.push_back(v);
+      seen[v] = 1;
+    }
+  const auto& pos = curves.positions;
+  auto less = [&](std::uint32_t a, std::uint32_t b) {
+    const Vec3 &p = pos[a], &q = pos[b];
+    if (p.x() != q.x()) return p.x() < q.x();
+    if (p.y() != q.y()) return p.y() < q.y();
+    if (p.z() != q.z()) return p.z() < q.z();
+    return a < b;
+  };
+  std::sort(used.begin(), used.end(), less);
+  std::vector<std::uint32_t> id(pos.size(), 0);
+  std::uint32_t count = 0;
+  for (std::size_t i = 0; i < used.size(); ++i) {
+    if (i > 0 && pos[used[i]] != pos[used[i - 1]]) ++count;
+    id[used[i]] = count;
+  }
+  if (!used.empty()) ++count;
+
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  edges.reserve(curves.segment_count());
+  auto add = [&](std::uint32_t a, std::uint32_t b) {
+    a = id[a];
+    b = id[b];
+    if (a != b) edges.emplace_back(std::min(a, b), std::max(a, b));
+  };
+  for (const Curve& c : curves.curves) {
+    for (std::size_t i = 1; i < c.vertices.size(); ++i) add(c.vertices[i - 1], c.vertices[i]);
+    if (c.closed && c.vertices.size() > 2) add(c.vertices.back(), c.vertices.front());
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+
+  std::vector<std::uint32_t> degree(count, 0), parent(count);
+  std::iota(parent.begin(), parent.end(), 0u);
+  std::size_t components = count;
+  for (const auto& [a, b] : edges) {
+    ++degree[a];
+    ++degree[b];
+    const std::uint32_t ra = find(parent, a), rb = find(parent, b);
+    if (ra != rb) {
+      parent[std::max(ra, rb)] = std::min(ra, rb);
+      --components;
+    }
+  }
+
+  GraphStats s;
+  s.vertices = count;
+  s.edges = edges.size();
+  s.components = components;
+  for (std::uint32_t d : degree) {
+    if (d == 1) ++s.endpoints;
+    if (d >= 3) ++s.junctions;
+  }
+  s.cycles = s.edges + s.components - s.vertices;
+  return s;
+}
+
+}  // namespace sharplines

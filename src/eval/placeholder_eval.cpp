@@ -1,1 +1,0 @@
-// (component eval: sources land here)
