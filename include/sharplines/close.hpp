@@ -51,8 +51,9 @@ ClusterGraph close_lines(const ClusterGraph& pruned, const CloseParams& params,
 // beyond a junction, plus the edge the spanning tree left out, so gaps reach about
 // (d_max + 1) e. Let R = (d_max + 1) e and b = the median, over vertices of degree >= 1,
 // of the number of other vertices within R (about 2 (d_max + 1) on a thin line, more where
-// lines are wide or close together). Then n = max(2 d_max, b), so that N reaches across
-// such a gap even with the endpoint's own line filling half of N, and d = n + d_max: the n
+// lines are wide or close together). Then n = b clamped to [2 d_max, 8 d_max], so that N
+// reaches across such a gap even with the endpoint's own line filling half of N (the cap
+// keeps degenerate graphs, where b explodes, cheap), and d = n + d_max: the n
 // nearest vertices of the endpoint's own line are at most about n edges away, the extra
 // d_max absorbs zigzag, and a join into its own line is refused. On a graph without edges:
 // n = 2 d_max, d = 3 d_max. (Cube reference: n = 10 or 20 with d in 5..40 all closed it.)

@@ -154,7 +154,7 @@ CloseParams automatic_close_params(const ClusterGraph& pruned, int d_max) {
   }
   std::nth_element(counts.begin(), counts.begin() + static_cast<std::ptrdiff_t>(counts.size() / 2), counts.end());
   const int ball = static_cast<int>(counts[counts.size() / 2]);
-  out.n = std::max(2 * d_max, ball);
+  out.n = std::clamp(ball, 2 * d_max, 8 * d_max);  // the cap bounds the cost on degenerate graphs
   out.d = out.n + d_max;
   return out;
 }

@@ -177,3 +177,15 @@ TEST(AutomaticCloseParams, TwoCloseLinesRaiseN) {
   EXPECT_EQ(none.n, 10);
   EXPECT_EQ(none.d, 15);
 }
+
+TEST(AutomaticCloseParams, NIsCappedAtEightDMax) {
+  ClusterGraph g;
+  for (int k = 0; k < 10; ++k) {
+    std::vector<Vec3> line;
+    for (int i = 0; i < 100; ++i) line.emplace_back(i, 0.1 * k, 0);
+    polyline(g, line, false);
+  }
+  const CloseParams p = automatic_close_params(g, 5);  // b is about 10 + 9 * 11, capped
+  EXPECT_EQ(p.n, 40);
+  EXPECT_EQ(p.d, 45);
+}
