@@ -3,6 +3,7 @@
 #include <nanoflann.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace sharplines {
@@ -71,6 +72,8 @@ ClusterGraph close_lines(const ClusterGraph& pruned, const CloseParams& params, 
     std::vector<std::uint32_t> idx(want);
     std::vector<double> d2(want);
     std::vector<std::pair<double, std::uint32_t>> near;
+    std::vector<std::pair<std::uint32_t, double>> ball;
+    const nanoflann::SearchParams unsorted(32, 0.0f, false);
     // BFS stamps: reached[v] == p + 1 when v is within d edges of the current endpoint p.
     std::vector<std::uint32_t> reached(nv, 0), frontier, next;
     std::vector<std::uint8_t> joined(nv, 0);
@@ -78,8 +81,13 @@ ClusterGraph close_lines(const ClusterGraph& pruned, const CloseParams& params, 
       if (g.degree(p) != 1 || joined[p]) continue;
       const std::size_t found = tree.knnSearch(pruned.position[p].data(), want, idx.data(), d2.data());
       near.clear();
-      for (std::size_t i = 0; i < found; ++i)
-        if (idx[i] != p) near.emplace_back(d2[i], idx[i]);
+      // Everything as close as the farthest of those, so that ties at the edge of N go by
+      // id rather than by the tree's traversal order.
+      const double worst = *std::max_element(d2.begin(), d2.begin() + static_cast<std::ptrdiff_t>(found));
+      ball.clear();
+      tree.radiusSearch(pruned.position[p].data(), std::nextafter(worst, 2.0 * worst + 1.0), ball, unsorted);
+      for (const auto& [i, dist2] : ball)
+        if (i != p) near.emplace_back(dist2, i);
       std::sort(near.begin(), near.end());
       if (near.size() > static_cast<std::size_t>(params.n)) near.resize(static_cast<std::size_t>(params.n));
 
