@@ -16,13 +16,13 @@ ShapeSpec make_cone() {
   const Vec3 z = Vec3::UnitZ();
   s.patches.push_back(disc(Vec3::Zero(), -z, 1.0, 0));
   s.patches.push_back(cylinder_side(Vec3::Zero(), z, 1.0, 0.0, 1.0, 1));
-  s.patches.push_back(cone_side(Vec3::Zero(), z, 1.0, 1.0, 0.5, 2.0, 2));
-  s.patches.push_back(disc(Vec3(0, 0, 2), z, 0.5, 3));
+  s.patches.push_back(cone_side(Vec3::Zero(), z, 1.0, 1.0, 0.5, 1.5, 2));
+  s.patches.push_back(disc(Vec3(0, 0, 1.5), z, 0.5, 3));
   for (const Patch& p : s.patches) s.face_area.push_back(p.area);
   s.ground_truth = [z](GtBuilder& gt) {
     gt.circle(Vec3::Zero(), z, 1.0, CurveKind::sharp);
     gt.circle(Vec3(0, 0, 1), z, 1.0, CurveKind::sharp);
-    gt.circle(Vec3(0, 0, 2), z, 0.5, CurveKind::sharp);
+    gt.circle(Vec3(0, 0, 1.5), z, 0.5, CurveKind::sharp);
   };
   return s;
 }

@@ -90,16 +90,16 @@ inline std::vector<Face> faces_of(const std::string& shape, bool equal_radii = f
   } else if (shape == "cone") {
     f.push_back(disc_face(2, Vec3(0, 0, 0), 1.0, -1.0));
     f.push_back(cylinder_face(2, Vec3(0, 0, 0), 1.0, 0.0, 1.0));
-    // rho = 1 - (z - 1) / 2 for z in [1, 2]; the distance is |rho - R(z)| cos(atan(1/2)).
+    // rho = 1 - (z - 1) for z in [1, 1.5]; the distance is |rho - R(z)| cos(45 deg).
     f.push_back({[](const Vec3& p) {
-                   if (!within(p.z(), 1, 2)) return kFar;
-                   return std::abs(std::hypot(p.x(), p.y()) - (1.0 - 0.5 * (p.z() - 1.0))) / std::sqrt(1.25);
+                   if (!within(p.z(), 1, 1.5)) return kFar;
+                   return std::abs(std::hypot(p.x(), p.y()) - (2.0 - p.z())) / std::sqrt(2.0);
                  },
                  [](const Vec3& p) {
                    const Vec3 radial = Vec3(p.x(), p.y(), 0).normalized();
-                   return Vec3((radial + Vec3(0, 0, 0.5)).normalized());
+                   return Vec3((radial + Vec3(0, 0, 1)).normalized());
                  }});
-    f.push_back(disc_face(2, Vec3(0, 0, 2), 0.5, 1.0));
+    f.push_back(disc_face(2, Vec3(0, 0, 1.5), 0.5, 1.0));
   } else if (shape == "plane") {
     f.push_back(plane_face(2, 0.0, Vec3(-0.5, -0.5, 0), Vec3(0.5, 0.5, 0), 1.0));
   } else if (shape == "sphere") {

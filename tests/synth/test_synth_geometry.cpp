@@ -132,9 +132,9 @@ TEST(SynthGeometry, CubeFacesGetOneSixthOfThePointsEach) {
 }
 
 TEST(SynthGeometry, AreasAndPointSharesMatchAnalyticAreas) {
-  // Cone: bottom disc, cylinder, frustum (slant sqrt(1.25)), top disc.
+  // Cone: bottom disc, cylinder, frustum (slant sqrt(1/2)), top disc.
   const std::map<std::string, std::vector<double>> areas{
-      {"cone", {kPi, 2 * kPi, kPi * 1.5 * std::sqrt(1.25), kPi * 0.25}},
+      {"cone", {kPi, 2 * kPi, kPi * 1.5 * std::sqrt(0.5), kPi * 0.25}},
       {"lblock", {3, 3, 2, 1, 1, 1, 1, 2}},
       {"brick", {8 - 5 * kPi * 0.09, 4 * 0.5, 4 * 0.5, 2 * 0.5, 2 * 0.5, 2 * kPi * 0.24, 2 * kPi * 0.24,
                  2 * kPi * 0.24, 2 * kPi * 0.24, 2 * kPi * 0.12, kPi * 0.09}},
