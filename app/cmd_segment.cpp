@@ -1,12 +1,73 @@
-// Placeholder until the segment sub-command lands.
+// `sharplines segment IN -o LABELS.ply [--report R.json]`: step 1 only. Writes every point
+// with its cluster, small flag, normal and a colour per cluster.
 #include "commands.hpp"
+#include "labels.hpp"
+#include "output_paths.hpp"
+#include "step1_options.hpp"
 
-#include <stdexcept>
+#include "sharplines/io.hpp"
+#include "sharplines/pipeline.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
 
 namespace sharplines::app {
 
+namespace {
+
+struct SegmentArgs {
+  std::string input, output, report;
+  Params params;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+void run_segment(const SegmentArgs& a) {
+  const auto start = std::chrono::steady_clock::now();
+  a.params.validate();
+  check_output_file(a.output, {".ply"});
+  if (!a.report.empty()) check_output_file(a.report, {".json"});
+
+  Report report;
+  report.params = a.params;
+  report.input_file = a.input;
+  auto t = std::chrono::steady_clock::now();
+  ReadStats stats;
+  const PointCloud cloud = read_points(a.input, {}, &stats);
+  report.timings.read = seconds_since(t);
+  report.input_points = cloud.size();
+  report.dropped_non_finite = stats.dropped_non_finite;
+  check_enough_points(a.input, cloud);
+
+  const WorkingPoints points = WorkingPoints::from(cloud);
+  const Step1Result step1 = run_step1(points, a.params, report);
+
+  t = std::chrono::steady_clock::now();
+  write_points_ply(a.output, cloud, segmentation_attributes(step1));
+  report.timings.write = seconds_since(t);
+  report.timings.total = seconds_since(start);
+  if (!a.report.empty()) write_text_file(a.report, report.to_json() + "\n");
+
+  const auto& s = report.segmentation;
+  std::printf("segment: %zu points, %zu large + %zu small clusters (small: %.2f points on average), rings of %.2f, %.2f s\n",
+              cloud.size(), s.clusters_large, s.clusters_small, s.small_avg_size, s.ring_avg_size,
+              report.timings.total);
+}
+
+}  // namespace
+
 void add_segment(CLI::App& app) {
-  app.add_subcommand("segment", "(not built yet)")->callback([] { throw std::runtime_error("segment: not built yet"); });
+  auto args = std::make_shared<SegmentArgs>();
+  CLI::App* cmd = app.add_subcommand("segment", "Step 1 only: normals and region growing; writes labelled points");
+  cmd->add_option("input", args->input, "Point cloud (PLY, XYZ/TXT/CSV, PCD, OBJ)")->required();
+  cmd->add_option("-o,--output", args->output, "Labelled points (.ply): cluster, small, normals, colours")->required();
+  cmd->add_option("--report", args->report, "Run report (.json)");
+  add_step1_options(cmd, args->params);
+  cmd->callback([args] { run_segment(*args); });
 }
 
 }  // namespace sharplines::app
