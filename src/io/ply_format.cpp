@@ -269,9 +269,11 @@ void decode_ply_element(const PlyHeader& header, std::string_view data, std::siz
     const PlyElement& e = header.elements[i];
     if (e.properties.empty()) continue;  // rows without properties take no bytes
     const std::vector<int> none(e.properties.size(), -1);
+    // In ascii the last value needs no separator after it, hence the + 1.
     const std::uint64_t min_bytes = min_row_bytes(e, w.ascii());
-    if (min_bytes > 0 && e.count > (w.remaining() + 1) / min_bytes)
-      throw InputError(file, truncated(e, "'" + e.name + "' rows", (w.remaining() + 1) / min_bytes, true));
+    const std::uint64_t room = w.remaining() + (w.ascii() ? 1 : 0);
+    if (min_bytes > 0 && e.count > room / min_bytes)
+      throw InputError(file, truncated(e, "'" + e.name + "' rows", room / min_bytes, true));
     bool fixed = !w.ascii();
     std::uint64_t stride = 0;
     for (const PlyProperty& p : e.properties) {
@@ -293,7 +295,7 @@ void decode_ply_element(const PlyHeader& header, std::string_view data, std::siz
   for (std::size_t c = 0; c < columns.size(); ++c) slot[static_cast<std::size_t>(columns[c])] = static_cast<int>(c);
 
   const std::uint64_t min_bytes = min_row_bytes(e, w.ascii());
-  const std::uint64_t can_hold = min_bytes == 0 ? e.count : (w.remaining() + 1) / min_bytes;
+  const std::uint64_t can_hold = min_bytes == 0 ? e.count : (w.remaining() + (w.ascii() ? 1 : 0)) / min_bytes;
   bool fixed = !w.ascii();
   std::uint64_t stride = 0;
   for (const PlyProperty& p : e.properties) {

@@ -54,11 +54,21 @@ void for_each_line(std::string_view data, F&& f) {
   }
 }
 
+// Reserves for one point per line (bounded by the limit): growing a large vector by
+// doubling costs more, in copies and page faults, than one pass of memchr over the data.
+void reserve_lines(std::string_view data, const ReadOptions& options, RawPoints& raw) {
+  std::uint64_t lines = 1;
+  for (const char* p = data.data(); (p = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(data.data() + data.size() - p)))); ++p)
+    ++lines;
+  raw.points.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(lines, options.max_points)));
+}
+
 }  // namespace
 
 RawPoints read_text_points(std::string_view data, const std::string& file,
                            const ReadOptions& options) {
   RawPoints raw;
+  reserve_lines(data, options, raw);
   std::size_t col[3] = {0, 1, 2};
   std::size_t need = 3;
   bool first = true;
@@ -105,6 +115,7 @@ RawPoints read_text_points(std::string_view data, const std::string& file,
 RawPoints read_obj_points(std::string_view data, const std::string& file,
                           const ReadOptions& options) {
   RawPoints raw;
+  reserve_lines(data, options, raw);
   std::string_view fields[4];
   for_each_line(data, [&](std::string_view line, std::uint64_t line_no) {
     std::size_t i = 0;
