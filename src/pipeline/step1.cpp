@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <cmath>
 #include <string>
 
@@ -179,11 +180,12 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
 
   // Neighbours: order, duplicates, tree.
   auto t = Clock::now();
-  const MortonOrder m = morton_order(points.p);
+  MortonOrder m = morton_order(points.p);
   const std::size_t u_count = m.points.size();
   double prepare = seconds_since(t);
   t = Clock::now();
-  const NeighbourSearch search(m.points);
+  auto tree = std::make_unique<const NeighbourSearch>(m.points);
+  const NeighbourSearch& search = *tree;
   prepare += seconds_since(t);
 
   // The fused pass, in blocks of points (dynamic schedule: border points cost more). Every
@@ -237,6 +239,8 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
       }
     }
   }
+  tree.reset();  // only the mapping to input order is needed from here on
+  std::vector<Eigen::Vector3f>().swap(m.points);
   const double pass = seconds_since(t);
   const double parts = std::max(part_knn + part_ring + part_normal, 1e-300);
 
