@@ -31,7 +31,14 @@ struct ReadStats {
   std::uint64_t dropped_non_finite = 0;  // points dropped because a coordinate was NaN/inf
 };
 
-// Reads the points of any supported format, chosen by extension (case-insensitive).
+// Reads the points of any supported format, chosen by extension (case-insensitive):
+//   .ply  ascii / binary little / big endian; x y z of any scalar type, other properties,
+//         lists and other elements (before or after the vertices) skipped;
+//   .xyz .txt .csv  whitespace, comma or semicolon separated; x y z are the first three
+//         columns, or the columns a first header line names x, y, z; # comments skipped;
+//   .pcd  ascii or binary (binary_compressed refused); .obj  the `v` lines.
+// Throws InputError (file + reason) for a missing, empty, truncated or malformed file, an
+// unknown extension, a count above options.max_points, or no points at all.
 PointCloud read_points(const std::filesystem::path& path, const ReadOptions& options = {},
                        ReadStats* stats = nullptr);
 
@@ -65,7 +72,11 @@ void write_points_ply(const std::filesystem::path& path, const PointCloud& cloud
 void write_curves(const std::filesystem::path& path, const Curves& curves);
 
 // Reads a line file written by write_curves (or by MeshLab, CloudCompare, Blender: OBJ
-// `l` lines; PLY edge elements). Curves of a PLY are one per edge run as stored.
+// `l` lines; PLY edge elements). OBJ: `g sharp` / `g border` set the kind (other groups are
+// sharp), 1-based or negative indices, a repeated first index closes the curve. PLY: curves
+// are the runs of consecutive edges that continue each other (same kind, one edge's
+// vertex2 is the next one's vertex1), closed when a run returns to its start; `kind` 1 is
+// border, anything else (or no `kind`) sharp.
 Curves read_curves(const std::filesystem::path& path);
 
 // True when the extension is one read_curves understands (.obj, .ply).

@@ -29,7 +29,9 @@ std::size_t split_fields(std::string_view line, std::string_view* fields, std::s
   return n;
 }
 
+// A header name, lower case, without quotes or a leading "//" (CloudCompare writes "//X,Y,Z").
 std::string lower_unquoted(std::string_view s) {
+  while (!s.empty() && s.front() == '/') s.remove_prefix(1);
   std::string out;
   for (char c : s)
     if (c != '"' && c != '\'') out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

@@ -23,6 +23,12 @@ TEST(TextRead, SeparatorsCommentsBlankLinesAndExtraColumns) {
   }
 }
 
+TEST(TextRead, CloudCompareHeaderWithSlashes) {
+  TempDir dir;
+  test::write_file(dir / "cc.txt", "//Y,X,Z,R,G,B\n-1.25,0.5,2,1,2,3\n0,3.75,-4.5,1,2,3\n7.5,-6.125,8.25,1,2,3\n");
+  EXPECT_EQ(read_points(dir / "cc.txt").points, kPoints);
+}
+
 TEST(TextRead, HeaderWithoutXyzNamesKeepsTheFirstThreeColumns) {
   TempDir dir;
   test::write_file(dir / "h.txt", "east north height intensity\n0.5 -1.25 2 1\n3.75 0 -4.5 1\n-6.125 7.5 8.25 1\n");
