@@ -27,6 +27,7 @@ struct ReadOptions {
   std::uint64_t max_points = 200'000'000;
 };
 
+// What a reader dropped; the counts are added to, so one ReadStats can span several reads.
 struct ReadStats {
   std::uint64_t dropped_non_finite = 0;  // points dropped because a coordinate was NaN/inf
 };

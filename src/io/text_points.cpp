@@ -41,7 +41,8 @@ std::string lower_unquoted(std::string_view s) {
 // Calls f(line, line_no) for every line that is neither blank nor a # comment.
 template <class F>
 void for_each_line(std::string_view data, F&& f) {
-  std::size_t pos = 0;
+  // A UTF-8 byte-order mark would make a numeric first line look like a header.
+  std::size_t pos = data.starts_with("\xEF\xBB\xBF") ? 3 : 0;
   std::uint64_t line_no = 0;
   while (pos < data.size()) {
     const void* nl = std::memchr(data.data() + pos, '\n', data.size() - pos);
