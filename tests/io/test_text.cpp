@@ -25,9 +25,9 @@ TEST(TextRead, SeparatorsCommentsBlankLinesAndExtraColumns) {
 
 TEST(TextRead, ByteOrderMarkDoesNotHideTheFirstPoint) {
   TempDir dir;
-  test::write_file(dir / "bom.xyz", "\xEF\xBB\xBF0.5 -1.25 2\n3.75 0 -4.5\n-6.125 7.5 8.25\n");
+  test::write_file(dir / "bom.xyz", "\xEF\xBB\xBF" "0.5 -1.25 2\n3.75 0 -4.5\n-6.125 7.5 8.25\n");
   EXPECT_EQ(read_points(dir / "bom.xyz").points, kPoints);
-  test::write_file(dir / "bomh.csv", "\xEF\xBB\xBFz,y,x\n2,-1.25,0.5\n-4.5,0,3.75\n8.25,7.5,-6.125\n");
+  test::write_file(dir / "bomh.csv", "\xEF\xBB\xBF" "z,y,x\n2,-1.25,0.5\n-4.5,0,3.75\n8.25,7.5,-6.125\n");
   EXPECT_EQ(read_points(dir / "bomh.csv").points, kPoints);
 }
 
