@@ -1,12 +1,115 @@
-// Placeholder until the detect sub-command lands.
+// `sharplines detect`: the whole method, from a point file to closed feature lines.
 #include "commands.hpp"
+#include "graph_options.hpp"
+#include "labels.hpp"
+#include "output_paths.hpp"
+#include "step1_options.hpp"
 
-#include <stdexcept>
+#include "sharplines/curves.hpp"
+#include "sharplines/error.hpp"
+#include "sharplines/io.hpp"
+#include "sharplines/pipeline.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
 
 namespace sharplines::app {
+namespace {
+
+struct DetectOptions {
+  std::string input, output, report, labels, stages_dir, smooth = "taubin";
+  bool stats = false, strict = false, quiet = false;
+  Params params;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Each graph of the pipeline as a lines file, numbered in order, so a user can look at every
+// step as in the paper's Figure 3: DIR/<output stem>_1_G_all.obj ... _6_G_smooth.obj.
+void write_stage_graphs(const std::filesystem::path& dir, const PipelineResult& result, const Report& report,
+                        const std::filesystem::path& output) {
+  for (std::size_t i = 0; i < result.stages.size(); ++i) {
+    const std::string name = output.stem().string() + "_" + std::to_string(i + 1) + "_" +
+                             report.stages[i].name + output.extension().string();
+    write_curves(dir / name, to_curves(result.stages[i], result.origin));
+  }
+}
+
+void print_stats(const Report& report) {
+  std::fprintf(stderr, "%-18s %9s %9s %9s\n", "stage", "vertices", "edges", "seconds");
+  std::fprintf(stderr, "%-18s %9zu %9s %9.3f\n", "points", report.input_points, "-",
+               report.timings.neighbours + report.timings.rings + report.timings.normals +
+                   report.timings.region_growing);
+  for (const StageStats& s : report.stages)
+    std::fprintf(stderr, "%-18s %9zu %9zu %9.3f\n", s.name.c_str(), s.vertices, s.edges, s.seconds);
+  std::fprintf(stderr, "%-18s %9s %9s %9.3f\n", "total", "", "", report.timings.total);
+}
+
+void run(const DetectOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Params params = o.params;
+  params.smooth = parse_smooth_method(o.smooth);
+  params.validate();
+  // Refuse unusable outputs before the work, not after it.
+  check_output_file(o.output, {".obj", ".ply"});
+  if (!o.report.empty()) check_output_file(o.report, {".json"});
+  if (!o.labels.empty()) check_output_file(o.labels, {".ply"});
+  if (!o.stages_dir.empty()) check_output_folder(o.stages_dir);
+
+  Report report;
+  report.input_file = o.input;
+  ReadOptions read_options;
+  read_options.strict = o.strict;
+  ReadStats read_stats;
+  auto t = std::chrono::steady_clock::now();
+  const PointCloud cloud = read_points(o.input, read_options, &read_stats);
+  report.timings.read = seconds_since(t);
+  report.dropped_non_finite = read_stats.dropped_non_finite;
+  if (read_stats.dropped_non_finite > 0)
+    std::cerr << "sharplines: warning: " << o.input << ": dropped " << read_stats.dropped_non_finite
+              << " points with NaN or infinite coordinates\n";
+  check_enough_points(o.input, cloud);
+
+  const PipelineResult result = run_pipeline(cloud, params, report);
+
+  t = std::chrono::steady_clock::now();
+  if (!o.stages_dir.empty()) write_stage_graphs(o.stages_dir, result, report, o.output);
+  if (!o.labels.empty()) write_points_ply(o.labels, cloud, segmentation_attributes(result.step1));
+  write_curves(o.output, result.curves);
+  report.timings.write = seconds_since(t);
+  report.timings.total = seconds_since(t0);
+  if (!o.report.empty()) write_text_file(o.report, report.to_json() + "\n");
+
+  if (o.stats) print_stats(report);
+  if (!o.quiet)
+    std::printf("%s: %zu points -> %zu curves (%zu closed loops, %zu endpoints, %zu junctions), "
+                "length %.6g, %.2f s\n",
+                o.input.c_str(), report.input_points, report.lines.curves, report.lines.closed_loops,
+                report.lines.endpoints, report.lines.junctions, report.lines.length, report.timings.total);
+}
+
+}  // namespace
 
 void add_detect(CLI::App& app) {
-  app.add_subcommand("detect", "(not built yet)")->callback([] { throw std::runtime_error("detect: not built yet"); });
+  auto o = std::make_shared<DetectOptions>();
+  CLI::App* cmd = app.add_subcommand("detect", "Find the closed sharp feature lines of a point cloud");
+  cmd->add_option("input", o->input, "Point file (.ply .xyz .txt .csv .pcd .obj)")->required();
+  cmd->add_option("-o,--output", o->output, "Lines file to write (.obj or .ply)")->required();
+  cmd->add_option("--report", o->report, "Write a JSON report of the run");
+  cmd->add_option("--labels", o->labels, "Write the segmented points (.ply: cluster, small, normal, colour)");
+  cmd->add_option("--stages", o->stages_dir, "Write each graph of the pipeline as a lines file into this folder");
+  cmd->add_flag("--stats", o->stats, "Print vertices, edges and seconds per stage on stderr (the paper's Table 2)");
+  cmd->add_flag("--strict", o->strict, "Refuse NaN or infinite coordinates instead of dropping them");
+  cmd->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
+  add_step1_options(cmd, o->params);
+  add_graph_options(cmd, o->params, o->smooth);
+  cmd->callback([o] { run(*o); });
 }
 
 }  // namespace sharplines::app

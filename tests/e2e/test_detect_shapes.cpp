@@ -1,0 +1,84 @@
+// The whole method on the generated parts, noise-free, default parameters, scored against
+// the exact ground truth at the evaluator's default tolerance (2 x spacing).
+#include "sharplines/eval.hpp"
+#include "sharplines/pipeline.hpp"
+#include "sharplines/synth.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+namespace sharplines {
+namespace {
+
+struct DetectRun {
+  SynthShape shape;
+  PipelineResult result;
+  Report report;
+  EvalResult sharp;
+};
+
+DetectRun detect(const std::string& name, const SynthOptions& options = {}) {
+  DetectRun r;
+  r.shape = generate_shape(name, options);
+  r.result = run_pipeline(r.shape.cloud, Params{}, r.report);
+  EvalOptions eval;
+  eval.which = CurveKind::sharp;
+  r.sharp = evaluate_curves(r.result.curves, r.shape.ground_truth, eval);
+  std::printf("%-10s P %.4f R %.4f F1 %.4f chamfer %.5f endpoints %zu junctions %zu cycles %zu curves %zu\n",
+              name.c_str(), r.sharp.precision, r.sharp.recall, r.sharp.f1, r.sharp.chamfer,
+              r.sharp.predicted.endpoints, r.sharp.predicted.junctions, r.sharp.predicted.cycles,
+              r.report.lines.curves);
+  return r;
+}
+
+// The ground truth restricted to one curve, to check that each one is found.
+Curves single_curve(const Curves& gt, std::size_t i) {
+  Curves one = gt;
+  one.curves = {gt.curves[i]};
+  return one;
+}
+
+TEST(DetectShapes, CubeHasTwelveClosedEdgesAndFiveCycles) {
+  const DetectRun r = detect("cube");
+  EXPECT_EQ(r.report.lines.endpoints, 0u);
+  EXPECT_EQ(r.report.lines.cycles, 5u);
+  EXPECT_EQ(r.report.lines.junctions, 8u);
+  EXPECT_EQ(r.sharp.predicted.endpoints, 0u);
+  EXPECT_EQ(r.sharp.predicted.cycles, 5u);
+  EXPECT_GE(r.sharp.f1, 0.98);
+}
+
+TEST(DetectShapes, CylindersAreClosed) {
+  const DetectRun r = detect("cylinders");
+  EXPECT_EQ(r.report.lines.endpoints, 0u);
+  EXPECT_GE(r.sharp.f1, 0.95);
+}
+
+TEST(DetectShapes, LBlockWithItsConcaveEdgeIsClosed) {
+  const DetectRun r = detect("lblock");
+  EXPECT_EQ(r.report.lines.endpoints, 0u);
+  EXPECT_GE(r.sharp.f1, 0.95);
+}
+
+TEST(DetectShapes, ConeFindsEveryCircle) {
+  const DetectRun r = detect("cone");
+  EXPECT_EQ(r.report.lines.endpoints, 0u);
+  const Curves& gt = r.shape.ground_truth;
+  for (std::size_t i = 0; i < gt.curves.size(); ++i) {
+    const EvalResult one = evaluate_curves(r.result.curves, single_curve(gt, i));
+    EXPECT_GE(one.recall, 0.9) << "circle " << i << " not found";
+  }
+}
+
+TEST(DetectShapes, FeaturelessPartsGiveNoSharpLines) {
+  for (const char* name : {"plane", "sphere"}) {
+    const DetectRun r = detect(name);
+    std::size_t sharp = 0;
+    for (const Curve& c : r.result.curves.curves) sharp += c.kind == CurveKind::sharp;
+    EXPECT_EQ(sharp, 0u) << name;
+  }
+}
+
+}  // namespace
+}  // namespace sharplines
