@@ -31,6 +31,12 @@ class NeighbourSearch {
   // returns that count. Thread-safe (const).
   int query(std::uint32_t i, int k, std::uint32_t* index, float* dist2) const;
 
+  // The same, faster when `previous` is a nearby point whose k-th neighbour distance (squared)
+  // is known: that gives an upper bound on the answer's distances before the search starts.
+  // Same result as query(i, ...). `previous` must differ from i.
+  int query_near(std::uint32_t i, int k, std::uint32_t previous, float previous_kth_dist2, std::uint32_t* index,
+                 float* dist2) const;
+
   // The same for an arbitrary position (no point excluded).
   int query(const Eigen::Vector3f& position, int k, std::uint32_t* index, float* dist2) const;
 

@@ -2,6 +2,8 @@
 
 #include <nanoflann.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace sharplines {
@@ -23,17 +25,16 @@ struct PointsAdaptor {
 class TieBreakingResultSet {
  public:
   using DistanceType = float;
-  TieBreakingResultSet(std::uint32_t* index, float* dist2, int capacity, std::uint32_t self)
-      : index_(index), dist2_(dist2), capacity_(capacity), self_(self) {}
+  TieBreakingResultSet(std::uint32_t* index, float* dist2, int capacity, std::uint32_t self, float bound)
+      : index_(index), dist2_(dist2), capacity_(capacity), self_(self), bound_(bound) {}
 
   bool full() const { return count_ == capacity_; }
   int size() const { return count_; }
   float worstDist() const {
-    return full() ? std::nextafter(dist2_[capacity_ - 1], std::numeric_limits<float>::infinity())
-                  : std::numeric_limits<float>::max();
+    return full() ? std::nextafter(dist2_[capacity_ - 1], std::numeric_limits<float>::infinity()) : bound_;
   }
   bool addPoint(float d, std::uint32_t i) {
-    if (i == self_) return true;
+    if (i == self_ || !(d < bound_)) return true;
     if (full() && !less(d, i, dist2_[capacity_ - 1], index_[capacity_ - 1])) return true;
     int j = full() ? capacity_ - 1 : count_++;
     for (; j > 0 && less(d, i, dist2_[j - 1], index_[j - 1]); --j) {
@@ -54,6 +55,7 @@ class TieBreakingResultSet {
   int capacity_;
   int count_ = 0;
   std::uint32_t self_;
+  float bound_;  // no answer is this far or farther (a proven bound, or the float maximum)
 };
 
 using KdTree = nanoflann::KDTreeSingleIndexAdaptor<
@@ -78,15 +80,29 @@ NeighbourSearch::NeighbourSearch(std::span<const Eigen::Vector3f> points)
 NeighbourSearch::~NeighbourSearch() = default;
 
 static int run_query(const KdTree& index, std::size_t n, const float* position, std::uint32_t self, int k,
-                     std::uint32_t* out_index, float* out_dist2) {
+                     std::uint32_t* out_index, float* out_dist2, float bound2 = std::numeric_limits<float>::max()) {
   if (k <= 0 || n == 0) return 0;
-  TieBreakingResultSet result(out_index, out_dist2, k, self);
+  TieBreakingResultSet result(out_index, out_dist2, k, self, bound2);
   index.findNeighbors(result, position, nanoflann::SearchParams(32, 0.0f, true));
   return result.size();
 }
 
 int NeighbourSearch::query(std::uint32_t i, int k, std::uint32_t* index, float* dist2) const {
   return run_query(tree_->index, points_.size(), points_[i].data(), i, k, index, dist2);
+}
+
+int NeighbourSearch::query_near(std::uint32_t i, int k, std::uint32_t previous, float previous_kth_dist2,
+                                std::uint32_t* index, float* dist2) const {
+  // The k neighbours of `previous` and `previous` itself are k points other than i (if i
+  // is among them, `previous` replaces it) within r_prev + |p_i - p_prev| of p_i. The 1e-4
+  // relative margin covers float rounding of the distances, so the bound never cuts an
+  // answer and the result is exactly that of query().
+  const double r = std::sqrt(static_cast<double>(previous_kth_dist2)) +
+                   (points_[i] - points_[previous]).cast<double>().norm();
+  const float bound2 = static_cast<float>(r * r * (1.0 + 1e-4) + 1e-30);
+  const int found = run_query(tree_->index, points_.size(), points_[i].data(), i, k, index, dist2, bound2);
+  if (static_cast<std::size_t>(found) == std::min<std::size_t>(static_cast<std::size_t>(k), points_.size() - 1)) return found;
+  return query(i, k, index, dist2);  // cannot happen with a valid bound; kept as a guard
 }
 
 int NeighbourSearch::query(const Eigen::Vector3f& position, int k, std::uint32_t* index, float* dist2) const {

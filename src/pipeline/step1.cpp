@@ -213,11 +213,19 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
     for (std::int64_t b = 0; b < static_cast<std::int64_t>(blocks); ++b) {
       const std::size_t lo = static_cast<std::size_t>(b) * block, hi = std::min(u_count, lo + block);
       auto& out = block_rings[static_cast<std::size_t>(b)];
+      std::size_t prev_found = 0;
+      float prev_kth = 0.0f;
       out.reserve((hi - lo) * 7);
       for (std::size_t u = lo; u < hi; ++u) {
         const bool timed = (u & 7) == 0;
         const Clock::time_point t0 = timed ? Clock::now() : Clock::time_point{};
-        const int found = search.query(static_cast<std::uint32_t>(u), k, nb.data(), d2.data());
+        // Within a block, the previous point (a Morton neighbour) bounds the search.
+        const bool warm = u > lo && prev_found == std::min<std::size_t>(static_cast<std::size_t>(k), u_count - 1);
+        const int found = warm ? search.query_near(static_cast<std::uint32_t>(u), k, static_cast<std::uint32_t>(u - 1),
+                                                   prev_kth, nb.data(), d2.data())
+                               : search.query(static_cast<std::uint32_t>(u), k, nb.data(), d2.data());
+        prev_found = static_cast<std::size_t>(found);
+        prev_kth = found > 0 ? d2[static_cast<std::size_t>(found - 1)] : 0.0f;
         for (int j = 0; j < found; ++j) nb_pos[static_cast<std::size_t>(j)] = m.points[nb[static_cast<std::size_t>(j)]];
         const std::span<const Eigen::Vector3f> neighbours(nb_pos.data(), static_cast<std::size_t>(found));
         const Clock::time_point t1 = timed ? Clock::now() : Clock::time_point{};
