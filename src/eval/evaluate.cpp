@@ -109,10 +109,6 @@ void finish(EvalResult& r, const Side& pred_to_gt, const Side& gt_to_pred) {
   r.hausdorff = std::max(pred_to_gt.max_distance, gt_to_pred.max_distance);
 }
 
-Curves scored_group(const Curves& gt, const EvalOptions& options) {
-  return options.which ? select_kind(gt, *options.which) : gt;
-}
-
 }  // namespace
 
 double resolve_tolerance(const Curves& gt, const EvalOptions& options) {
@@ -138,15 +134,14 @@ EvalResult evaluate_curves(const Curves& predicted, const Curves& gt_all, const 
   r.tolerance = resolve_tolerance(gt_all, options);
   validate(predicted, "prediction");
   validate(gt_all, "ground truth");
-  const Curves gt = scored_group(gt_all, options);
+  const Curves selected = options.which ? select_kind(gt_all, *options.which) : Curves{};
+  const Curves& gt = options.which ? selected : gt_all;
   const double step = r.tolerance / 4;
 
-  const std::vector<Segment> pred_segments = segments_of(predicted);
-  const std::vector<Segment> gt_segments = segments_of(gt);
-  SegmentIndex gt_index(gt_segments, r.tolerance, step, kMaxSamples);
-  SegmentIndex pred_index(pred_segments, r.tolerance, step, kMaxSamples);
-  const Side pred_to_gt = measure(pred_segments, gt_index, r.tolerance, step);
-  const Side gt_to_pred = measure(gt_segments, pred_index, r.tolerance, step);
+  SegmentIndex gt_index(segments_of(gt), r.tolerance, step, kMaxSamples);
+  SegmentIndex pred_index(segments_of(predicted), r.tolerance, step, kMaxSamples);
+  const Side pred_to_gt = measure(pred_index.segments(), gt_index, r.tolerance, step);
+  const Side gt_to_pred = measure(gt_index.segments(), pred_index, r.tolerance, step);
   finish(r, pred_to_gt, gt_to_pred);
   r.predicted_length = pred_to_gt.weight;
   r.gt_length = gt_to_pred.weight;
@@ -163,14 +158,14 @@ EvalResult evaluate_points(const std::vector<Vec3>& sharp_points, const Curves& 
   validate(gt_all, "ground truth");
   for (const Vec3& p : sharp_points)
     if (!p.allFinite()) throw InputError("", "prediction has a non-finite point");
-  const Curves gt = scored_group(gt_all, options);
+  const Curves selected = options.which ? select_kind(gt_all, *options.which) : Curves{};
+  const Curves& gt = options.which ? selected : gt_all;
   const double step = r.tolerance / 4;
 
-  const std::vector<Segment> gt_segments = segments_of(gt);
-  SegmentIndex gt_index(gt_segments, r.tolerance, step, kMaxSamples);
+  SegmentIndex gt_index(segments_of(gt), r.tolerance, step, kMaxSamples);
   SegmentIndex point_index(points_as_segments(sharp_points), r.tolerance, step, kMaxSamples);
   const Side pred_to_gt = measure_points(sharp_points, gt_index, r.tolerance);
-  const Side gt_to_pred = measure(gt_segments, point_index, r.tolerance, step);
+  const Side gt_to_pred = measure(gt_index.segments(), point_index, r.tolerance, step);
   finish(r, pred_to_gt, gt_to_pred);
   r.predicted_points = sharp_points.size();
   r.gt_length = gt_to_pred.weight;

@@ -34,22 +34,31 @@ GraphStats graph_stats(const Curves& curves) {
       used.push_back(v);
       seen[v] = 1;
     }
-  const auto& pos = curves.positions;
-  auto less = [&](std::uint32_t a, std::uint32_t b) {
-    const Vec3 &p = pos[a], &q = pos[b];
-    if (p.x() != q.x()) return p.x() < q.x();
-    if (p.y() != q.y()) return p.y() < q.y();
-    if (p.z() != q.z()) return p.z() < q.z();
-    return a < b;
+  // Sorted as (x, y, z, index) records: contiguous, so the sort does not chase indices.
+  struct Record {
+    double x, y, z;
+    std::uint32_t v;
+    bool same_place(const Record& o) const { return x == o.x && y == o.y && z == o.z; }
   };
-  std::sort(used.begin(), used.end(), less);
-  std::vector<std::uint32_t> id(pos.size(), 0);
-  std::uint32_t count = 0;
-  for (std::size_t i = 0; i < used.size(); ++i) {
-    if (i > 0 && pos[used[i]] != pos[used[i - 1]]) ++count;
-    id[used[i]] = count;
+  std::vector<Record> records;
+  records.reserve(used.size());
+  for (std::uint32_t v : used) {
+    const Vec3& p = curves.positions[v];
+    records.push_back({p.x(), p.y(), p.z(), v});
   }
-  if (!used.empty()) ++count;
+  std::sort(records.begin(), records.end(), [](const Record& a, const Record& b) {
+    if (a.x != b.x) return a.x < b.x;
+    if (a.y != b.y) return a.y < b.y;
+    if (a.z != b.z) return a.z < b.z;
+    return a.v < b.v;
+  });
+  std::vector<std::uint32_t> id(curves.positions.size(), 0);
+  std::uint32_t count = 0;
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    if (i > 0 && !records[i].same_place(records[i - 1])) ++count;
+    id[records[i].v] = count;
+  }
+  if (!records.empty()) ++count;
 
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
   edges.reserve(curves.segment_count());

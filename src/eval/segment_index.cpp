@@ -61,7 +61,6 @@ struct SegmentIndex::Kd {
   Cloud cloud;
   std::vector<std::uint32_t> owner;  // per sample: its segment
   std::unique_ptr<Tree> tree;
-  std::vector<std::pair<std::uint32_t, double>> matches;
 };
 
 SegmentIndex::~SegmentIndex() = default;
@@ -84,10 +83,12 @@ SegmentIndex::SegmentIndex(std::vector<Segment> segments, double tolerance, doub
                              std::to_string(length) + " (more than " + std::to_string(std::int64_t(max_samples)) +
                              " samples)");
   origin_ = lo;
-  // A cell must hold every sample within tolerance + step/2 of a query in the 27 cells
-  // around it; past 2^20 cells per axis they grow instead (slower, still exact).
-  cell_ = std::max(tolerance_ + step_, (hi - lo).maxCoeff() / kMaxCellsPerAxis);
-  for (int k = 0; k < 3; ++k) cells_[k] = std::int64_t(std::floor((hi[k] - lo[k]) / cell_)) + 1;
+  // Cells of twice (tolerance + step/2): the 2x2x2 block of cells on the side of the query
+  // within its cell holds every sample within tolerance + step/2 of it (8 lookups, not 27).
+  // Past 2^20 cells per axis they grow instead (slower, still exact).
+  cell_ = std::max(2 * tolerance_ + step_, (hi - lo).maxCoeff() / kMaxCellsPerAxis);
+  inverse_cell_ = 1.0 / cell_;
+  for (int k = 0; k < 3; ++k) cells_[k] = std::int64_t(std::floor((hi[k] - lo[k]) * inverse_cell_)) + 1;
 
   std::vector<std::pair<std::uint64_t, std::uint32_t>> entries;
   entries.reserve(std::size_t(length / cell_ * 2) + segments_.size());
@@ -95,7 +96,7 @@ SegmentIndex::SegmentIndex(std::vector<Segment> segments, double tolerance, doub
   std::uint32_t previous_segment = ~std::uint32_t{0};
   for_each_sample(segments_, step_, [&](const Vec3& p, std::uint32_t s) {
     bool inside = false;
-    const std::uint64_t key = cell_key(p, inside);
+    const std::uint64_t key = cell_key(p, inside, false);
     if (key == previous && s == previous_segment) return;
     entries.emplace_back(key, s);
     previous = key;
@@ -129,16 +130,23 @@ SegmentIndex::SegmentIndex(std::vector<Segment> segments, double tolerance, doub
   stamp_.assign(segments_.size(), 0);
 }
 
-std::uint64_t SegmentIndex::cell_key(const Vec3& q, bool& inside) const {
+std::uint64_t SegmentIndex::cell_key(const Vec3& q, bool& inside, bool block) const {
   std::int64_t c[3];
   for (int k = 0; k < 3; ++k) {
-    const double f = std::floor((q[k] - origin_[k]) / cell_);
-    // Written so that NaN lands outside too.
-    if (!(f >= -1.0 && f <= double(cells_[k]))) {
+    const double u = (q[k] - origin_[k]) * inverse_cell_;
+    // Range first (written so that NaN fails it too), then a floor by truncation: std::floor
+    // is a libm call without SSE4.1, and this runs for every sample.
+    if (!(u >= -1.0 && u < double(cells_[k]) + 1.0)) {
       inside = false;
       return kEmpty;
     }
-    c[k] = std::int64_t(f);
+    std::int64_t f = std::int64_t(u + 1.0) - 1;  // u + 1 >= 0: truncation is floor
+    if (block && u - double(f) < 0.5) f -= 1;   // the block's lower cell: the query's or the one below
+    if (f < -1) {
+      inside = false;
+      return kEmpty;
+    }
+    c[k] = f;
   }
   inside = true;
   return pack(c[0], c[1], c[2]);
@@ -169,11 +177,11 @@ void SegmentIndex::gather(std::uint64_t key) {
   const std::int64_t mask21 = (1 << 21) - 1;
   const std::int64_t x = std::int64_t(key & mask21) - 1, y = std::int64_t((key >> 21) & mask21) - 1,
                      z = std::int64_t((key >> 42) & mask21) - 1;
-  for (std::int64_t dz = -1; dz <= 1; ++dz) {
+  for (std::int64_t dz = 0; dz <= 1; ++dz) {
     if (z + dz < 0 || z + dz >= cells_[2]) continue;
-    for (std::int64_t dy = -1; dy <= 1; ++dy) {
+    for (std::int64_t dy = 0; dy <= 1; ++dy) {
       if (y + dy < 0 || y + dy >= cells_[1]) continue;
-      for (std::int64_t dx = -1; dx <= 1; ++dx) {
+      for (std::int64_t dx = 0; dx <= 1; ++dx) {
         if (x + dx < 0 || x + dx >= cells_[0]) continue;
         std::uint32_t count = 0;
         const std::uint32_t* list = find_cell(pack(x + dx, y + dy, z + dz), count);
@@ -191,7 +199,7 @@ double SegmentIndex::distance(const Vec3& q) {
   if (segments_.empty()) return kInf;
   if (!q.allFinite()) return std::numeric_limits<double>::quiet_NaN();
   bool inside = false;
-  const std::uint64_t key = cell_key(q, inside);
+  const std::uint64_t key = cell_key(q, inside, true);
   double best2 = kInf;
   if (inside) {
     if (!cached_valid_ || key != cached_key_) {
@@ -201,11 +209,44 @@ double SegmentIndex::distance(const Vec3& q) {
     }
     for (std::uint32_t s : candidates_) best2 = std::min(best2, segment_distance2(segments_[s], q));
   }
-  // Any segment closer than this has a sample (<= step/2 from it) in the 27 cells gathered.
-  const double sure = cell_ - 0.5 * step_;
+  // Any segment closer than this has a sample (<= step/2 from it) in the block gathered.
+  const double sure = 0.5 * (cell_ - step_);
   if (best2 <= sure * sure) return std::sqrt(best2);
   return fallback(q, best2);
 }
+
+namespace {
+
+// k-d tree visitor: measures the segment of every sample it is offered and keeps shrinking
+// the search radius to (best segment distance + step/2), beyond which no sample can belong
+// to a closer segment. One traversal, exact.
+struct NearestSegment {
+  const std::vector<Segment>& segments;
+  const std::vector<std::uint32_t>& owner;
+  const Vec3& q;
+  double half_step;
+  double best2;
+  double bound2;
+  std::uint32_t best_segment;
+
+  void tighten() {
+    const double r = std::sqrt(best2) + half_step;
+    bound2 = r * r * (1 + 1e-9) + 1e-300;
+  }
+  bool full() const { return true; }
+  double worstDist() const { return bound2; }
+  bool addPoint(double, std::uint32_t i) {
+    const double d2 = segment_distance2(segments[owner[i]], q);
+    if (d2 < best2) {
+      best2 = d2;
+      best_segment = owner[i];
+      tighten();
+    }
+    return true;
+  }
+};
+
+}  // namespace
 
 double SegmentIndex::fallback(const Vec3& q, double best2) {
   if (!kd_) {
@@ -216,17 +257,14 @@ double SegmentIndex::fallback(const Vec3& q, double best2) {
     });
     kd_->tree = std::make_unique<Kd::Tree>(3, kd_->cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   }
-  std::uint32_t nearest = 0;
-  double nearest2 = 0;
-  kd_->tree->knnSearch(q.data(), 1, &nearest, &nearest2);
-  // The nearest segment (distance <= that of the nearest sample) has a sample within its
-  // distance + step/2: collect those and measure their segments exactly.
-  const double r = std::sqrt(nearest2) + 0.5 * step_;
-  const double r2 = r * r * (1 + 1e-9) + 1e-300;
-  kd_->tree->radiusSearch(q.data(), r2, kd_->matches, nanoflann::SearchParams(32, 0, false));
-  best2 = std::min(best2, segment_distance2(segments_[kd_->owner[nearest]], q));
-  for (const auto& [i, d2] : kd_->matches) best2 = std::min(best2, segment_distance2(segments_[kd_->owner[i]], q));
-  return std::sqrt(best2);
+  // Consecutive far queries usually share their nearest segment: starting from it bounds
+  // the search tightly from the first node on.
+  if (last_fallback_ < segments_.size()) best2 = std::min(best2, segment_distance2(segments_[last_fallback_], q));
+  NearestSegment visitor{segments_, kd_->owner, q, 0.5 * step_, best2, kInf, last_fallback_};
+  if (std::isfinite(best2)) visitor.tighten();
+  kd_->tree->findNeighbors(visitor, q.data(), nanoflann::SearchParams());
+  last_fallback_ = visitor.best_segment;
+  return std::sqrt(visitor.best2);
 }
 
 }  // namespace sharplines::eval_detail

@@ -26,8 +26,8 @@ inline double segment_distance2(const Segment& s, const Vec3& q) {
 }
 
 // Exact distance from a query to the nearest of a fixed set of segments. A uniform grid of
-// cells a little larger than the tolerance answers every query with a segment nearby from
-// the 27 cells around it; a query with nothing nearby (far off, or the prediction shifted)
+// cells about twice the tolerance answers every query with a segment nearby from the 2x2x2
+// block of cells around it; a query with nothing nearby (far off, or the prediction shifted)
 // falls back to a k-d tree over samples of the segments, built on first need.
 class SegmentIndex {
  public:
@@ -44,16 +44,18 @@ class SegmentIndex {
   double distance(const Vec3& q);
 
   bool empty() const { return segments_.empty(); }
+  const std::vector<Segment>& segments() const { return segments_; }
 
  private:
   struct Kd;
-  std::uint64_t cell_key(const Vec3& q, bool& inside) const;
+  // The cell of q, or with `block` the lower corner of the 2x2x2 block searched for q.
+  std::uint64_t cell_key(const Vec3& q, bool& inside, bool block) const;
   const std::uint32_t* find_cell(std::uint64_t key, std::uint32_t& count) const;
   void gather(std::uint64_t key);
   double fallback(const Vec3& q, double best2);
 
   std::vector<Segment> segments_;
-  double tolerance_ = 0, step_ = 0, cell_ = 0;
+  double tolerance_ = 0, step_ = 0, cell_ = 0, inverse_cell_ = 0;
   Vec3 origin_ = Vec3::Zero();
   std::int64_t cells_[3] = {0, 0, 0};  // occupied cell range per axis: 0 .. cells_-1
   // Cells as an open-addressing hash (key -> slot) over a CSR list of segment ids.
@@ -68,6 +70,7 @@ class SegmentIndex {
   std::vector<std::uint32_t> stamp_;
   std::uint32_t stamp_now_ = 0;
   std::unique_ptr<Kd> kd_;
+  std::uint32_t last_fallback_ = ~std::uint32_t{0};  // nearest segment of the last fall-back
 };
 
 }  // namespace sharplines::eval_detail
