@@ -108,20 +108,35 @@ MortonOrder morton_order(const std::vector<Eigen::Vector3f>& p) {
 }
 
 // Maps CSR lists over unique points to input points: the duplicates of a point get its
-// lists. Used for the rings.
+// lists. Used for the rings. Walks the unique points in Morton order (reads sequential,
+// writes scattered: cheaper than the other way round on a random-order input).
 Adjacency to_input_order(const Adjacency& lists, const MortonOrder& m) {
   const std::size_t n = m.unique_of.size();
+  const std::size_t u_count = m.first.size();
   Adjacency out;
   out.offsets.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) out.offsets[i + 1] = out.offsets[i] + lists[m.unique_of[i]].size();
+  if (m.has_duplicates) {
+    for (std::size_t i = 0; i < n; ++i) out.offsets[i + 1] = lists[m.unique_of[i]].size();
+  } else {
+    for (std::size_t u = 0; u < u_count; ++u) out.offsets[m.first[u] + 1] = lists[u].size();
+  }
+  for (std::size_t i = 0; i < n; ++i) out.offsets[i + 1] += out.offsets[i];
   out.indices.resize(out.offsets[n]);
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
-    auto dst = out.indices.begin() + static_cast<std::ptrdiff_t>(out.offsets[i]);
-    const auto src = lists[m.unique_of[i]];
+  for (std::int64_t u = 0; u < static_cast<std::int64_t>(u_count); ++u) {
+    auto dst = out.indices.begin() + static_cast<std::ptrdiff_t>(out.offsets[m.first[u]]);
+    const auto src = lists[static_cast<std::size_t>(u)];
     for (std::size_t j = 0; j < src.size(); ++j) dst[static_cast<std::ptrdiff_t>(j)] = m.first[src[j]];
     std::sort(dst, dst + static_cast<std::ptrdiff_t>(src.size()));
   }
+  if (m.has_duplicates)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t f = m.first[m.unique_of[i]];
+      if (f != i)
+        std::copy(out.indices.begin() + static_cast<std::ptrdiff_t>(out.offsets[f]),
+                  out.indices.begin() + static_cast<std::ptrdiff_t>(out.offsets[f + 1]),
+                  out.indices.begin() + static_cast<std::ptrdiff_t>(out.offsets[i]));
+    }
   return out;
 }
 
@@ -287,10 +302,15 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
   t = Clock::now();
   r.normals.resize(n);
   r.variation.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    r.normals[i] = normals_m[m.unique_of[i]];
-    r.variation[i] = variation_m[m.unique_of[i]];
+  for (std::size_t u = 0; u < u_count; ++u) {  // scattered writes: see to_input_order
+    r.normals[m.first[u]] = normals_m[u];
+    r.variation[m.first[u]] = variation_m[u];
   }
+  if (m.has_duplicates)
+    for (std::size_t i = 0; i < n; ++i) {
+      r.normals[i] = normals_m[m.unique_of[i]];
+      r.variation[i] = variation_m[m.unique_of[i]];
+    }
   const double normals_time = seconds_since(t);
 
   // Neighbours and rings share one pass; each gets its measured share of it.
