@@ -21,7 +21,7 @@ namespace sharplines::app {
 namespace {
 
 struct DetectOptions {
-  std::string input, output, report, labels, stages_dir, smooth = "taubin";
+  std::string input, output, report, labels, stages_dir, smooth = "snap";
   bool stats = false, strict = false, quiet = false;
   Params params;
 };

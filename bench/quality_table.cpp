@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> shapes = {"cube", "cylinders", "lblock", "cone", "brick"};
   std::vector<std::string> noises = {"0", "0.1", "0.3"};
   std::vector<std::string> samplings = {"uniform", "scanner"};
-  std::string smooth = "taubin";
+  std::string smooth = "snap";
   bool stages = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];

@@ -15,7 +15,9 @@ struct Params {
   int n = 0;                    // vertices searched around an endpoint when closing
   int d = 0;                    // min path length, in edges, between two vertices that get joined
   // Step 7.
-  SmoothMethod smooth = SmoothMethod::taubin;
+  // snap: mean distance to the true edge 0.07-0.15 spacing on the generated parts, against
+  // 0.42-0.46 with taubin (docs/QUALITY.md), and never worse under noise.
+  SmoothMethod smooth = SmoothMethod::snap;
   int smooth_iterations = 20;   // Taubin passes (ALGORITHM.md reference: 20)
   double taubin_lambda = 0.5;   // Taubin shrink step
   double taubin_mu = -0.53;     // Taubin inflate step (|mu| > lambda: no shrinking)
