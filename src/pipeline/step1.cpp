@@ -278,12 +278,12 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
     std::vector<std::uint32_t>().swap(br);
   }
   std::vector<std::uint32_t>().swap(ring_size);
-  const Adjacency adjacency_m = symmetrise(rings_m);
+  Adjacency adjacency_m = symmetrise(rings_m);
   double rings_time = seconds_since(t);
 
   // Region growing over the unique points (sequential: linear and memory-local).
   t = Clock::now();
-  const Clustering clusters_m = grow_regions(adjacency_m, normals_m, variation_m, params.alpha_max_deg);
+  Clustering clusters_m = grow_regions(adjacency_m, normals_m, variation_m, params.alpha_max_deg);
   r.clustering.label.resize(n);
   r.clustering.size.assign(clusters_m.count(), 0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -291,14 +291,10 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
     r.clustering.label[i] = c;
     ++r.clustering.size[static_cast<std::size_t>(c)];  // duplicates counted: sizes match labels
   }
+  clusters_m = Clustering();
   const double growing_time = seconds_since(t);
 
-  // Back to input order.
-  t = Clock::now();
-  r.rings = to_input_order(rings_m, m);
-  rings_m = Adjacency();
-  r.adjacency = adjacency_to_input_order(adjacency_m, m);
-  rings_time += seconds_since(t);
+  // Back to input order; each Morton-order array freed once mapped (peak memory).
   t = Clock::now();
   r.normals.resize(n);
   r.variation.resize(n);
@@ -311,7 +307,15 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
       r.normals[i] = normals_m[m.unique_of[i]];
       r.variation[i] = variation_m[m.unique_of[i]];
     }
+  std::vector<Eigen::Vector3f>().swap(normals_m);
+  std::vector<float>().swap(variation_m);
   const double normals_time = seconds_since(t);
+  t = Clock::now();
+  r.rings = to_input_order(rings_m, m);
+  rings_m = Adjacency();
+  r.adjacency = adjacency_to_input_order(adjacency_m, m);
+  adjacency_m = Adjacency();
+  rings_time += seconds_since(t);
 
   // Neighbours and rings share one pass; each gets its measured share of it.
   report.timings.neighbours = prepare + pass * part_knn / parts;
