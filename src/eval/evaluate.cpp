@@ -16,7 +16,7 @@ using eval_detail::Segment;
 using eval_detail::SegmentIndex;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kMaxSamples = 5e7;  // per side; past it the tolerance is absurdly small
+constexpr double kMaxSamples = 2e7;  // per side (~0.6 GB at most); past it T is absurdly small
 
 void validate(const Curves& curves, const char* what) {
   for (const Vec3& p : curves.positions)

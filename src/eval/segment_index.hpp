@@ -34,7 +34,7 @@ class SegmentIndex {
   // `step` is the sampling step along segments (T/4); `tolerance` sizes the cells.
   // Throws InputError("", ...) when the sampling would exceed `max_samples`.
   SegmentIndex(std::vector<Segment> segments, double tolerance, double step,
-               double max_samples = 5e7);
+               double max_samples = 2e7);
   ~SegmentIndex();
   SegmentIndex(const SegmentIndex&) = delete;
   SegmentIndex& operator=(const SegmentIndex&) = delete;
