@@ -34,14 +34,6 @@ class EvalFiles : public ::testing::Test {
   fs::path dir_;
 };
 
-TEST(SynthGroundTruth, CubeGraphHasEightJunctionsAndFiveCycles) {
-  const GraphStats s = graph_stats(generate_shape("cube").ground_truth);
-  EXPECT_EQ(s.junctions, 8u);
-  EXPECT_EQ(s.endpoints, 0u);
-  EXPECT_EQ(s.components, 1u);
-  EXPECT_EQ(s.cycles, 5u);
-}
-
 TEST(SynthGroundTruth, CubeGroundTruthAgainstItselfIsPerfect) {
   const SynthShape cube = generate_shape("cube");
   const EvalResult r = evaluate_curves(cube.ground_truth, cube.ground_truth);

@@ -2,6 +2,7 @@
 
 #include "eval/eval_fixtures.hpp"
 #include "sharplines/error.hpp"
+#include "sharplines/synth.hpp"
 
 #include <gtest/gtest.h>
 
@@ -52,6 +53,14 @@ TEST(GraphStats, HandBuiltCubeHasEightJunctionsAndFiveCycles) {
   const GraphStats s = graph_stats(cube_edges(4));
   EXPECT_EQ(s.vertices, 8u + 12u * 3u);
   EXPECT_EQ(s.edges, 48u);
+  EXPECT_EQ(s.junctions, 8u);
+  EXPECT_EQ(s.endpoints, 0u);
+  EXPECT_EQ(s.components, 1u);
+  EXPECT_EQ(s.cycles, 5u);
+}
+
+TEST(GraphStats, SyntheticCubeGroundTruthHasEightJunctionsAndFiveCycles) {
+  const GraphStats s = graph_stats(generate_shape("cube").ground_truth);
   EXPECT_EQ(s.junctions, 8u);
   EXPECT_EQ(s.endpoints, 0u);
   EXPECT_EQ(s.components, 1u);
