@@ -11,5 +11,6 @@ void add_generate(CLI::App& app);
 void add_eval(CLI::App& app);
 void add_segment(CLI::App& app);
 void add_detect(CLI::App& app);
+void add_render(CLI::App& app);
 
 }  // namespace sharplines::app

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   sharplines::app::add_eval(app);
   sharplines::app::add_segment(app);
   sharplines::app::add_detect(app);
+  sharplines::app::add_render(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
