@@ -9,6 +9,7 @@
 #include "sharplines/error.hpp"
 #include "sharplines/io.hpp"
 #include "sharplines/pipeline.hpp"
+#include "sharplines/resources.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -23,6 +24,7 @@ namespace {
 struct DetectOptions {
   std::string input, output, report, labels, stages_dir, smooth = "snap";
   bool stats = false, strict = false, quiet = false;
+  std::uint64_t max_points = ReadOptions{}.max_points;
   Params params;
 };
 
@@ -66,6 +68,7 @@ void run(const DetectOptions& o) {
   report.input_file = o.input;
   ReadOptions read_options;
   read_options.strict = o.strict;
+  read_options.max_points = o.max_points;
   ReadStats read_stats;
   auto t = std::chrono::steady_clock::now();
   const PointCloud cloud = read_points(o.input, read_options, &read_stats);
@@ -75,6 +78,7 @@ void run(const DetectOptions& o) {
     std::cerr << "sharplines: warning: " << o.input << ": dropped " << read_stats.dropped_non_finite
               << " points with NaN or infinite coordinates\n";
   check_enough_points(o.input, cloud);
+  check_memory(o.input, cloud.size(), params);
 
   const PipelineResult result = run_pipeline(cloud, params, report);
 
@@ -107,6 +111,8 @@ void add_detect(CLI::App& app) {
   cmd->add_flag("--stats", o->stats, "Print vertices, edges and seconds per stage on stderr (the paper's Table 2)");
   cmd->add_flag("--strict", o->strict, "Refuse NaN or infinite coordinates instead of dropping them");
   cmd->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
+  cmd->add_option("--max-points", o->max_points, "Refuse clouds with more points than this (README, Limits)")
+      ->capture_default_str();
   add_step1_options(cmd, o->params);
   add_graph_options(cmd, o->params, o->smooth);
   cmd->callback([o] { run(*o); });

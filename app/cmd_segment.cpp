@@ -7,6 +7,7 @@
 
 #include "sharplines/io.hpp"
 #include "sharplines/pipeline.hpp"
+#include "sharplines/resources.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -42,6 +43,7 @@ void run_segment(const SegmentArgs& a) {
   report.input_points = cloud.size();
   report.dropped_non_finite = stats.dropped_non_finite;
   check_enough_points(a.input, cloud);
+  check_memory(a.input, cloud.size(), a.params);
 
   const WorkingPoints points = WorkingPoints::from(cloud);
   const Step1Result step1 = run_step1(points, a.params, report);
