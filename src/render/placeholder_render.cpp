@@ -1,1 +1,0 @@
-// (component render: sources land here)
