@@ -1,4 +1,4 @@
-// Options of steps 2-7 (d_max, n, d, smoothing), shared by the commands that run them.
+// Options of steps 2-7 (d_max, n, d, smoothing) and of the border, shared by the commands that run them.
 #pragma once
 
 #include "sharplines/params.hpp"

@@ -48,6 +48,7 @@ PointAttributes segmentation_attributes(const Step1Result& step1) {
     a.rgb[i] = cluster_colour[c.label[i]];
     a.normals[i] = step1.normals[i].cast<double>();
   }
+  if (step1.border.size() == n) a.border = step1.border;
   return a;
 }
 

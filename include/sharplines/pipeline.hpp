@@ -6,6 +6,7 @@
 #include "sharplines/report.hpp"
 #include "sharplines/types.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace sharplines {
@@ -17,6 +18,7 @@ struct Step1Result {
   std::vector<Eigen::Vector3f> normals; // unit, unoriented
   std::vector<float> variation;         // local normal variation (seed order of the growth)
   Clustering clustering;
+  std::vector<std::uint8_t> border;     // 1 for border points (run_pipeline with params.border; else empty)
 };
 
 // Step 1: neighbours, rings, normals, region growing. Fills report.segmentation and the

@@ -2,6 +2,7 @@
 // transformations of the cluster graph, then the lines as curves.
 #include "sharplines/pipeline.hpp"
 
+#include "sharplines/border.hpp"
 #include "sharplines/close.hpp"
 #include "sharplines/cluster_graph.hpp"
 #include "sharplines/curves.hpp"
@@ -10,6 +11,7 @@
 #include "sharplines/prune.hpp"
 #include "sharplines/smooth.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <numeric>
 
@@ -95,7 +97,26 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   if (params.d > 0) close.d = params.d;
   report.params.n = close.n;
   report.params.d = close.d;
-  const ClusterGraph* closed = timed("G_closed", [&] { return close_lines(*pruned, close); });
+  // Open clouds: the border lines join the graph here, before step 6, so that sharp lines
+  // running into the border are closed through it. A cloud without border points takes
+  // exactly the path it takes with the border off.
+  ClusterGraph with_border;
+  const ClusterGraph* to_close = pruned;
+  if (params.border) {
+    BorderParams border;
+    border.angle_deg = params.border_angle_deg;
+    result.step1.border = detect_border(points, step1.rings, step1.adjacency, step1.normals, step1.clustering, border);
+    if (std::find(step1.border.begin(), step1.border.end(), std::uint8_t{1}) != step1.border.end()) {
+      BorderLineParams bp;
+      bp.d_max = params.d_max;
+      bp.spacing = mean_edge_length(points, step1.adjacency);
+      const ClusterGraph lines = border_lines(points, step1.adjacency, step1.border, bp);
+      // The reach of a sharp end towards the border: the gap rule of automatic_close_params.
+      with_border = join_border(*pruned, lines, (params.d_max + 1) * bp.spacing);
+      to_close = &with_border;
+    }
+  }
+  const ClusterGraph* closed = timed("G_closed", [&] { return close_lines(*to_close, close); });
 
   timed("G_smooth", [&] {
     switch (params.smooth) {

@@ -1,0 +1,224 @@
+#include "sharplines/border.hpp"
+
+#include "sharplines/mst.hpp"
+#include "sharplines/prune.hpp"
+
+#include <nanoflann.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace sharplines {
+
+namespace {
+
+struct VertexCloud {  // nanoflann adaptor over graph vertex positions
+  const ClusterGraph* g;
+  std::size_t kdtree_get_point_count() const { return g->vertex_count(); }
+  double kdtree_get_pt(std::size_t i, std::size_t dim) const { return g->position[i][static_cast<Eigen::Index>(dim)]; }
+  template <class BBox> bool kdtree_get_bbox(BBox&) const { return false; }
+};
+using VertexTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, VertexCloud>,
+                                                       VertexCloud, 3, std::uint32_t>;
+
+// True when a path of at most `depth` edges links a and b.
+bool within_path(const ClusterGraph& g, std::uint32_t a, std::uint32_t b, int depth,
+                 std::vector<std::uint32_t>& stamp, std::uint32_t mark) {
+  std::vector<std::uint32_t> frontier{a}, next;
+  stamp[a] = mark;
+  for (int k = 0; k < depth && !frontier.empty(); ++k) {
+    next.clear();
+    for (std::uint32_t v : frontier)
+      for (std::uint32_t w : g.neighbours[v]) {
+        if (w == b) return true;
+        if (stamp[w] != mark) stamp[w] = mark, next.push_back(w);
+      }
+    frontier.swap(next);
+  }
+  return false;
+}
+
+}  // namespace
+
+double largest_ring_gap(const Eigen::Vector3f& p, const Eigen::Vector3f& normal,
+                        std::span<const Eigen::Vector3f> neighbours) {
+  const Eigen::Vector3d n = normal.cast<double>().normalized();
+  // Any basis of the plane normal to n.
+  const Eigen::Vector3d helper = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d u = n.cross(helper).normalized(), v = n.cross(u);
+  double far = 0.0;
+  for (const Eigen::Vector3f& q : neighbours) far = std::max(far, (q - p).cast<double>().norm());
+  std::vector<double> angles;
+  angles.reserve(neighbours.size());
+  for (const Eigen::Vector3f& q : neighbours) {
+    const Eigen::Vector3d d = (q - p).cast<double>();
+    const double x = d.dot(u), y = d.dot(v);
+    if (std::hypot(x, y) <= 1e-6 * far) continue;
+    angles.push_back(std::atan2(y, x));
+  }
+  if (angles.size() < 2) return 2.0 * std::numbers::pi;
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + 2.0 * std::numbers::pi - angles.back();
+  for (std::size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
+  return gap;
+}
+
+std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjacency& rings,
+                                        const Adjacency& adjacency, const std::vector<Eigen::Vector3f>& normals,
+                                        const Clustering& clustering, const BorderParams& params) {
+  const std::size_t n = points.size();
+  if (rings.size() != n || adjacency.size() != n || normals.size() != n || clustering.label.size() != n)
+    throw std::invalid_argument("detect_border: points, rings, adjacency, normals and clusters differ in size");
+  const double threshold = params.angle_deg * std::numbers::pi / 180.0;
+  const double mean = clustering.count() ? static_cast<double>(n) / static_cast<double>(clustering.count()) : 0.0;
+  std::vector<std::uint8_t> border(n, 0);
+#pragma omp parallel
+  {
+    std::vector<Eigen::Vector3f> near;
+    std::vector<std::uint32_t> ids, grown;
+#pragma omp for schedule(static)
+    for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
+      const auto p = static_cast<std::uint32_t>(i);
+      if (static_cast<double>(clustering.size[static_cast<std::size_t>(clustering.label[p])]) < mean) continue;
+      ids.assign(1, p);
+      for (int depth = 0; depth < params.ring_depth; ++depth) {
+        grown = ids;
+        for (std::uint32_t q : ids)
+          for (std::uint32_t r : rings[q]) grown.push_back(r);
+        std::sort(grown.begin(), grown.end());
+        grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
+        ids.swap(grown);
+      }
+      near.clear();
+      for (std::uint32_t q : ids)
+        if (q != p) near.push_back(points.p[q]);
+      border[p] = largest_ring_gap(points.p[p], normals[p], near) > threshold;
+    }
+  }
+  // Drop the small connected sets.
+  std::vector<std::uint8_t> seen(n, 0);
+  std::vector<std::uint32_t> piece, stack;
+  for (std::uint32_t s = 0; s < n; ++s) {
+    if (!border[s] || seen[s]) continue;
+    piece.clear();
+    stack.assign(1, s);
+    seen[s] = 1;
+    while (!stack.empty()) {
+      const std::uint32_t v = stack.back();
+      stack.pop_back();
+      piece.push_back(v);
+      for (std::uint32_t w : adjacency[v])
+        if (border[w] && !seen[w]) seen[w] = 1, stack.push_back(w);
+    }
+    if (piece.size() < static_cast<std::size_t>(std::max(params.min_points, 0)))
+      for (std::uint32_t v : piece) border[v] = 0;
+  }
+  return border;
+}
+
+double mean_edge_length(const WorkingPoints& points, const Adjacency& adjacency) {
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < adjacency.size() && i < points.size(); ++i)
+    for (std::uint32_t j : adjacency[i])
+      if (j < points.size() && i < j) sum += (points.p[i] - points.p[j]).cast<double>().norm(), ++count;
+  return count ? sum / static_cast<double>(count) : 0.0;
+}
+
+ClusterGraph border_lines(const WorkingPoints& points, const Adjacency& adjacency,
+                          const std::vector<std::uint8_t>& border, const BorderLineParams& params) {
+  const std::size_t n = points.size();
+  if (adjacency.size() != n || border.size() != n)
+    throw std::invalid_argument("border_lines: points, adjacency and border flags differ in size");
+  const double spacing = params.spacing > 0.0 ? params.spacing : mean_edge_length(points, adjacency);
+  const double radius = params.group_radius * spacing;
+
+  // Groups, seeded in index order.
+  constexpr std::int32_t none = -1;
+  std::vector<std::int32_t> group(n, none);
+  ClusterGraph g;
+  std::vector<std::uint32_t> members, stack;
+  for (std::uint32_t s = 0; s < n; ++s) {
+    if (!border[s] || group[s] != none) continue;
+    const std::int32_t id = static_cast<std::int32_t>(g.vertex_count());
+    members.clear();
+    stack.assign(1, s);
+    group[s] = id;
+    while (!stack.empty()) {
+      const std::uint32_t v = stack.back();
+      stack.pop_back();
+      members.push_back(v);
+      for (std::uint32_t w : adjacency[v])
+        if (border[w] && group[w] == none && (points.p[w] - points.p[s]).cast<double>().norm() <= radius)
+          group[w] = id, stack.push_back(w);
+    }
+    std::sort(members.begin(), members.end());  // sums in a fixed order
+    Vec3 centre = Vec3::Zero();
+    for (std::uint32_t v : members) centre += points.p[v].cast<double>();
+    centre /= static_cast<double>(members.size());
+    g.add_vertex(centre, static_cast<std::uint32_t>(members.size()), false, -1, CurveKind::border);
+  }
+  if (g.vertex_count() == 0) return g;
+  for (std::uint32_t v = 0; v < n; ++v) {
+    if (group[v] == none) continue;
+    for (std::uint32_t w : adjacency[v])
+      if (group[w] != none && group[w] != group[v])
+        g.add_edge(static_cast<std::uint32_t>(group[v]), static_cast<std::uint32_t>(group[w]));
+  }
+
+  ClusterGraph lines = prune_branches(mst_forest(g), std::max(params.d_max, 1));
+  std::fill(lines.kind.begin(), lines.kind.end(), CurveKind::border);
+  std::fill(lines.cluster.begin(), lines.cluster.end(), -1);
+  std::fill(lines.large.begin(), lines.large.end(), std::uint8_t{0});
+
+  // Join line ends to each other: the cut the spanning tree made in each loop, and gaps.
+  const double max_gap = params.max_gap * spacing;
+  const int depth = 2 * std::max(params.d_max, 1);
+  std::vector<std::uint32_t> ends, stamp(lines.vertex_count(), 0);
+  for (std::uint32_t v = 0; v < lines.vertex_count(); ++v)
+    if (lines.degree(v) == 1) ends.push_back(v);
+  std::uint32_t mark = 0;
+  for (std::uint32_t a : ends) {
+    if (lines.degree(a) != 1) continue;
+    std::uint32_t best = a;
+    double best_d = max_gap;
+    for (std::uint32_t b : ends) {
+      if (b == a || lines.degree(b) != 1) continue;
+      const double d = (lines.position[a] - lines.position[b]).norm();
+      if (d > best_d || (d == best_d && best != a)) continue;
+      if (within_path(lines, a, b, depth, stamp, ++mark)) continue;
+      best = b, best_d = d;
+    }
+    if (best != a) lines.add_edge(a, best);
+  }
+  return lines;
+}
+
+ClusterGraph join_border(const ClusterGraph& sharp, const ClusterGraph& border, double reach,
+                         std::size_t* joined) {
+  ClusterGraph g = sharp;
+  const auto offset = static_cast<std::uint32_t>(sharp.vertex_count());
+  for (std::uint32_t v = 0; v < border.vertex_count(); ++v)
+    g.add_vertex(border.position[v], border.size[v], false, -1, CurveKind::border);
+  for (const auto& [a, b] : border.edges()) g.add_edge(a + offset, b + offset);
+  std::size_t count = 0;
+  if (border.vertex_count() > 0) {
+    VertexCloud cloud{&border};
+    VertexTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+    for (std::uint32_t p = 0; p < offset; ++p) {
+      if (sharp.degree(p) != 1) continue;
+      std::uint32_t idx = 0;
+      double d2 = 0.0;
+      if (tree.knnSearch(sharp.position[p].data(), 1, &idx, &d2) == 1 && d2 <= reach * reach) {
+        g.add_edge(p, idx + offset);
+        ++count;
+      }
+    }
+  }
+  if (joined) *joined = count;
+  return g;
+}
+
+}  // namespace sharplines
