@@ -98,7 +98,7 @@ void add_eval(CLI::App& app) {
           },
           "T > 0"));
   cmd->add_flag("--json", args->json, "print the scores as JSON");
-  cmd->add_option("--which", args->which, "ground-truth group scored")
+  cmd->add_option("--which", args->which, "kind scored: sharp or border takes only the curves of that kind, on both sides (points: GT only)")
       ->check(CLI::IsMember({"sharp", "border", "all"}))
       ->capture_default_str();
   cmd->callback([args] {

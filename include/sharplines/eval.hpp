@@ -36,7 +36,9 @@ GraphStats graph_stats(const Curves& curves);
 
 struct EvalOptions {
   double tolerance = 0.0;               // 0: 2 x gt.spacing
-  std::optional<CurveKind> which;       // GT group scored; nullopt: all (prediction: always all)
+  // Kind scored: only the curves of that kind, on both sides (curve mode; in point mode the
+  // prediction has no kinds and only the GT is filtered); nullopt: everything.
+  std::optional<CurveKind> which;
 };
 
 struct EvalResult {
@@ -61,8 +63,8 @@ double resolve_tolerance(const Curves& gt, const EvalOptions& options);
 // tolerance can be chosen (none given and gt.spacing unknown), for a vertex index out of
 // range or a non-finite position, and when T is so small the sampling would not fit.
 //
-// Inputs:  predicted  lines found (all of them are scored)
-//          gt         ground-truth lines; options.which selects the group scored
+// Inputs:  predicted  lines found; options.which keeps only its curves of that kind
+//          gt         ground-truth lines; options.which selects the group scored likewise
 // Output:  scores; precision and chamfer are length-weighted
 EvalResult evaluate_curves(const Curves& predicted, const Curves& gt, const EvalOptions& options = {});
 

@@ -129,13 +129,17 @@ Curves select_kind(const Curves& curves, CurveKind kind) {
   return out;
 }
 
-EvalResult evaluate_curves(const Curves& predicted, const Curves& gt_all, const EvalOptions& options) {
+EvalResult evaluate_curves(const Curves& predicted_all, const Curves& gt_all, const EvalOptions& options) {
   EvalResult r;
   r.tolerance = resolve_tolerance(gt_all, options);
-  validate(predicted, "prediction");
+  validate(predicted_all, "prediction");
   validate(gt_all, "ground truth");
   const Curves selected = options.which ? select_kind(gt_all, *options.which) : Curves{};
   const Curves& gt = options.which ? selected : gt_all;
+  // A per-kind score takes the prediction's curves of that kind only (else border lines
+  // would count as false positives against the sharp ground truth).
+  const Curves pred_selected = options.which ? select_kind(predicted_all, *options.which) : Curves{};
+  const Curves& predicted = options.which ? pred_selected : predicted_all;
   const double step = r.tolerance / 4;
 
   SegmentIndex gt_index(segments_of(gt), r.tolerance, step, kMaxSamples);

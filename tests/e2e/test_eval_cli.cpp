@@ -55,9 +55,11 @@ TEST_F(EvalCli, WhichBorderOfACubeHasNothingToFind) {
   const CliResult r = run_cli("eval c.obj c.obj --which border --json", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
+  // Nothing of kind border on either side: nothing to find, nothing wrongly found.
   EXPECT_DOUBLE_EQ(j["gt_length"].get<double>(), 0.0);
-  EXPECT_DOUBLE_EQ(j["precision"].get<double>(), 0.0);
-  EXPECT_TRUE(j["chamfer"].is_null());  // infinite: nothing to be near
+  EXPECT_DOUBLE_EQ(j["predicted_length"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(j["precision"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(j["recall"].get<double>(), 1.0);
 }
 
 TEST_F(EvalCli, GroundTruthWithoutSpacingNeedsATolerance) {

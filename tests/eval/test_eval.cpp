@@ -103,7 +103,7 @@ TEST(EvaluateCurves, PrecisionOfOneDirectionIsRecallOfTheOther) {
   EXPECT_LT(ba.precision, 1.2 / (1 + std::sqrt(3.0)));
 }
 
-TEST(EvaluateCurves, WhichSelectsTheGroundTruthGroup) {
+TEST(EvaluateCurves, WhichSelectsTheKindOnBothSides) {
   Curves gt, pred;
   gt.spacing = pred.spacing = 0.01;
   add_square(gt, 1.0, 0.0, CurveKind::sharp);
@@ -115,11 +115,25 @@ TEST(EvaluateCurves, WhichSelectsTheGroundTruthGroup) {
   EXPECT_DOUBLE_EQ(r.precision, 1.0);
   EXPECT_DOUBLE_EQ(r.recall, 1.0);
   EXPECT_NEAR(r.gt_length, 4.0, 1e-12);
+  // The prediction has no border curve: nothing predicted (precision 1), nothing found.
   options.which = CurveKind::border;
+  r = evaluate_curves(pred, gt, options);
+  EXPECT_DOUBLE_EQ(r.precision, 1.0);
+  EXPECT_DOUBLE_EQ(r.recall, 0.0);
+  EXPECT_DOUBLE_EQ(r.predicted_length, 0.0);
+  EXPECT_NEAR(r.gt_length, 4.0, 1e-12);
+  // A border curve in the prediction, on the sharp square: a border false positive, and
+  // no longer counted against the sharp score.
+  add_square(pred, 1.0, 0.0, CurveKind::border);
   r = evaluate_curves(pred, gt, options);
   EXPECT_DOUBLE_EQ(r.precision, 0.0);
   EXPECT_DOUBLE_EQ(r.recall, 0.0);
   EXPECT_NEAR(r.chamfer, 1.0, 1e-12);
+  options.which = CurveKind::sharp;
+  r = evaluate_curves(pred, gt, options);
+  EXPECT_DOUBLE_EQ(r.precision, 1.0);
+  EXPECT_NEAR(r.predicted_length, 4.0, 1e-12);
+  pred.curves.pop_back();
   options.which.reset();
   r = evaluate_curves(pred, gt, options);
   EXPECT_DOUBLE_EQ(r.precision, 1.0);

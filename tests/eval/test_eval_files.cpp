@@ -106,8 +106,8 @@ TEST_F(EvalFiles, WhichSelectsAGroupOfTheFile) {
   const EvalResult r = evaluate_files(path, path, options);
   EXPECT_NEAR(r.gt_length, 6.0, 1e-12);
   EXPECT_DOUBLE_EQ(r.recall, 1.0);
-  EXPECT_NEAR(r.predicted_length, 12.0, 1e-12);
-  EXPECT_LT(r.precision, 0.7);
+  EXPECT_NEAR(r.predicted_length, 6.0, 1e-12);  // the prediction's border curves only
+  EXPECT_DOUBLE_EQ(r.precision, 1.0);
 }
 
 TEST_F(EvalFiles, GroundTruthWithoutSpacingNeedsATolerance) {
