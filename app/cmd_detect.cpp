@@ -19,10 +19,15 @@
 #include <string>
 
 namespace sharplines::app {
+
+// The pipeline sheet of `--render` (app/cmd_render.cpp).
+void write_pipeline_sheet(const std::string& path, const PointCloud& cloud, const PipelineResult& result,
+                          const Report& report);
+
 namespace {
 
 struct DetectOptions {
-  std::string input, output, report, labels, stages_dir, smooth = "snap";
+  std::string input, output, report, labels, stages_dir, render, smooth = "snap";
   bool stats = false, strict = false, quiet = false;
   std::uint64_t max_points = ReadOptions{}.max_points;
   Params params;
@@ -63,6 +68,7 @@ void run(const DetectOptions& o) {
   if (!o.report.empty()) check_output_file(o.report, {".json"});
   if (!o.labels.empty()) check_output_file(o.labels, {".ply"});
   if (!o.stages_dir.empty()) check_output_folder(o.stages_dir);
+  if (!o.render.empty()) check_output_file(o.render, {".png"});
 
   Report report;
   report.input_file = o.input;
@@ -85,6 +91,7 @@ void run(const DetectOptions& o) {
   t = std::chrono::steady_clock::now();
   if (!o.stages_dir.empty()) write_stage_graphs(o.stages_dir, result, report, o.output);
   if (!o.labels.empty()) write_points_ply(o.labels, cloud, segmentation_attributes(result.step1));
+  if (!o.render.empty()) write_pipeline_sheet(o.render, cloud, result, report);
   write_curves(o.output, result.curves);
   report.timings.write = seconds_since(t);
   report.timings.total = seconds_since(t0);
@@ -108,6 +115,7 @@ void add_detect(CLI::App& app) {
   cmd->add_option("--report", o->report, "Write a JSON report of the run");
   cmd->add_option("--labels", o->labels, "Write the segmented points (.ply: cluster, small, normal, colour)");
   cmd->add_option("--stages", o->stages_dir, "Write each graph of the pipeline as a lines file into this folder");
+  cmd->add_option("--render", o->render, "Draw the pipeline's six panels (segmentation, G_all .. G_smooth) into this PNG");
   cmd->add_flag("--stats", o->stats, "Print vertices, edges and seconds per stage on stderr (the paper's Table 2)");
   cmd->add_flag("--strict", o->strict, "Refuse NaN or infinite coordinates instead of dropping them");
   cmd->add_flag("-q,--quiet", o->quiet, "Print nothing on success");

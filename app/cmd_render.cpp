@@ -1,9 +1,11 @@
 // `sharplines render`: a picture of a cloud and its lines, without a GPU or a display.
 #include "commands.hpp"
+#include "labels.hpp"
 #include "output_paths.hpp"
 
 #include "sharplines/error.hpp"
 #include "sharplines/io.hpp"
+#include "sharplines/pipeline.hpp"
 #include "sharplines/render.hpp"
 
 #include <cmath>
@@ -88,6 +90,18 @@ void run(const RenderArgs& a) {
 }
 
 }  // namespace
+
+// `detect --render`: the six panels of the pipeline on one sheet (declared in cmd_detect.cpp).
+void write_pipeline_sheet(const std::string& path, const PointCloud& cloud, const PipelineResult& result,
+                          const Report& report) {
+  const PointAttributes a = segmentation_attributes(result.step1);
+  std::vector<std::string> names;
+  for (const StageStats& s : report.stages) names.push_back(s.name);
+  RenderOptions options;
+  options.width = 1440;
+  options.height = 810;
+  write_png(path, pipeline_sheet(cloud.points, a.normals, a.rgb, result.stages, names, result.origin, options));
+}
 
 void add_render(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();

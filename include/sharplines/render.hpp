@@ -64,6 +64,7 @@ struct RenderOptions {
   double margin = 0.05;          // empty border around the data, fraction of the smaller side
   double point_radius = 0.0;     // splat radius in pixels; 0: from the projected density
   double line_width = 3.0;       // in pixels
+  double ambient = 0.35;         // brightness of a point lit edge-on (1 at face-on)
   Rgb background{255, 255, 255};
   Rgb point_colour{200, 200, 200};
   Rgb sharp_colour{220, 20, 30};
@@ -102,8 +103,8 @@ Image tile(const std::vector<Image>& panels, int columns, Rgb background = {255,
 void write_png(const std::filesystem::path& path, const Image& image);
 
 // The six panels of the pipeline (the paper's Figures 3 and 7) on one sheet, 3 x 2: the
-// segmentation (points in their cluster colours), G_all (small-small edges only),
-// G_extended, G_pruned_mst, G_pruned_branches, and G_smooth (with G_closed's counts), each
+// segmentation (points in their cluster colours), G_all and G_extended (small-small edges
+// only: the edges to the large clusters would cover the part), G_pruned_mst, G_pruned_branches, and G_smooth (with G_closed's counts), each
 // over the grey points and titled with its name and vertex / edge counts.
 //
 // Inputs:  points, normals, colours  the cloud and its step-1 colours (normals may be empty)

@@ -107,13 +107,13 @@ Rgb shade(Rgb c, double s) {
 }
 
 // Splat radius that covers the projected surface without holes: about one projected point
-// spacing, taking the data's screen box as the area the points spread over.
+// spacing (1.6 x: random samples leave gaps and only about half of a closed part faces the camera), taking the data's screen box as the area the points spread over.
 double auto_radius(const std::vector<Vec3>& screen) {
   if (screen.empty()) return 1.0;
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
   for (const Vec3& s : screen) x0 = std::min(x0, s.x()), x1 = std::max(x1, s.x()), y0 = std::min(y0, s.y()), y1 = std::max(y1, s.y());
   const double area = (x1 - x0) * (y1 - y0);
-  return std::clamp(std::sqrt(area / static_cast<double>(screen.size())), 0.75, 12.0);
+  return std::clamp(1.6 * std::sqrt(area / static_cast<double>(screen.size())), 0.75, 16.0);
 }
 
 }  // namespace
@@ -147,8 +147,8 @@ Image render(const Scene& scene, const RenderOptions& o, const Camera& cam) {
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& s = screen[i];
     if (!(s.x() > -radius && s.x() < W + radius && s.y() > -radius && s.y() < H + radius)) continue;
-    const double brightness = lit ? 0.35 + 0.65 * std::abs(scene.normals[i].normalized().dot(light))
-                                  : 0.6 + 0.4 * (d1 > d0 ? (s.z() - d0) / (d1 - d0) : 1.0);
+    const double brightness = lit ? o.ambient + (1 - o.ambient) * std::abs(scene.normals[i].normalized().dot(light))
+                                      : o.ambient + (1 - o.ambient) * (0.4 + 0.6 * (d1 > d0 ? (s.z() - d0) / (d1 - d0) : 1.0));
     const Rgb c = shade(coloured ? scene.colours[i] : o.point_colour, brightness);
     const float d = static_cast<float>(s.z());
     const int cx = static_cast<int>(std::floor(s.x())), cy = static_cast<int>(std::floor(s.y()));

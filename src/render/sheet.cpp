@@ -9,11 +9,11 @@ namespace sharplines {
 namespace {
 
 std::string counts(const std::string& name, const ClusterGraph& g) {
-  return name + ": " + std::to_string(g.vertex_count()) + " v / " + std::to_string(g.edge_count()) + " e";
+  return name + ": " + std::to_string(g.vertex_count()) + " v, " + std::to_string(g.edge_count()) + " e";
 }
 
-// Edges as segments; a border edge joins two border vertices. G_all keeps only the edges
-// between small clusters (the large ones would hide everything).
+// Edges as segments; a border edge joins two border vertices. G_all and G_extended keep
+// only the edges between small clusters (the spokes to the large ones would hide the part).
 std::vector<Segment> graph_segments(const ClusterGraph& g, const Vec3& origin, bool small_only) {
   std::vector<Segment> out;
   for (const auto& [a, b] : g.edges()) {
@@ -39,23 +39,28 @@ Image pipeline_sheet(const std::vector<Vec3>& points, const std::vector<Vec3>& n
   std::size_t large = 0, small = 0;
   if (!stages.empty())
     for (std::uint8_t l : stages[0].large) (l ? large : small) += 1;
-  panels.push_back({"segmentation: " + std::to_string(large) + " large + " + std::to_string(small) + " small clusters", {}, true});
+  panels.push_back({"segmentation: " + std::to_string(large) + " large, " + std::to_string(small) + " small", {}, true});
   for (std::size_t i = 0; i < stages.size(); ++i) {
     const std::string name = i < names.size() ? names[i] : "G" + std::to_string(i + 1);
     // G_closed and G_smooth have the same topology: one panel, both counts.
     if (name == "G_closed" && i + 1 < stages.size() && i + 1 < names.size() && names[i + 1] == "G_smooth") {
-      panels.push_back({counts(name, stages[i]) + ", " + counts(names[i + 1], stages[i + 1]),
-                        graph_segments(stages[i + 1], origin, false)});
+      const ClusterGraph &closed = stages[i], &smooth = stages[i + 1];
+      const bool same = closed.vertex_count() == smooth.vertex_count() && closed.edge_count() == smooth.edge_count();
+      panels.push_back({same ? counts("G_closed / G_smooth", smooth) : counts(name, closed) + "; " + counts(names[i + 1], smooth),
+                        graph_segments(smooth, origin, false)});
       ++i;
       continue;
     }
-    panels.push_back({(name == "G_all" ? counts(name, stages[i]) + " (small-small shown)" : counts(name, stages[i])),
-                      graph_segments(stages[i], origin, name == "G_all")});
+    const bool small_only = name == "G_all" || name == "G_extended";
+    panels.push_back({counts(name, stages[i]) + (small_only ? " (small-small)" : ""),
+                      graph_segments(stages[i], origin, small_only)});
   }
 
   const int columns = 3, rows = static_cast<int>((panels.size() + columns - 1) / columns);
   const int pw = std::max(options.width / columns, 16), ph = std::max(options.height / rows, 32);
-  const int scale = pw >= 560 ? 2 : 1;
+  int widest = 0;
+  for (const Panel& p : panels) widest = std::max(widest, text_width(p.title, 2));
+  const int scale = widest <= pw - 12 ? 2 : 1;
   const int title_h = 10 * scale + 8;
   RenderOptions po = options;
   po.width = pw;
@@ -72,7 +77,7 @@ Image pipeline_sheet(const std::vector<Vec3>& points, const std::vector<Vec3>& n
   std::vector<Image> images;
   for (const Panel& p : panels) {
     RenderOptions o = po;
-    if (!p.segmentation) o.point_colour = {225, 225, 225};
+    if (!p.segmentation) o.point_colour = {235, 235, 235}, o.ambient = 0.7;  // a pale backdrop
     Image body;
     if (p.segmentation) {
       body = render(segmentation, o, camera);

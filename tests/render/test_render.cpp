@@ -234,8 +234,9 @@ TEST(Tile, PlacesPanelsInRows) {
 }
 
 // A square of four small clusters joined by edges, and one large cluster joined to them:
-// G_all's panel must show the square but not the spokes to the large cluster.
-TEST(PipelineSheet, SixPanelsAndGAllShowsOnlySmallSmallEdges) {
+// G_all's and G_extended's panels must show the square but not the spokes to the large
+// cluster; the later panels show both.
+TEST(PipelineSheet, SixPanelsAndGAllGExtendedShowOnlySmallSmallEdges) {
   ClusterGraph g;
   for (const Vec3& p : {Vec3(-0.5, -0.5, 0.5), Vec3(0.5, -0.5, 0.5), Vec3(0.5, -0.5, -0.5), Vec3(-0.5, -0.5, -0.5)})
     g.add_vertex(p, 1);
@@ -262,12 +263,14 @@ TEST(PipelineSheet, SixPanelsAndGAllShowsOnlySmallSmallEdges) {
   };
   EXPECT_EQ(count_red(0).first, 0u);  // segmentation: points in their colours, no lines
   EXPECT_GT(count_red(0).second, 1000u);
-  // G_all without the four spokes has fewer line pixels than G_extended with them.
-  const auto all = count_red(1), extended = count_red(2);
+  // G_all and G_extended without the four spokes have fewer line pixels than G_pruned_mst
+  // (the same graph here) with them.
+  const auto all = count_red(1), mst = count_red(3);
   EXPECT_GT(all.first, 100u);
-  EXPECT_GT(extended.first, all.first + 100);
-  EXPECT_EQ(extended.second, 0u);  // graph panels draw the points grey
-  EXPECT_EQ(count_red(5).first, extended.first);  // G_closed / G_smooth: same graph drawn
+  EXPECT_EQ(count_red(2).first, all.first);
+  EXPECT_GT(mst.first, all.first + 100);
+  EXPECT_EQ(mst.second, 0u);  // graph panels draw the points grey
+  EXPECT_EQ(count_red(5).first, mst.first);  // G_closed / G_smooth: same graph drawn
 }
 
 }  // namespace
