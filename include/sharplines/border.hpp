@@ -75,16 +75,27 @@ struct BorderLineParams {
 ClusterGraph border_lines(const WorkingPoints& points, const Adjacency& adjacency,
                           const std::vector<std::uint8_t>& border, const BorderLineParams& params);
 
-// Adds the border lines to the sharp lines (G_pruned_branches) and joins every endpoint of
-// a sharp line to the nearest border vertex within `reach` (ends in id order). The border
-// vertices come after the sharp ones, in their order; nothing else changes.
+struct JoinBorderParams {
+  double reach = 0.0;  // max distance from a sharp endpoint to the border vertex it joins
+  double clear = 0.0;  // sharp vertices this close to a border point are removed
+  double far = 0.0;    // what is left of a sharp line wholly within this of the border goes too
+};
+
+// Adds the border lines to the sharp lines (G_pruned_branches). Step 1 leaves small clusters
+// along the border too (the normals of one-sided rings drift), which would double the border
+// with a "sharp" line: sharp vertices within `clear` of a border point are removed, and so
+// are the connected pieces of the sharp graph left wholly within `far` of the border. Then
+// every endpoint of the sharp lines is joined to the nearest border vertex within `reach`
+// (ends in id order), so a crease running into the border ends on it.
 //
-// Inputs:  sharp   G_pruned_branches
-//          border  border_lines' output
-//          reach   max distance (working units) from a sharp endpoint to the border vertex
-// Output:  the union graph, ready for close_lines; *joined counts the joins when given
-ClusterGraph join_border(const ClusterGraph& sharp, const ClusterGraph& border, double reach,
-                         std::size_t* joined = nullptr);
+// Inputs:  sharp          G_pruned_branches
+//          border         border_lines' output
+//          border_points  positions of the border points (working coordinates)
+//          params         distances in working units
+// Output:  the union graph, ready for close_lines: the kept sharp vertices (in their order),
+//          then the border vertices (in theirs); *joined counts the joins when given
+ClusterGraph join_border(const ClusterGraph& sharp, const ClusterGraph& border, const std::vector<Vec3>& border_points,
+                         const JoinBorderParams& params, std::size_t* joined = nullptr);
 
 // Mean length of the adjacency edges (each counted once): the point spacing; 0 without edges.
 double mean_edge_length(const WorkingPoints& points, const Adjacency& adjacency);

@@ -40,11 +40,16 @@ Curves to_curves(const ClusterGraph& g, const Vec3& origin) {
   auto finish = [&](std::vector<std::uint32_t>& chain, bool closed) {
     Curve c;
     c.closed = closed;
-    bool all_border = true;
+    // Junctions are shared by the curves meeting there, so they do not decide the kind
+    // (a border line ending on a sharp junction stays border), unless all are junctions.
+    bool all_border = true, inner_border = true, any_inner = false;
     for (std::uint32_t v : chain) {
       c.vertices.push_back(id[v]);
-      all_border = all_border && g.kind[v] == CurveKind::border;
+      const bool border = g.kind[v] == CurveKind::border;
+      all_border = all_border && border;
+      if (g.degree(v) == 2) any_inner = true, inner_border = inner_border && border;
     }
+    if (any_inner) all_border = inner_border;
     c.kind = all_border ? CurveKind::border : CurveKind::sharp;
     out.curves.push_back(std::move(c));
   };

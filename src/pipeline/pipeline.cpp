@@ -111,8 +111,14 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
       bp.d_max = params.d_max;
       bp.spacing = mean_edge_length(points, step1.adjacency);
       const ClusterGraph lines = border_lines(points, step1.adjacency, step1.border, bp);
-      // The reach of a sharp end towards the border: the gap rule of automatic_close_params.
-      with_border = join_border(*pruned, lines, (params.d_max + 1) * bp.spacing);
+      std::vector<Vec3> border_points;
+      for (std::size_t i = 0; i < points.size(); ++i)
+        if (step1.border[i]) border_points.push_back(points.p[i].cast<double>());
+      JoinBorderParams join;
+      join.reach = (params.d_max + 1) * bp.spacing;  // the gap rule of automatic_close_params
+      join.clear = 2.0 * bp.spacing;
+      join.far = 4.0 * bp.spacing;
+      with_border = join_border(*pruned, lines, border_points, join);
       to_close = &with_border;
     }
   }
