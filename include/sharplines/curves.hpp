@@ -11,9 +11,9 @@ namespace sharplines {
 // junction and comes back to it is a closed curve starting at that junction. Order: chains
 // by their start junction (increasing id) and then by the start neighbour (increasing id);
 // then the junction-free loops by their smallest vertex, walked towards its smaller neighbour.
-// A curve is of kind border when all its vertices of degree 2 are (its junctions, shared
-// with other curves, do not count; a curve of junctions only is border when all of them
-// are), else sharp.
+// A curve is of kind border when most (more than half) of its vertices of degree 2 are
+// (its junctions, shared with other curves, do not count; a curve of junctions only is
+// border when all of them are), else sharp.
 //
 // Inputs:  g       the final graph (G_smooth), positions in working coordinates
 //          origin  added to every position (WorkingPoints::origin) to give input coordinates

@@ -42,15 +42,18 @@ Curves to_curves(const ClusterGraph& g, const Vec3& origin) {
     c.closed = closed;
     // Junctions are shared by the curves meeting there, so they do not decide the kind
     // (a border line ending on a sharp junction stays border), unless all are junctions.
-    bool all_border = true, inner_border = true, any_inner = false;
+    // The majority of the others does: a border line that closing bridged through a stray
+    // sharp vertex or two stays border.
+    bool all_border = true;
+    std::size_t inner = 0, inner_border = 0;
     for (std::uint32_t v : chain) {
       c.vertices.push_back(id[v]);
       const bool border = g.kind[v] == CurveKind::border;
       all_border = all_border && border;
-      if (g.degree(v) == 2) any_inner = true, inner_border = inner_border && border;
+      if (g.degree(v) == 2) ++inner, inner_border += border;
     }
-    if (any_inner) all_border = inner_border;
-    c.kind = all_border ? CurveKind::border : CurveKind::sharp;
+    const bool is_border = inner > 0 ? 2 * inner_border > inner : all_border;
+    c.kind = is_border ? CurveKind::border : CurveKind::sharp;
     out.curves.push_back(std::move(c));
   };
 
