@@ -65,6 +65,7 @@ struct RenderOptions {
   double point_radius = 0.0;     // splat radius in pixels; 0: from the projected density
   double line_width = 3.0;       // in pixels
   double ambient = 0.35;         // brightness of a point lit edge-on (1 at face-on)
+  int shade_levels = 0;          // brightness rounded to this many steps (smaller PNGs); 0: exact
   Rgb background{255, 255, 255};
   Rgb point_colour{200, 200, 200};
   Rgb sharp_colour{220, 20, 30};

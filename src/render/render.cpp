@@ -116,6 +116,36 @@ double auto_radius(const std::vector<Vec3>& screen) {
   return std::clamp(1.6 * std::sqrt(area / static_cast<double>(screen.size())), 0.75, 16.0);
 }
 
+// Random samples leave gaps between splats through which the far side of the part (or the
+// background) shows. A pixel is in such a gap when, in at least 3 of 4 directions (two
+// opposite samples `reach` pixels away each), the surface on both sides is nearer by more
+// than `tolerance`; it takes the colour and depth of the nearest of those samples.
+void fill_holes(Image& image, std::vector<float>& depth, int reach, float tolerance) {
+  if (reach < 2) return;
+  const int W = image.width, H = image.height;
+  const std::vector<float> z = depth;
+  const std::vector<std::uint8_t> rgb = image.rgb;
+  const int dirs[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+  for (int y = reach; y < H - reach; ++y)
+    for (int x = reach; x < W - reach; ++x) {
+      const std::size_t k = static_cast<std::size_t>(y) * W + x;
+      int enclosed = 0;
+      std::size_t nearest = k;
+      for (const auto& d : dirs) {
+        const std::size_t a = k + static_cast<std::ptrdiff_t>(d[1] * reach) * W + d[0] * reach;
+        const std::size_t b = k - static_cast<std::ptrdiff_t>(d[1] * reach) * W - d[0] * reach;
+        if (z[a] > z[k] + tolerance && z[b] > z[k] + tolerance) {
+          ++enclosed;
+          if (z[a] > z[nearest]) nearest = a;
+          if (z[b] > z[nearest]) nearest = b;
+        }
+      }
+      if (enclosed < 3) continue;
+      depth[k] = z[nearest];
+      std::copy_n(rgb.begin() + static_cast<std::ptrdiff_t>(nearest) * 3, 3, image.rgb.begin() + static_cast<std::ptrdiff_t>(k) * 3);
+    }
+}
+
 }  // namespace
 
 Image render(const Scene& scene, const RenderOptions& options) {
@@ -149,7 +179,8 @@ Image render(const Scene& scene, const RenderOptions& o, const Camera& cam) {
     if (!(s.x() > -radius && s.x() < W + radius && s.y() > -radius && s.y() < H + radius)) continue;
     const double brightness = lit ? o.ambient + (1 - o.ambient) * std::abs(scene.normals[i].normalized().dot(light))
                                       : o.ambient + (1 - o.ambient) * (0.4 + 0.6 * (d1 > d0 ? (s.z() - d0) / (d1 - d0) : 1.0));
-    const Rgb c = shade(coloured ? scene.colours[i] : o.point_colour, brightness);
+    const double b = o.shade_levels > 0 ? std::round(brightness * o.shade_levels) / o.shade_levels : brightness;
+    const Rgb c = shade(coloured ? scene.colours[i] : o.point_colour, b);
     const float d = static_cast<float>(s.z());
     const int cx = static_cast<int>(std::floor(s.x())), cy = static_cast<int>(std::floor(s.y()));
     for (int y = std::max(cy - ir, 0); y <= std::min(cy + ir, H - 1); ++y)
@@ -161,13 +192,14 @@ Image render(const Scene& scene, const RenderOptions& o, const Camera& cam) {
       }
   }
 
+  // Depth differences below this are the same surface (a few splat radii, 1% of the depth).
+  const double tolerance = 3.0 * radius / cam.scale + 0.01 * (n > 0 ? d1 - d0 : 0.0);
+  fill_holes(image, depth, static_cast<int>(std::lround(2 * radius)), static_cast<float>(tolerance));
+
   // Lines: coverage per pixel kept as the maximum over segments (so joints of a polyline
   // are not blended twice), then blended once. A line pixel is hidden when the surface in
-  // front of it is nearer by more than a few splat radii (lines lie on the surface).
+  // front of it is nearer by more than the tolerance (lines lie on the surface).
   if (scene.segments.empty()) return image;
-  double extent = 0;
-  if (n > 0) extent = (d1 - d0);
-  const double tolerance = 3.0 * radius / cam.scale + 0.01 * extent;
   std::vector<float> coverage(static_cast<std::size_t>(W) * H, 0.0f);
   std::vector<std::uint8_t> kind(static_cast<std::size_t>(W) * H, 0);
   const double hw = 0.5 * o.line_width;

@@ -65,6 +65,7 @@ Image pipeline_sheet(const std::vector<Vec3>& points, const std::vector<Vec3>& n
   RenderOptions po = options;
   po.width = pw;
   po.height = ph - title_h;
+  po.shade_levels = 16;  // keeps each sheet PNG small; steps of 1/16 are hardly visible
   po.line_width = std::max(1.5, options.line_width * pw / 1280.0 * 1.5);
   // One camera for all panels, framed on the points (every graph vertex lies among them).
   const Camera camera = Camera::framed(points, po);
