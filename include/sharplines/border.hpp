@@ -55,7 +55,9 @@ struct BorderLineParams {
   double spacing = 0.0;       // point spacing; 0: the mean length of the adjacency edges
   double group_radius = 1.5;  // border points within this (spacings) of a seed form one vertex
   int d_max = 5;              // side branches shallower than this are pruned (as in step 5)
-  double max_gap = 4.0;       // line ends closer than this (spacings) are joined
+  // Line ends closer than this (spacings) are joined: the spanning tree's cut of a loop,
+  // widened by the spur ends pruning may trim (measured up to 4.4 spacings on the plane).
+  double max_gap = 8.0;
 };
 
 // Chains the border points into lines: border points are grouped (greedily in index order,

@@ -1,0 +1,246 @@
+#include "sharplines/border.hpp"
+
+#include "sharplines/pipeline.hpp"
+#include "sharplines/synth.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+
+using namespace sharplines;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+std::vector<Eigen::Vector3f> at_angles(const std::vector<double>& degrees, float r = 1.0f) {
+  std::vector<Eigen::Vector3f> out;
+  for (double a : degrees) {
+    const double t = a * kPi / 180.0;
+    out.emplace_back(r * static_cast<float>(std::cos(t)), r * static_cast<float>(std::sin(t)), 0.0f);
+  }
+  return out;
+}
+
+struct Scan {
+  WorkingPoints points;
+  Step1Result step1;
+};
+
+Scan step1_of(const PointCloud& cloud) {
+  Scan s;
+  s.points = WorkingPoints::from(cloud);
+  Report report;
+  s.step1 = run_step1(s.points, Params{}, report);
+  return s;
+}
+
+std::vector<std::uint8_t> border_of(const Scan& s, const BorderParams& params = {}) {
+  return detect_border(s.points, s.step1.rings, s.step1.adjacency, s.step1.normals, s.step1.clustering, params);
+}
+
+// Distance of p (input coordinates) to the outline of the square [lo, hi]^2 in z = 0.
+double to_square_outline(const Vec3& p, double lo, double hi) {
+  return std::min({p.x() - lo, hi - p.x(), p.y() - lo, hi - p.y()});
+}
+
+std::size_t count(const std::vector<std::uint8_t>& flags) {
+  std::size_t n = 0;
+  for (std::uint8_t f : flags) n += f;
+  return n;
+}
+
+// Connected components among vertices of degree >= 1, and the number of independent cycles.
+std::pair<std::size_t, std::size_t> components_and_cycles(const ClusterGraph& g) {
+  std::vector<std::uint8_t> seen(g.vertex_count(), 0);
+  std::size_t components = 0, vertices = 0;
+  for (std::uint32_t s = 0; s < g.vertex_count(); ++s) {
+    if (seen[s] || g.degree(s) == 0) continue;
+    ++components;
+    std::vector<std::uint32_t> stack{s};
+    seen[s] = 1;
+    while (!stack.empty()) {
+      const std::uint32_t v = stack.back();
+      stack.pop_back();
+      ++vertices;
+      for (std::uint32_t w : g.neighbours[v])
+        if (!seen[w]) seen[w] = 1, stack.push_back(w);
+    }
+  }
+  return {components, g.edge_count() + components - vertices};
+}
+
+}  // namespace
+
+TEST(LargestRingGap, QuarterTurnsLeaveRightAngles) {
+  const Eigen::Vector3f origin = Eigen::Vector3f::Zero(), up = Eigen::Vector3f::UnitZ();
+  EXPECT_NEAR(largest_ring_gap(origin, up, at_angles({0, 90, 180, 270})), kPi / 2, 1e-6);
+  EXPECT_NEAR(largest_ring_gap(origin, up, at_angles({0, 45, 90, 135, 180})), kPi, 1e-6);
+  EXPECT_NEAR(largest_ring_gap(origin, up, at_angles({10, 350, 100, 200})), 150 * kPi / 180, 1e-6);
+  // The normal sets the plane: the same ring in the xz plane, seen along y.
+  std::vector<Eigen::Vector3f> xz;
+  for (const auto& q : at_angles({0, 45, 90, 135, 180})) xz.emplace_back(q.x(), 0.0f, q.y());
+  EXPECT_NEAR(largest_ring_gap(origin, Eigen::Vector3f::UnitY(), xz), kPi, 1e-6);
+}
+
+TEST(LargestRingGap, DuplicatesAndTooFewDirectionsCountAsNothing) {
+  const Eigen::Vector3f origin = Eigen::Vector3f::Zero(), up = Eigen::Vector3f::UnitZ();
+  auto ring = at_angles({0, 120, 240});
+  ring.push_back(origin);  // a duplicate of the point has no direction
+  EXPECT_NEAR(largest_ring_gap(origin, up, ring), 2 * kPi / 3, 1e-6);
+  EXPECT_DOUBLE_EQ(largest_ring_gap(origin, up, at_angles({30})), 2 * kPi);
+  EXPECT_DOUBLE_EQ(largest_ring_gap(origin, up, {}), 2 * kPi);
+}
+
+TEST(DetectBorder, GridBorderIsExactlyItsOuterRow) {
+  PointCloud grid;
+  const int n = 30;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) grid.points.emplace_back(i, j, 0);
+  const Scan s = step1_of(grid);
+  const auto border = border_of(s);
+  for (std::size_t p = 0; p < grid.size(); ++p) {
+    const Vec3& q = grid.points[p];
+    const bool outer = q.x() == 0 || q.y() == 0 || q.x() == n - 1 || q.y() == n - 1;
+    EXPECT_EQ(border[p] != 0, outer) << q.transpose();
+  }
+  EXPECT_EQ(count(border), 4u * (n - 1));
+}
+
+TEST(DetectBorder, SparseStripeInsideAFaceIsNoBorder) {
+  // Uniform random points in [0,1]^2, kept with probability 1/4 in the stripe 0.4 < x < 0.6:
+  // a sharp density step of 4 (scanner sampling varies by 3, smoothly).
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  PointCloud cloud;
+  while (cloud.size() < 8000) {
+    const double x = u(rng), y = u(rng);
+    if (x > 0.4 && x < 0.6 && u(rng) > 0.25) continue;
+    cloud.points.emplace_back(x, y, 0.0);
+  }
+  const double spacing = std::sqrt(1.0 / 8000.0);  // of the dense part, about
+  const Scan s = step1_of(cloud);
+  const auto border = border_of(s);
+  std::size_t near_outline = 0;
+  for (std::size_t p = 0; p < cloud.size(); ++p) {
+    if (!border[p]) continue;
+    const double d = to_square_outline(cloud.points[p], 0.0, 1.0);
+    EXPECT_LT(d, 4 * spacing) << "interior border point at " << cloud.points[p].transpose();
+    near_outline += d < 4 * spacing;
+  }
+  EXPECT_GT(near_outline, 4 * 0.8 / spacing);  // the outline, about one point per spacing
+  // A single Delaunay ring would not do: its obtuse angles read as gaps inside the face.
+  BorderParams one_ring;
+  one_ring.ring_depth = 1;
+  const auto naive = border_of(s, one_ring);
+  std::size_t inside = 0;
+  for (std::size_t p = 0; p < cloud.size(); ++p)
+    inside += naive[p] && to_square_outline(cloud.points[p], 0.0, 1.0) > 4 * spacing;
+  EXPECT_GT(inside, cloud.size() / 10);
+}
+
+TEST(DetectBorder, ScannerSampledPlaneHasItsBorderOnlyAtTheOutline) {
+  SynthOptions options;
+  options.sampling = Sampling::scanner;
+  options.points = 8000;
+  const SynthShape plane = generate_shape("plane", options);
+  const Scan s = step1_of(plane.cloud);
+  const auto border = border_of(s);
+  for (std::size_t p = 0; p < plane.cloud.size(); ++p)
+    if (border[p]) {
+      EXPECT_LT(to_square_outline(plane.cloud.points[p], -0.5, 0.5), 3 * plane.spacing);
+    }
+  EXPECT_GT(count(border), static_cast<std::size_t>(4 * 0.8 / plane.spacing));
+}
+
+TEST(DetectBorder, ClosedCubeHasNoBorder) {
+  SynthOptions options;
+  options.points = 8000;
+  for (Sampling sampling : {Sampling::uniform, Sampling::scanner}) {
+    options.sampling = sampling;
+    const Scan s = step1_of(generate_shape("cube", options).cloud);
+    EXPECT_EQ(count(border_of(s)), 0u);
+  }
+}
+
+TEST(DetectBorder, SizesMustMatch) {
+  const Scan s = step1_of(generate_shape("plane", SynthOptions{.points = 500}).cloud);
+  std::vector<Eigen::Vector3f> normals = s.step1.normals;
+  normals.pop_back();
+  EXPECT_THROW(detect_border(s.points, s.step1.rings, s.step1.adjacency, normals, s.step1.clustering),
+               std::invalid_argument);
+}
+
+TEST(BorderLines, PlaneBorderIsOneClosedLoop) {
+  for (Sampling sampling : {Sampling::uniform, Sampling::scanner}) {
+    SynthOptions options;
+    options.sampling = sampling;
+    options.points = 8000;
+    const SynthShape plane = generate_shape("plane", options);
+    const Scan s = step1_of(plane.cloud);
+    const ClusterGraph lines = border_lines(s.points, s.step1.adjacency, border_of(s), BorderLineParams{});
+    ASSERT_GT(lines.vertex_count(), 0u);
+    for (std::uint32_t v = 0; v < lines.vertex_count(); ++v) {
+      EXPECT_EQ(lines.degree(v), 2u) << "vertex " << v;
+      EXPECT_EQ(lines.kind[v], CurveKind::border);
+      EXPECT_EQ(lines.cluster[v], -1);
+      EXPECT_LT(to_square_outline(lines.position[v] + s.points.origin, -0.5, 0.5), 2 * plane.spacing);
+    }
+    EXPECT_EQ(components_and_cycles(lines), (std::pair<std::size_t, std::size_t>{1, 1}));
+  }
+}
+
+TEST(BorderLines, NoBorderPointsNoLines) {
+  const Scan s = step1_of(generate_shape("plane", SynthOptions{.points = 500}).cloud);
+  const std::vector<std::uint8_t> none(s.points.size(), 0);
+  EXPECT_EQ(border_lines(s.points, s.step1.adjacency, none, BorderLineParams{}).vertex_count(), 0u);
+}
+
+TEST(JoinBorder, SharpEndsJoinTheNearestBorderVertexAndDoublesAreCleared) {
+  // Border: the square loop through (0..10, 0..10) in unit steps. Sharp: a path from
+  // (5,5) up to (5,8.5), its end 1.5 from the border vertex (5,10); and a short path along
+  // the bottom side at y = 0.5 (a double of the border).
+  ClusterGraph border;
+  std::vector<Vec3> border_points;
+  auto add = [&](double x, double y) {
+    border.add_vertex(Vec3(x, y, 0), 1, false, -1, CurveKind::border);
+    border_points.emplace_back(x, y, 0);
+  };
+  for (int i = 0; i < 10; ++i) add(i, 0);
+  for (int i = 0; i < 10; ++i) add(10, i);
+  for (int i = 0; i < 10; ++i) add(10 - i, 10);
+  for (int i = 0; i < 10; ++i) add(0, 10 - i);
+  for (std::uint32_t v = 0; v < 40; ++v) border.add_edge(v, (v + 1) % 40);
+  ClusterGraph sharp;
+  for (int i = 0; i < 8; ++i) {
+    sharp.add_vertex(Vec3(5, 5 + 0.5 * i, 0), 1);
+    if (i > 0) sharp.add_edge(static_cast<std::uint32_t>(i - 1), static_cast<std::uint32_t>(i));
+  }
+  for (int i = 0; i < 4; ++i) {
+    sharp.add_vertex(Vec3(3 + i, 0.5, 0), 1);
+    if (i > 0) sharp.add_edge(static_cast<std::uint32_t>(7 + i), static_cast<std::uint32_t>(8 + i));
+  }
+  JoinBorderParams params;
+  params.reach = 2.0;
+  params.clear = 0.6;  // removes the bottom double (0.5 from the border)...
+  params.far = 1.0;
+  std::size_t joined = 0;
+  const ClusterGraph g = join_border(sharp, border, border_points, params, &joined);
+  ASSERT_EQ(g.vertex_count(), 8u + 40u);
+  EXPECT_EQ(joined, 1u);  // (5,5) is 5 from the border: only (5,8.5) reaches it
+  const std::uint32_t top = 8 + 25;  // border vertex (5,10)
+  EXPECT_EQ(g.position[top], Vec3(5, 10, 0));
+  EXPECT_TRUE(g.has_edge(7, top));
+  EXPECT_EQ(g.edge_count(), 7u + 40u + 1u);
+  for (std::uint32_t v = 0; v < 8; ++v) EXPECT_EQ(g.kind[v], CurveKind::sharp);
+  for (std::uint32_t v = 8; v < g.vertex_count(); ++v) EXPECT_EQ(g.kind[v], CurveKind::border);
+
+  // ...and with clear below 0.5 the double stays unless `far` takes it as a whole.
+  params.clear = 0.4;
+  EXPECT_EQ(join_border(sharp, border, border_points, params).vertex_count(), 8u + 40u);
+  params.far = 0.4;
+  EXPECT_EQ(join_border(sharp, border, border_points, params).vertex_count(), 12u + 40u);
+}
