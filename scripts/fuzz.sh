@@ -10,9 +10,10 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
 dir=${FUZZ_BUILD_DIR:-build-fuzz}
+mkdir -p "$dir"
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
   -DCMAKE_CXX_COMPILER=clang++ -DSHARPLINES_FUZZ=ON -DSHARPLINES_TESTS=OFF -DSHARPLINES_BENCH=OFF \
-  > "$dir.log" 2>&1 || { cat "$dir.log"; exit 1; }
+  > "$dir/configure.log" 2>&1 || { cat "$dir/configure.log"; exit 1; }
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   for src in fuzz/fuzz_*.cpp; do n=$(basename "$src" .cpp); targets+=("${n#fuzz_}"); done

@@ -1,0 +1,120 @@
+// Exit codes (README, "Exit codes"): 0 done, 2 bad input or usage, 1 internal failure,
+// 130 interrupted. One test per path; the many kinds of bad input are in test_cli_errors.
+#include "cli.hpp"
+
+#include "sharplines/error.hpp"
+#include "sharplines/resources.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+using sharplines::test::CliResult;
+using sharplines::test::count_lines;
+using sharplines::test::run_cli;
+using sharplines::test::slurp;
+using sharplines::test::TempDir;
+
+namespace {
+
+// Runs a bash script in `dir` (written to a file, so that $ and quotes reach bash as written).
+int run_script(const TempDir& dir, const std::string& script) {
+  std::ofstream(dir / "run.sh") << "cd '" << dir.path().string() << "' || exit 99\n" << script << "\n";
+  return std::system(("bash '" + (dir / "run.sh").string() + "'").c_str());
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAsan = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAsan = true;
+#else
+constexpr bool kAsan = false;
+#endif
+#else
+constexpr bool kAsan = false;
+#endif
+
+TEST(ExitCodes, DoneIsZero) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate cube -o c.ply --gt c.obj --points 3000", dir).exit_code, 0);
+  const CliResult r = run_cli("detect c.ply -o lines.obj -q", dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "lines.obj"));
+}
+
+TEST(ExitCodes, BadInputAndUsageAreTwo) {
+  TempDir dir;
+  const CliResult input = run_cli("detect missing.ply -o lines.obj", dir);
+  EXPECT_EQ(input.exit_code, 2);
+  EXPECT_NE(input.err.find("missing.ply"), std::string::npos) << input.err;
+  const CliResult usage = run_cli("detect --no-such-flag", dir);
+  EXPECT_EQ(usage.exit_code, 2);
+  EXPECT_EQ(count_lines(usage.err), 1) << usage.err;
+  // Above the configurable point limit (README, "Limits"): refused, output untouched.
+  ASSERT_EQ(run_cli("generate cube -o c.ply --gt c.obj --points 3000", dir).exit_code, 0);
+  const CliResult limit = run_cli("detect c.ply -o lines.obj --max-points 2999", dir);
+  EXPECT_EQ(limit.exit_code, 2);
+  EXPECT_EQ(count_lines(limit.err), 1) << limit.err;
+  EXPECT_NE(limit.err.find("c.ply"), std::string::npos) << limit.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "lines.obj"));
+  EXPECT_EQ(run_cli("detect c.ply -o lines.obj -q --max-points 3000", dir).exit_code, 0);
+}
+
+TEST(ExitCodes, NotEnoughMemoryIsBadInputNamingTheFileAndBothSizes) {
+  sharplines::Params params;
+  const std::uint64_t need = sharplines::estimate_pipeline_bytes(1'000'000, params);
+  EXPECT_GE(need, 1'000'000u * 188u);  // at least the measured peak per point (README, "Limits")
+  EXPECT_NO_THROW(sharplines::check_memory("a.ply", 1'000'000, params, need));
+  EXPECT_NO_THROW(sharplines::check_memory("a.ply", 1'000'000, params, std::nullopt));
+  try {
+    sharplines::check_memory("a.ply", 1'000'000, params, need - 1);
+    ADD_FAILURE() << "not refused";
+  } catch (const sharplines::InputError& e) {
+    EXPECT_EQ(e.file(), "a.ply");
+    EXPECT_NE(e.reason().find("1000000 points"), std::string::npos) << e.what();
+    EXPECT_NE(e.reason().find("available"), std::string::npos) << e.what();
+  }
+  // A saturating estimate: no overflow to a small number for an absurd count.
+  EXPECT_EQ(sharplines::estimate_pipeline_bytes(UINT64_MAX / 2, params), UINT64_MAX);
+  // This machine has some memory, and /proc/meminfo says how much.
+  ASSERT_TRUE(sharplines::available_memory_bytes().has_value());
+  EXPECT_GT(*sharplines::available_memory_bytes(), 0u);
+}
+
+// An internal failure is anything that is not the input's fault. Running out of memory under
+// a per-process limit (ulimit -v), which the MemAvailable check cannot see, is one: the
+// tool says so on one line and exits with 1, and leaves no output.
+TEST(ExitCodes, InternalFailureIsOne) {
+  if (kAsan) GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space; ulimit -v cannot apply";
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate cube -o c.ply --gt c.obj --points 100000", dir).exit_code, 0);
+  const int status = run_script(dir, "ulimit -v 16000 && '" SHARPLINES_CLI
+                                      "' detect c.ply -o lines.obj --threads 1 > out.txt 2> err.txt");
+  ASSERT_TRUE(WIFEXITED(status));
+  const std::string err = slurp(dir / "err.txt");
+  EXPECT_EQ(WEXITSTATUS(status), 1) << err;
+  EXPECT_EQ(err, "sharplines: internal error: out of memory\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "lines.obj"));
+}
+
+// Ctrl-C: exit 130, the temporary file of an output being written is removed, and earlier
+// results are left as they were.
+TEST(ExitCodes, InterruptedIsOneHundredThirtyAndLeavesNoPartialOutput) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate cube -o c.ply --gt c.obj --points 400000", dir).exit_code, 0);
+  std::ofstream(dir / "lines.obj") << "keep me\n";
+  // The stand-in for an output being written when the signal comes: the name the writers
+  // use, `<target>.tmp-<pid>`.
+  ASSERT_EQ(run_script(dir, "set -m  # job control: the background job gets SIGINT like a foreground one\n'" SHARPLINES_CLI "' detect c.ply -o lines.obj --report r.json > out.txt 2> err.txt &\n"
+                            "pid=$!; touch lines.obj.tmp-$pid; sleep 0.3; kill -INT $pid; wait $pid; echo $? > code.txt"),
+            0);
+  EXPECT_EQ(slurp(dir / "code.txt"), "130\n") << slurp(dir / "err.txt");
+  EXPECT_EQ(slurp(dir / "lines.obj"), "keep me\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "r.json"));
+  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+    EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+}  // namespace
