@@ -8,8 +8,15 @@
 #include "sharplines/pipeline.hpp"
 #include "sharplines/render.hpp"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
 #include <memory>
+#include <optional>
+#include <sstream>
 #include <string>
 
 namespace sharplines::app {
@@ -29,27 +36,116 @@ std::vector<double> labels_property(const std::string& file, const std::string& 
   return std::move(p.property);
 }
 
-// Cluster colours: the labels file's red green blue when it has them, otherwise a hue per
-// cluster id (golden-ratio steps, so neighbouring ids differ).
-std::vector<Rgb> label_colours(const std::string& file, std::size_t points) {
-  std::vector<double> r = labels_property(file, "red", points);
-  std::vector<Rgb> out(points);
-  if (!r.empty()) {
-    const std::vector<double> g = labels_property(file, "green", points), b = labels_property(file, "blue", points);
-    if (g.empty() || b.empty()) throw InputError(file, "has red but not green and blue");
-    auto byte = [](double v) { return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L)); };
-    for (std::size_t i = 0; i < points; ++i) out[i] = {byte(r[i]), byte(g[i]), byte(b[i])};
-    return out;
+// The columns of a binary little-endian PLY whose first element is the vertex (what
+// `detect --labels` and `segment` write), all in one pass: reading seven properties one by
+// one through the general reader takes seven passes (4 s for 1M points instead of 0.5).
+// nullopt for any other file; the general reader then reads it (and names what is wrong).
+std::optional<std::map<std::string, std::vector<double>>> read_ply_columns(const std::string& file,
+                                                                           const std::vector<std::string>& names) {
+  if constexpr (std::endian::native != std::endian::little) return std::nullopt;
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line) || line != "ply" || !std::getline(in, line) || line != "format binary_little_endian 1.0")
+    return std::nullopt;
+  struct Column { std::string name, type; std::size_t offset; };
+  std::vector<Column> columns;
+  std::size_t count = 0, stride = 0;
+  bool in_vertex = false, seen_element = false;
+  const std::map<std::string, std::size_t> sizes{{"char", 1}, {"uchar", 1}, {"int8", 1}, {"uint8", 1}, {"short", 2},
+                                                 {"ushort", 2}, {"int16", 2}, {"uint16", 2}, {"int", 4}, {"uint", 4},
+                                                 {"int32", 4}, {"uint32", 4}, {"float", 4}, {"float32", 4},
+                                                 {"double", 8}, {"float64", 8}};
+  while (std::getline(in, line) && line != "end_header") {
+    std::istringstream words(line);
+    std::string word, type, name;
+    words >> word;
+    if (word == "element") {
+      words >> name >> count;
+      if (!seen_element && name != "vertex") return std::nullopt;
+      in_vertex = !seen_element;
+      seen_element = true;
+    } else if (word == "property" && in_vertex) {
+      words >> type >> name;
+      const auto size = sizes.find(type);
+      if (size == sizes.end()) return std::nullopt;  // a list, or a type this fast path does not know
+      columns.push_back({name, type, stride});
+      stride += size->second;
+    }
   }
-  const std::vector<double> c = labels_property(file, "cluster", points);
-  if (c.empty()) throw InputError(file, "has neither red green blue nor cluster");
-  for (std::size_t i = 0; i < points; ++i) {
-    const double h = std::fmod(0.13 + 0.618033988749895 * std::abs(c[i]), 1.0);
-    const double t = 6 * h;
-    auto ch = [t](double off) { return static_cast<std::uint8_t>(std::lround(255 * std::clamp(std::abs(std::fmod(t + off, 6.0) - 3) - 1, 0.15, 0.95))); };
-    out[i] = {ch(0), ch(4), ch(2)};
+  if (line != "end_header" || stride == 0 || count > (std::size_t{1} << 34) / stride) return std::nullopt;
+  std::vector<char> data(count * stride);
+  if (!in.read(data.data(), static_cast<std::streamsize>(data.size()))) return std::nullopt;
+  std::map<std::string, std::vector<double>> out;
+  for (const Column& c : columns) {
+    if (std::find(names.begin(), names.end(), c.name) == names.end()) continue;
+    std::vector<double>& v = out[c.name];
+    v.resize(count);
+    auto get = [&]<typename T>(T) {
+      for (std::size_t i = 0; i < count; ++i) {
+        T x;
+        std::memcpy(&x, data.data() + i * stride + c.offset, sizeof x);
+        v[i] = static_cast<double>(x);
+      }
+    };
+    const std::string& t = c.type;
+    if (t == "char" || t == "int8") get(std::int8_t{});
+    else if (t == "uchar" || t == "uint8") get(std::uint8_t{});
+    else if (t == "short" || t == "int16") get(std::int16_t{});
+    else if (t == "ushort" || t == "uint16") get(std::uint16_t{});
+    else if (t == "int" || t == "int32") get(std::int32_t{});
+    else if (t == "uint" || t == "uint32") get(std::uint32_t{});
+    else if (t == "float" || t == "float32") get(float{});
+    else get(double{});
   }
   return out;
+}
+
+struct Labels {
+  std::vector<Rgb> colours;
+  std::vector<Vec3> normals;
+};
+
+// Cluster colours: the labels file's red green blue when it has them, otherwise a hue per
+// cluster id (golden-ratio steps, so neighbouring ids differ); normals when it has nx ny nz.
+Labels read_labels(const std::string& file, std::size_t points) {
+  const auto fast = read_ply_columns(file, {"red", "green", "blue", "cluster", "nx", "ny", "nz"});
+  auto column = [&](const std::string& name) {
+    if (!fast) return labels_property(file, name, points);
+    const auto it = fast->find(name);
+    if (it == fast->end()) return std::vector<double>{};
+    if (it->second.size() != points)
+      throw InputError(file, "has " + std::to_string(it->second.size()) + " points, the cloud has " +
+                                 std::to_string(points));
+    return it->second;
+  };
+  Labels l;
+  l.colours.resize(points);
+  const std::vector<double> r = column("red");
+  if (!r.empty()) {
+    const std::vector<double> g = column("green"), b = column("blue");
+    if (g.empty() || b.empty()) throw InputError(file, "has red but not green and blue");
+    auto byte = [](double v) { return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L)); };
+    for (std::size_t i = 0; i < points; ++i) l.colours[i] = {byte(r[i]), byte(g[i]), byte(b[i])};
+  } else {
+    const std::vector<double> c = column("cluster");
+    if (c.empty()) throw InputError(file, "has neither red green blue nor cluster");
+    for (std::size_t i = 0; i < points; ++i) {
+      const double t = 6 * std::fmod(0.13 + 0.618033988749895 * std::abs(c[i]), 1.0);
+      auto ch = [t](double off) {
+        return static_cast<std::uint8_t>(std::lround(255 * std::clamp(std::abs(std::fmod(t + off, 6.0) - 3) - 1, 0.15, 0.95)));
+      };
+      l.colours[i] = {ch(0), ch(4), ch(2)};
+    }
+  }
+  const std::vector<double> nx = column("nx");
+  if (!nx.empty()) {
+    const std::vector<double> ny = column("ny"), nz = column("nz");
+    if (ny.size() == nx.size() && nz.size() == nx.size()) {
+      l.normals.resize(nx.size());
+      for (std::size_t i = 0; i < nx.size(); ++i) l.normals[i] = Vec3(nx[i], ny[i], nz[i]);
+    }
+  }
+  return l;
 }
 
 void run(const RenderArgs& a) {
@@ -67,16 +163,9 @@ void run(const RenderArgs& a) {
   Scene scene;
   scene.points = read_points(a.input).points;
   if (!a.labels.empty()) {
-    scene.colours = label_colours(a.labels, scene.points.size());
-    const std::vector<double> nx = labels_property(a.labels, "nx", scene.points.size());
-    if (!nx.empty()) {
-      const std::vector<double> ny = labels_property(a.labels, "ny", scene.points.size());
-      const std::vector<double> nz = labels_property(a.labels, "nz", scene.points.size());
-      if (ny.size() == nx.size() && nz.size() == nx.size()) {
-        scene.normals.resize(nx.size());
-        for (std::size_t i = 0; i < nx.size(); ++i) scene.normals[i] = Vec3(nx[i], ny[i], nz[i]);
-      }
-    }
+    Labels l = read_labels(a.labels, scene.points.size());
+    scene.colours = std::move(l.colours);
+    scene.normals = std::move(l.normals);
   }
   if (!a.lines.empty()) {
     const Curves curves = read_curves(a.lines);

@@ -205,12 +205,15 @@ Image render(const Scene& scene, const RenderOptions& o, const Camera& cam) {
   const double hw = 0.5 * o.line_width;
   for (const Segment& seg : scene.segments) {
     const Vec3 a = cam.project(seg.a), b = cam.project(seg.b);
+    if (!a.allFinite() || !b.allFinite()) continue;
     const Eigen::Vector2d a2(a.x(), a.y()), ab(b.x() - a.x(), b.y() - a.y());
     const double len2 = ab.squaredNorm();
-    const int xa = std::max(static_cast<int>(std::floor(std::min(a.x(), b.x()) - hw - 1)), 0);
-    const int xb = std::min(static_cast<int>(std::ceil(std::max(a.x(), b.x()) + hw + 1)), W - 1);
-    const int ya = std::max(static_cast<int>(std::floor(std::min(a.y(), b.y()) - hw - 1)), 0);
-    const int yb = std::min(static_cast<int>(std::ceil(std::max(a.y(), b.y()) + hw + 1)), H - 1);
+    // Clamped in double before the cast: ends far off screen must not overflow an int.
+    auto px = [](double v, int hi) { return static_cast<int>(std::clamp(v, -1.0, static_cast<double>(hi))); };
+    const int xa = std::max(px(std::floor(std::min(a.x(), b.x()) - hw - 1), W), 0);
+    const int xb = std::min(px(std::ceil(std::max(a.x(), b.x()) + hw + 1), W), W - 1);
+    const int ya = std::max(px(std::floor(std::min(a.y(), b.y()) - hw - 1), H), 0);
+    const int yb = std::min(px(std::ceil(std::max(a.y(), b.y()) + hw + 1), H), H - 1);
     for (int y = ya; y <= yb; ++y)
       for (int x = xa; x <= xb; ++x) {
         const Eigen::Vector2d p(x + 0.5, y + 0.5);

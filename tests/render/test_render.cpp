@@ -9,6 +9,7 @@
 #include <stb_image.h>
 
 #include <filesystem>
+#include <limits>
 #include <unistd.h>
 
 namespace sharplines {
@@ -149,6 +150,24 @@ TEST(Render, ColoursAreUsedWhenGiven) {
   EXPECT_EQ(c[0], 0);
   EXPECT_GT(c[1], 0);
   EXPECT_EQ(c[2], 0);
+}
+
+// A segment running far off screen is drawn where it is on screen; NaN points and segments
+// are skipped (under UBSan this also checks that no coordinate overflows an int).
+TEST(Render, FarAndNonFiniteInputsAreClippedOrSkipped) {
+  Scene s = cube_scene(false);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s.points.push_back(Vec3(nan, 0, 0));
+  s.normals.push_back(Vec3(0, 0, 1));
+  s.segments.push_back({Vec3(-0.5, -0.5, 0.5), Vec3(1e15, -0.5, 0.5), CurveKind::sharp});
+  s.segments.push_back({Vec3(nan, 0, 0), Vec3(0, 0, 0), CurveKind::border});
+  const RenderOptions o = options("front");
+  const Camera cam = Camera::framed(cube_corners(), o);
+  const Image im = render(s, o, cam);
+  EXPECT_EQ(pixel_at(im, cam, Vec3(0, -0.5, 0.5)), o.sharp_colour);
+  EXPECT_EQ(pixel_at(im, cam, Vec3(0.6, -0.5, 0.5)), o.sharp_colour);  // beyond the cube, still on screen
+  for (std::size_t i = 0; i < im.rgb.size(); i += 3)
+    ASSERT_FALSE(Rgb({im.rgb[i], im.rgb[i + 1], im.rgb[i + 2]}) == o.border_colour);
 }
 
 TEST(Render, EmptySceneIsBackground) {

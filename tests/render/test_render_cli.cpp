@@ -86,6 +86,24 @@ TEST_F(RenderCli, CubeEdgesLandOnTheirProjectedPixels) {
   EXPECT_TRUE(centre[0] == centre[1] && centre[1] == centre[2] && centre[0] < 255);
 }
 
+TEST_F(RenderCli, LabelsColourThePointsByCluster) {
+  ASSERT_EQ(run_cli("detect cube.xyz -o l.obj --labels lab.ply -q", dir).exit_code, 0);
+  ASSERT_EQ(run_cli("render cube.xyz --lines l.obj --labels lab.ply --view front --size 400x300 -o e.png", dir).exit_code, 0);
+  const Png e = load(dir / "e.png");
+  RenderOptions o;
+  o.width = 400, o.height = 300;
+  o.view = parse_view("front");
+  const Vec3 s = Camera::framed(corners, o).project(Vec3(0, -0.5, 0));
+  const Rgb centre = e.at(int(s.x()), int(s.y()));  // the front face: one large cluster's hue
+  EXPECT_FALSE(centre[0] == centre[1] && centre[1] == centre[2]);
+  // A labels file with another point count is refused.
+  std::ofstream(dir / "few.xyz") << "0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 1 1\n";
+  const auto r = run_cli("render few.xyz --labels lab.ply -o f.png", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("lab.ply"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir / "f.png"));
+}
+
 TEST_F(RenderCli, BadViewExitsTwoAndWritesNothing) {
   const auto r = run_cli("render cube.xyz --view sideways -o d.png", dir);
   EXPECT_EQ(r.exit_code, 2);
