@@ -12,6 +12,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -72,7 +73,13 @@ std::optional<std::map<std::string, std::vector<double>>> read_ply_columns(const
       stride += size->second;
     }
   }
-  if (line != "end_header" || stride == 0 || count > (std::size_t{1} << 34) / stride) return std::nullopt;
+  // A header count larger than the file can hold is left to the general reader's error.
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(file, ec);
+  const auto pos = in.tellg();
+  if (line != "end_header" || stride == 0 || ec || pos < 0 ||
+      count > (size - static_cast<std::uintmax_t>(pos)) / stride)
+    return std::nullopt;
   std::vector<char> data(count * stride);
   if (!in.read(data.data(), static_cast<std::streamsize>(data.size()))) return std::nullopt;
   std::map<std::string, std::vector<double>> out;
