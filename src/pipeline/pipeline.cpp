@@ -116,6 +116,8 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
         if (step1.border[i]) border_points.push_back(points.p[i].cast<double>());
       JoinBorderParams join;
       join.reach = (params.d_max + 1) * bp.spacing;  // the gap rule of automatic_close_params
+      // The small clusters step 1 leaves along the border lie within about 2 spacings of the
+      // border points (opencube, brick); 3 and 5 measured no better, worse on the brick.
       join.clear = 2.0 * bp.spacing;
       join.far = 4.0 * bp.spacing;
       with_border = join_border(*pruned, lines, border_points, join);
