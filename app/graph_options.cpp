@@ -15,10 +15,10 @@ void add_graph_options(CLI::App* cmd, Params& params, std::string& smooth) {
       ->capture_default_str();
   cmd->add_option("--smooth-iterations", params.smooth_iterations, "Taubin iterations")->capture_default_str();
   cmd->add_option("--border-angle", params.border_angle_deg,
-                  "Angular gap (degrees) between consecutive ring neighbours above which a point is on the border")
+                  "Largest angular gap (degrees) between a point's projected neighbours above which it is on the border")
       ->capture_default_str();
-  cmd->add_flag("--no-border{false}", params.border,
-                "Do not extract the border of open scans (nor join sharp lines to it)");
+  cmd->add_flag_callback("--no-border", [&params] { params.border = false; },
+                         "Do not extract the border of open scans (nor join sharp lines to it)");
 }
 
 SmoothMethod parse_smooth_method(const std::string& word) {
