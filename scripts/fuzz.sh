@@ -27,7 +27,7 @@ for t in "${targets[@]}"; do
   mkdir -p "$dir/corpus/$t"
   echo "== fuzz_$t for ${seconds}s"
   # -malloc_limit_mb: a reader that believes a header count and allocates for it is a bug.
-  if ! "$dir/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=512 \
+  if ! "$dir/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=512 \
        -max_len=65536 -print_final_stats=1 -artifact_prefix="$dir/artifacts/$t-" \
        "$dir/corpus/$t" "tests/fuzz_corpus/$t" > "$dir/fuzz_$t.log" 2>&1; then
     tail -60 "$dir/fuzz_$t.log"
