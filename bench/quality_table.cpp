@@ -46,8 +46,8 @@ int main(int argc, char** argv) {
   Params params;
   params.smooth = smooth == "snap" ? SmoothMethod::snap : smooth == "none" ? SmoothMethod::none : SmoothMethod::taubin;
 
-  std::printf("| shape | sampling | noise | points | large | small | P | R | F1 | chamfer/spacing | endpoints | cycles | curves | seconds |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| shape | sampling | noise | points | large | small | P | R | F1 | chamfer/spacing | border F1 | endpoints | cycles | curves | seconds |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<std::string> stage_rows;
   for (const std::string& shape : shapes)
     for (const std::string& sampling : samplings)
@@ -61,11 +61,20 @@ int main(int argc, char** argv) {
         EvalOptions eval;
         eval.which = CurveKind::sharp;
         const EvalResult e = evaluate_curves(result.curves, s.ground_truth, eval);
-        std::printf("| %s | %s | %s | %zu | %zu | %zu | %.3f | %.3f | %.3f | %.3f | %zu | %zu | %zu | %.2f |\n",
+        std::string border_f1 = "-";  // only for parts with a border
+        for (const Curve& c : s.ground_truth.curves)
+          if (c.kind == CurveKind::border) {
+            eval.which = CurveKind::border;
+            char buf[16];
+            std::snprintf(buf, sizeof buf, "%.3f", evaluate_curves(result.curves, s.ground_truth, eval).f1);
+            border_f1 = buf;
+            break;
+          }
+        std::printf("| %s | %s | %s | %zu | %zu | %zu | %.3f | %.3f | %.3f | %.3f | %s | %zu | %zu | %zu | %.2f |\n",
                     shape.c_str(), sampling.c_str(), noise.c_str(), s.cloud.size(),
                     report.segmentation.clusters_large, report.segmentation.clusters_small, e.precision,
-                    e.recall, e.f1, e.chamfer / s.spacing, report.lines.endpoints, report.lines.cycles,
-                    report.lines.curves, report.timings.total);
+                    e.recall, e.f1, e.chamfer / s.spacing, border_f1.c_str(), report.lines.endpoints,
+                    report.lines.cycles, report.lines.curves, report.timings.total);
         std::fflush(stdout);
         if (stages) {
           std::string row = "| " + shape + " | " + sampling + " | " + noise + " |";

@@ -12,11 +12,12 @@ table=./build/bench/quality_table
   echo "Default parameters, no per-shape tuning. P, R, F1: curve precision, recall and F1 of the"
   echo "sharp lines at the evaluator's default tolerance (2 x spacing); chamfer: mean symmetric"
   echo "distance to the true edges, in units of the point spacing; noise: Gaussian sigma along the"
-  echo "normal in spacings; scanner: density varying 3x in stripes."
+  echo "normal in spacings; scanner: density varying 3x in stripes. Sharp and border lines are"
+  echo "scored apart (the prediction's sharp curves against the sharp GT; border F1 likewise)."
   echo
   echo "## Default smoothing (snap onto the intersection of the fitted faces)"
   echo
-  $table --smooth snap --shapes cube,cylinders,lblock,cone,brick,opencube --noise 0,0.1,0.3 --sampling uniform,scanner --stages
+  $table --smooth snap --shapes cube,cylinders,lblock,cone,brick,opencube,plane --noise 0,0.1,0.3 --sampling uniform,scanner --stages
   echo
   echo "## Taubin smoothing (lambda 0.5, mu -0.53, 20 iterations), for comparison"
   echo
