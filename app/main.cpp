@@ -31,7 +31,7 @@ void remove_temp_files_on_interrupt(int argc, char** argv) {
   const std::string suffix = ".tmp-" + std::to_string(::getpid());
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    for (const char* flag : {"-o", "--output", "--report", "--labels", "--gt"}) {
+    for (const char* flag : {"-o", "--output", "--report", "--labels", "--gt", "--render"}) {
       const std::string f = flag;
       if (a == f && i + 1 < argc) temp_files.push_back(argv[i + 1] + suffix);
       else if (a.rfind(f + "=", 0) == 0) temp_files.push_back(a.substr(f.size() + 1) + suffix);

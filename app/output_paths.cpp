@@ -1,12 +1,11 @@
 #include "output_paths.hpp"
 
+#include "sharplines/atomic_file.hpp"
 #include "sharplines/error.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
-#include <fstream>
-#include <unistd.h>
 
 namespace sharplines::app {
 
@@ -44,25 +43,6 @@ void check_enough_points(const fs::path& input, const PointCloud& cloud) {
                                          std::to_string(minimum));
 }
 
-void write_text_file(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path.string(), "cannot write (output folder missing or not writable)");
-    out << text;
-    out.close();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError(path.string(), "write failed (disk full?)");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError(path.string(), "cannot rename the temporary file into place");
-  }
-}
+void write_text_file(const fs::path& path, const std::string& text) { write_file_atomically(path, text); }
 
 }  // namespace sharplines::app

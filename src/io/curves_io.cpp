@@ -226,7 +226,7 @@ void write_curves(const std::filesystem::path& path, const Curves& curves) {
   if (ext != ".obj" && ext != ".ply")
     throw InputError(path.string(), "unknown line format '" + ext + "' (expected .obj .ply)");
   check_indices(curves);
-  write_atomically(path, ext == ".obj" ? curves_obj(curves) : curves_ply(curves));
+  write_file_atomically(path, ext == ".obj" ? curves_obj(curves) : curves_ply(curves));
 }
 
 Curves read_curves(const std::filesystem::path& path) {

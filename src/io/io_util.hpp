@@ -2,6 +2,7 @@
 // atomic writes, number parsing and formatting.
 #pragma once
 
+#include "sharplines/atomic_file.hpp"
 #include "sharplines/error.hpp"
 #include "sharplines/io.hpp"
 
@@ -41,9 +42,6 @@ class FileBuffer {
 // Throws InputError for a missing, unreadable or empty file.
 FileBuffer read_whole_file(const std::filesystem::path& path);
 
-// Writes `content` to `<target>.tmp-<pid>` and renames it onto `target`; on any failure the
-// temporary file is removed and the target is left as it was.
-void write_atomically(const std::filesystem::path& target, std::string_view content);
 
 // Lower-case extension with its dot (".ply"), or "" when there is none.
 std::string lower_extension(const std::filesystem::path& path);

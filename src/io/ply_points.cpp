@@ -91,7 +91,7 @@ void write_points_ply(const std::filesystem::path& path, const PointCloud& cloud
     if (rgb)
       for (int k = 0; k < 3; ++k) *p++ = static_cast<char>(a.rgb[i][static_cast<std::size_t>(k)]);
   }
-  io_detail::write_atomically(path, out);
+  write_file_atomically(path, out);
 }
 
 }  // namespace sharplines
