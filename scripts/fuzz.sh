@@ -10,6 +10,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
 dir=${FUZZ_BUILD_DIR:-build-fuzz}
+bash scripts/install-deps.sh
 mkdir -p "$dir"
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
   -DCMAKE_CXX_COMPILER=clang++ -DSHARPLINES_FUZZ=ON -DSHARPLINES_TESTS=OFF -DSHARPLINES_BENCH=OFF \

@@ -3,7 +3,8 @@
 # lacks. Run as root (or with sudo). Does nothing when everything is there.
 set -euo pipefail
 packages=(g++ cmake make pkg-config libeigen3-dev libnanoflann-dev libcli11-dev nlohmann-json3-dev
-          libstb-dev libgtest-dev libbenchmark-dev libomp-dev)
+          libstb-dev libgtest-dev libbenchmark-dev libomp-dev
+          clang libclang-rt-14-dev)  # clang: the libFuzzer targets (scripts/fuzz.sh)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
