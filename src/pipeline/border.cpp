@@ -3,7 +3,7 @@
 #include "sharplines/mst.hpp"
 #include "sharplines/prune.hpp"
 
-#include <nanoflann.hpp>
+#include "pipeline/vertex_tree.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,15 +14,6 @@
 namespace sharplines {
 
 namespace {
-
-struct VertexCloud {  // nanoflann adaptor over graph vertex positions
-  const ClusterGraph* g;
-  std::size_t kdtree_get_point_count() const { return g->vertex_count(); }
-  double kdtree_get_pt(std::size_t i, std::size_t dim) const { return g->position[i][static_cast<Eigen::Index>(dim)]; }
-  template <class BBox> bool kdtree_get_bbox(BBox&) const { return false; }
-};
-using VertexTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, VertexCloud>,
-                                                       VertexCloud, 3, std::uint32_t>;
 
 // True when a path of at most `depth` edges links a and b.
 bool within_path(const ClusterGraph& g, std::uint32_t a, std::uint32_t b, int depth,

@@ -1,6 +1,6 @@
 #include "sharplines/close.hpp"
 
-#include <nanoflann.hpp>
+#include "pipeline/vertex_tree.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,15 +9,6 @@
 namespace sharplines {
 
 namespace {
-
-struct VertexCloud {  // nanoflann adaptor over the vertex positions
-  const ClusterGraph* g;
-  std::size_t kdtree_get_point_count() const { return g->vertex_count(); }
-  double kdtree_get_pt(std::size_t i, std::size_t dim) const { return g->position[i][static_cast<Eigen::Index>(dim)]; }
-  template <class BBox> bool kdtree_get_bbox(BBox&) const { return false; }
-};
-using VertexTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, VertexCloud>,
-                                                       VertexCloud, 3, std::uint32_t>;
 
 double edge_length(const ClusterGraph& g, std::uint32_t a, std::uint32_t b) {
   return (g.position[a] - g.position[b]).norm();
