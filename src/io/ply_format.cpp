@@ -120,7 +120,9 @@ bool read_row(Walker& w, const PlyElement& e, const std::vector<int>& slot, doub
     double v;
     if (prop.is_list) {
       if (!w.next(prop.count_type, v)) return false;
-      if (!(v >= 0) || v != static_cast<double>(static_cast<std::uint64_t>(v)))
+      // Range first: casting a double of 2^64 or more to an integer is undefined.
+      if (!(v >= 0) || !(v < 18446744073709551616.0) ||
+          v != static_cast<double>(static_cast<std::uint64_t>(v)))
         throw InputError(file, "bad list length in element '" + e.name + "'");
       if (!w.skip(prop.type, static_cast<std::uint64_t>(v))) return false;
     } else if (slot[p] >= 0 || w.ascii()) {

@@ -247,6 +247,18 @@ TEST(PlyRead, BadHeadersAndDataAreInputErrors) {
   test::expect_input_error([&] { read_points(dir / "x.foo"); }, "unknown point format '.foo' (expected .ply .xyz .txt .csv .pcd .obj)");
 }
 
+// Found by fuzz_ply: in ascii a list count is read as a number, and one of 2^64 or more
+// (1e300, inf) was cast to an integer, which is undefined behaviour.
+TEST(PlyRead, HugeOrNonIntegerListCountsAreRefused) {
+  TempDir dir;
+  const std::string props =
+      "property float x\nproperty float y\nproperty float z\nproperty list uchar uchar l\n";
+  for (const char* count : {"1e300", "18446744073709551616", "inf", "-1", "2.5", "nan"}) {
+    test::write_file(dir / "a.ply", header("ascii", 1, props) + "1 2 3 " + count + " 7\n");
+    test::expect_input_error([&] { read_points(dir / "a.ply"); }, "bad list length");
+  }
+}
+
 TEST(PlyRead, NonFiniteRowsAreDroppedAndCountedOrRefusedWhenStrict) {
   TempDir dir;
   std::string s = header("binary_little_endian", 5, "property double x\nproperty double y\nproperty double z\nproperty uchar sharp\n");
