@@ -5,6 +5,9 @@
 namespace sharplines::app {
 
 void add_graph_options(CLI::App* cmd, Params& params, std::string& smooth) {
+  cmd->add_option("--min-part", params.min_part,
+                  "Parts of the cloud with fewer points are outliers, left out of the lines (0: keep all)")
+      ->capture_default_str();
   cmd->add_option("--dmax", params.d_max, "Branch depth below which side branches are pruned (step 5)")
       ->capture_default_str();
   cmd->add_option("--n", params.n, "Vertices searched around an endpoint when closing (0: automatic)")

@@ -9,6 +9,9 @@ struct Params {
   // Step 1.
   int k = 20;                   // nearest neighbours the Delaunay 1-ring is built from (paper: 20)
   double alpha_max_deg = 8.0;   // max angle between normals of adjacent points of a cluster (paper: 8)
+  // Before step 2: parts of the cloud with fewer points (connected by Delaunay edges of at
+  // most 8 median edge lengths) are outliers and left out (outliers.hpp). 0: keep all.
+  int min_part = 20;
   // Step 5.
   int d_max = 5;                // branch depth, in edges, below which a side branch is pruned (paper: 5)
   // Step 6. 0 means automatic (derived from the graph; see close.hpp for the rule).

@@ -19,6 +19,13 @@ struct Step1Result {
   std::vector<float> variation;         // local normal variation (seed order of the growth)
   Clustering clustering;
   std::vector<std::uint8_t> border;     // 1 for border points (run_pipeline with params.border; else empty)
+  // Per point: the lowest index of a point with the same coordinates (its own index for
+  // most). Empty when no point is repeated. Copies share their first's ring, normal and
+  // cluster; the graph stages count each position once.
+  std::vector<std::uint32_t> first_copy;
+  // Per point: 1 for an outlier (outliers.hpp), left out of steps 2-7 (run_pipeline; empty
+  // when there is none or the rule is off).
+  std::vector<std::uint8_t> outlier;
 };
 
 // Step 1: neighbours, rings, normals, region growing. Fills report.segmentation and the

@@ -21,6 +21,8 @@ struct Report {
   std::string input_file;
   std::size_t input_points = 0;
   std::size_t dropped_non_finite = 0;
+  std::size_t duplicates = 0;   // points repeating an earlier point's coordinates exactly
+  std::size_t outliers = 0;     // points of parts too small to be surface (outliers.hpp)
 
   Params params;          // as resolved (automatic n and d filled in)
   bool n_auto = false;
@@ -36,7 +38,7 @@ struct Report {
   std::vector<StageStats> stages;
 
   struct Timings {              // seconds
-    double read = 0, neighbours = 0, rings = 0, normals = 0, region_growing = 0;
+    double read = 0, neighbours = 0, rings = 0, normals = 0, region_growing = 0, outliers = 0;
     double graph = 0, write = 0, total = 0;
   } timings;
 

@@ -22,6 +22,7 @@ template <class T>
 void Params::validate() const {
   if (k < 3) invalid("--k", "at least 3", k);
   if (!(alpha_max_deg > 0.0 && alpha_max_deg < 90.0)) invalid("--alpha", "between 0 and 90 degrees, exclusive", alpha_max_deg);
+  if (min_part < 0) invalid("--min-part", "at least 0 (0: keep every point)", min_part);
   if (d_max < 1) invalid("--dmax", "at least 1", d_max);
   if (n < 0) invalid("--n", "at least 0 (0: automatic)", n);
   if (d < 0) invalid("--d", "at least 0 (0: automatic)", d);

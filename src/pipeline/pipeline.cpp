@@ -8,8 +8,10 @@
 #include "sharplines/curves.hpp"
 #include "sharplines/extend.hpp"
 #include "sharplines/mst.hpp"
+#include "sharplines/outliers.hpp"
 #include "sharplines/prune.hpp"
 #include "sharplines/smooth.hpp"
+#include "sharplines/subset.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -58,6 +60,41 @@ void count_lines(const ClusterGraph& g, const Curves& curves, Report::Lines& out
   out.length = curves.length();
 }
 
+// Carries what steps 2-7 found on the restricted points back to every point: the border
+// flags, and the regrown clustering (copies take their first's cluster, each outlier a
+// cluster of its own after the others; sizes count every point, as step 1's do).
+void publish_subset(const Step1Subset& subset, Step1Result& full, bool border) {
+  const std::size_t n = full.normals.size();
+  const auto first = [&](std::size_t i) { return full.first_copy.empty() ? i : std::size_t{full.first_copy[i]}; };
+  std::vector<std::uint32_t> kept_index(n, ~0u);
+  for (std::size_t s = 0; s < subset.original.size(); ++s) kept_index[subset.original[s]] = static_cast<std::uint32_t>(s);
+  if (border) {
+    full.border.assign(n, 0);
+    if (!subset.step1.border.empty())
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t s = kept_index[first(i)];
+        if (s != ~0u) full.border[i] = subset.step1.border[s];
+      }
+  }
+  if (full.outlier.empty()) return;  // copies only: step 1's clustering stands
+  Clustering c;
+  c.label.assign(n, -1);
+  c.size.assign(subset.step1.clustering.count(), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t s = kept_index[first(i)];
+    if (s != ~0u) {
+      c.label[i] = subset.step1.clustering.label[s];
+    } else if (first(i) == i) {
+      c.label[i] = static_cast<std::int32_t>(c.size.size());
+      c.size.push_back(0);
+    } else {
+      c.label[i] = c.label[first(i)];  // first(i) < i: labelled already
+    }
+    ++c.size[static_cast<std::size_t>(c.label[i])];
+  }
+  full.clustering = std::move(c);
+}
+
 }  // namespace
 
 PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Report& report) {
@@ -70,7 +107,30 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   const WorkingPoints points = WorkingPoints::from(cloud);
   result.origin = points.origin;
   result.step1 = run_step1(points, params, report);
-  const Step1Result& step1 = result.step1;
+
+  // Steps 2-7 see each position once and no outlier: on a cloud with neither (the usual
+  // case) they see step 1's products themselves; otherwise a restriction of them.
+  const auto t_clean = Clock::now();
+  OutlierParams outlier_params;
+  outlier_params.min_part = static_cast<std::size_t>(params.min_part);
+  result.step1.outlier = find_outliers(points, result.step1.adjacency, result.step1.first_copy, outlier_params);
+  const std::vector<std::uint32_t>& first_copy = result.step1.first_copy;
+  const std::vector<std::uint8_t>& outlier = result.step1.outlier;
+  report.duplicates = report.outliers = 0;
+  for (std::size_t i = 0; i < first_copy.size(); ++i) report.duplicates += first_copy[i] != i;
+  for (std::uint8_t o : outlier) report.outliers += o;
+  Step1Subset subset;
+  const bool restricted = report.duplicates > 0 || report.outliers > 0;
+  if (restricted) {
+    std::vector<std::uint8_t> keep(points.size(), 1);
+    for (std::size_t i = 0; i < first_copy.size(); ++i) keep[i] = first_copy[i] == i;
+    for (std::size_t i = 0; i < outlier.size(); ++i) keep[i] = keep[i] && !outlier[i];
+    // Outliers may have joined a region; copies never change one (they share its normal).
+    subset = restrict_step1(points, result.step1, keep, report.outliers > 0, params.alpha_max_deg);
+  }
+  const WorkingPoints& surface = restricted ? subset.points : points;
+  Step1Result& step1 = restricted ? subset.step1 : result.step1;
+  report.timings.outliers = seconds_since(t_clean);
 
   const auto t_graph = Clock::now();
   report.stages.clear();
@@ -84,7 +144,7 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   result.stages.reserve(6);  // the stage pointers below stay valid
 
   const ClusterGraph* all = timed("G_all", [&] {
-    return build_cluster_graph(points, step1.adjacency, step1.clustering);
+    return build_cluster_graph(surface, step1.adjacency, step1.clustering);
   });
   const ClusterGraph* extended = timed("G_extended", [&] { return extend_graph(*all); });
   const ClusterGraph* tree = timed("G_pruned_mst", [&] { return mst_forest(*extended); });
@@ -105,15 +165,15 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   if (params.border) {
     BorderParams border;
     border.angle_deg = params.border_angle_deg;
-    result.step1.border = detect_border(points, step1.rings, step1.adjacency, step1.normals, step1.clustering, border);
+    step1.border = detect_border(surface, step1.rings, step1.adjacency, step1.normals, step1.clustering, border);
     if (std::find(step1.border.begin(), step1.border.end(), std::uint8_t{1}) != step1.border.end()) {
       BorderLineParams bp;
       bp.d_max = params.d_max;
-      bp.spacing = mean_edge_length(points, step1.adjacency);
-      const ClusterGraph lines = border_lines(points, step1.adjacency, step1.border, bp);
+      bp.spacing = mean_edge_length(surface, step1.adjacency);
+      const ClusterGraph lines = border_lines(surface, step1.adjacency, step1.border, bp);
       std::vector<Vec3> border_points;
-      for (std::size_t i = 0; i < points.size(); ++i)
-        if (step1.border[i]) border_points.push_back(points.p[i].cast<double>());
+      for (std::size_t i = 0; i < surface.size(); ++i)
+        if (step1.border[i]) border_points.push_back(surface.p[i].cast<double>());
       JoinBorderParams join;
       join.reach = (params.d_max + 1) * bp.spacing;  // the gap rule of automatic_close_params
       // The small clusters step 1 leaves along the border lie within about 2 spacings of the
@@ -135,7 +195,7 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
         snap.lambda = params.taubin_lambda;
         snap.mu = params.taubin_mu;
         snap.iterations = params.smooth_iterations;
-        return smooth_snap(*closed, *all, points, step1.adjacency, step1.clustering, snap);
+        return smooth_snap(*closed, *all, surface, step1.adjacency, step1.clustering, snap);
       }
       case SmoothMethod::taubin:
         break;
@@ -143,6 +203,7 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
     return smooth_taubin(*closed, params.taubin_lambda, params.taubin_mu, params.smooth_iterations);
   });
   report.timings.graph = seconds_since(t_graph);
+  if (restricted) publish_subset(subset, result.step1, params.border);
 
   result.curves = to_curves(result.stages.back(), points.origin);
   count_lines(result.stages.back(), result.curves, report.lines);

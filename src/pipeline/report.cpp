@@ -20,7 +20,8 @@ const char* smooth_name(SmoothMethod m) {
 std::string Report::to_json(int indent) const {
   using nlohmann::ordered_json;
   ordered_json j;
-  j["input"] = {{"file", input_file}, {"points", input_points}, {"dropped_non_finite", dropped_non_finite}};
+  j["input"] = {{"file", input_file}, {"points", input_points}, {"dropped_non_finite", dropped_non_finite},
+                {"duplicates", duplicates}, {"outliers", outliers}};
   j["parameters"] = {{"k", params.k},
                      {"alpha_max_deg", params.alpha_max_deg},
                      {"d_max", params.d_max},
@@ -32,6 +33,7 @@ std::string Report::to_json(int indent) const {
                      {"smooth_iterations", params.smooth_iterations},
                      {"border", params.border},
                      {"border_angle_deg", params.border_angle_deg},
+                     {"min_part", params.min_part},
                      {"threads", params.threads}};
   j["segmentation"] = {{"clusters_small", segmentation.clusters_small},
                        {"clusters_large", segmentation.clusters_large},
@@ -46,6 +48,7 @@ std::string Report::to_json(int indent) const {
                   {"rings", timings.rings},
                   {"normals", timings.normals},
                   {"region_growing", timings.region_growing},
+                  {"outliers", timings.outliers},
                   {"graph", timings.graph},
                   {"write", timings.write},
                   {"total", timings.total}};

@@ -313,6 +313,10 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
   t = Clock::now();
   r.rings = to_input_order(rings_m, m);
   rings_m = Adjacency();
+  if (m.has_duplicates) {
+    r.first_copy.resize(n);
+    for (std::size_t i = 0; i < n; ++i) r.first_copy[i] = m.first[m.unique_of[i]];
+  }
   r.adjacency = adjacency_to_input_order(adjacency_m, m);
   adjacency_m = Adjacency();
   rings_time += seconds_since(t);

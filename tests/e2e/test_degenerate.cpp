@@ -107,7 +107,7 @@ TEST(Degenerate, KLargerThanThePointCountIsClampedToAllOtherPoints) {
 // KNOWN FAILURE, disabled so CI stays green (README, "Strange clouds"): step 1 merges exact
 // duplicates, but the cluster graph counts them in cluster sizes and centres of mass, so the
 // small/large split and the representatives move (4000-point cube: 364 vs 362 line vertices).
-TEST(Degenerate, DISABLED_ExactDuplicatesDoNotChangeTheLines) {
+TEST(Degenerate, ExactDuplicatesDoNotChangeTheLines) {
   const SynthShape cube = small_cube();
   PointCloud doubled = cube.cloud;
   // Every third point three more times, interleaved with the rest.
@@ -115,7 +115,14 @@ TEST(Degenerate, DISABLED_ExactDuplicatesDoNotChangeTheLines) {
     for (int c = 0; c < 3; ++c) doubled.points.push_back(cube.cloud.points[i]);
   std::mt19937_64 rng(7);
   std::shuffle(doubled.points.begin(), doubled.points.end(), rng);
-  expect_same_lines(detect(cube.cloud).curves, detect(doubled).curves, 1.0, Vec3::Zero(), 1.0, 1e-6);
+  Report report;
+  const PipelineResult with = run_pipeline(doubled, Params{}, report);
+  expect_same_lines(detect(cube.cloud).curves, with.curves, 1.0, Vec3::Zero(), 1.0, 1e-6);
+  EXPECT_EQ(report.duplicates, doubled.size() - cube.cloud.size());
+  EXPECT_EQ(report.outliers, 0u);
+  // Every copy carries its first's cluster.
+  for (std::size_t i = 0; i < doubled.size(); ++i)
+    EXPECT_EQ(with.step1.clustering.label[i], with.step1.clustering.label[with.step1.first_copy[i]]);
 }
 
 TEST(Degenerate, LargeOffsetGivesTheSameLinesShifted) {
@@ -165,7 +172,7 @@ TEST(Degenerate, SeparatePartsEachGetTheirLines) {
 // KNOWN FAILURE, disabled so CI stays green (README, "Strange clouds"): 40 far outliers
 // around the 4000-point cube become small clusters joined by long edges to each other and to
 // the surface; they put line vertices 4-10 units away and drop F1 from 1 to 0.29.
-TEST(Degenerate, DISABLED_FarOutliersCreateNoLines) {
+TEST(Degenerate, FarOutliersCreateNoLines) {
   const SynthShape cube = small_cube();
   PointCloud noisy = cube.cloud;
   std::mt19937_64 rng(3);
@@ -174,7 +181,15 @@ TEST(Degenerate, DISABLED_FarOutliersCreateNoLines) {
     Vec3 dir(u(rng), u(rng), u(rng));
     noisy.points.push_back(dir.normalized() * (5.0 + 10.0 * std::abs(u(rng))));
   }
-  const Curves found = detect(noisy).curves;
+  Report report;
+  const PipelineResult result = run_pipeline(noisy, Params{}, report);
+  EXPECT_EQ(report.outliers, 40u);
+  ASSERT_EQ(result.step1.outlier.size(), noisy.size());
+  for (std::size_t i = 0; i < noisy.size(); ++i) EXPECT_EQ(result.step1.outlier[i], i >= cube.cloud.size()) << i;
+  // Each outlier is a cluster of its own in the published segmentation.
+  for (std::size_t i = cube.cloud.size(); i < noisy.size(); ++i)
+    EXPECT_EQ(result.step1.clustering.size[static_cast<std::size_t>(result.step1.clustering.label[i])], 1u);
+  const Curves& found = result.curves;
   for (const Vec3& p : found.positions) EXPECT_LE(p.cwiseAbs().maxCoeff(), 0.5 + 0.1) << p.transpose();
   const EvalResult with = evaluate_curves(found, cube.ground_truth);
   const EvalResult without = evaluate_curves(detect(cube.cloud).curves, cube.ground_truth);

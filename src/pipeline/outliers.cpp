@@ -1,0 +1,67 @@
+#include "sharplines/outliers.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
+namespace sharplines {
+
+std::vector<std::uint8_t> find_outliers(const WorkingPoints& points, const Adjacency& adjacency,
+                                        const std::vector<std::uint32_t>& first_copy,
+                                        const OutlierParams& params) {
+  const std::size_t n = points.size();
+  if (adjacency.size() != n || (!first_copy.empty() && first_copy.size() != n))
+    throw std::invalid_argument("find_outliers: points, adjacency and first_copy differ in size");
+  if (params.min_part == 0 || n == 0) return {};
+  auto length2 = [&](std::size_t i, std::uint32_t j) { return (points.p[i] - points.p[j]).squaredNorm(); };
+
+  // Median edge length from the edges of every 8th point (all of them in small clouds):
+  // a deterministic sample of a few hundred thousand edges decides a median well enough.
+  const std::size_t stride = n > 8192 ? 8 : 1;
+  std::vector<float> sample;
+  for (std::size_t i = 0; i < n; i += stride)
+    for (std::uint32_t j : adjacency[i]) {
+      const float l2 = length2(i, j);
+      if (l2 > 0.0f) sample.push_back(l2);  // copies are adjacent to their first: no length
+    }
+  if (sample.empty()) return {};
+  auto mid = sample.begin() + static_cast<std::ptrdiff_t>(sample.size() / 2);
+  std::nth_element(sample.begin(), mid, sample.end());
+  const double cut2 = static_cast<double>(*mid) * params.edge_factor * params.edge_factor;
+  std::vector<float>().swap(sample);
+
+  // Parts: union-find over the edges no longer than the cut (union by index, path halving:
+  // the result is independent of the order in which edges are met).
+  std::vector<std::uint32_t> parent(n);
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto find = [&](std::uint32_t v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t j : adjacency[i]) {
+      if (j <= i || static_cast<double>(length2(i, j)) > cut2) continue;
+      const std::uint32_t a = find(static_cast<std::uint32_t>(i)), b = find(j);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  std::vector<std::uint32_t> part_size(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (first_copy.empty() || first_copy[i] == i) ++part_size[find(static_cast<std::uint32_t>(i))];
+  // The largest part is never an outlier: a cloud smaller than min_part is still a cloud.
+  std::uint32_t largest = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (part_size[i] > part_size[largest]) largest = static_cast<std::uint32_t>(i);
+  std::vector<std::uint8_t> outlier(n, 0);
+  bool any = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t root = find(static_cast<std::uint32_t>(i));
+    if (root != largest && part_size[root] < params.min_part) {
+      outlier[i] = 1;
+      any = true;
+    }
+  }
+  if (!any) return {};
+  return outlier;
+}
+
+}  // namespace sharplines

@@ -1,0 +1,138 @@
+#include "sharplines/subset.hpp"
+
+#include "sharplines/synth.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <random>
+#include <set>
+#include <vector>
+
+using namespace sharplines;
+using V3 = Eigen::Vector3f;
+
+namespace {
+
+struct Cloud {
+  WorkingPoints points;
+  Step1Result step1;
+};
+
+Cloud with_step1(const PointCloud& cloud) {
+  Cloud c;
+  c.points = WorkingPoints::from(cloud);
+  Report report;
+  c.step1 = run_step1(c.points, Params{}, report);
+  return c;
+}
+
+PointCloud cube_cloud(std::size_t n) {
+  SynthOptions o;
+  o.points = n;
+  return generate_shape("cube", o).cloud;
+}
+
+bool is_symmetric(const Adjacency& a) {
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::uint32_t j : a[i]) {
+      const auto r = a[j];
+      if (!std::binary_search(r.begin(), r.end(), static_cast<std::uint32_t>(i))) return false;
+    }
+  return true;
+}
+
+}  // namespace
+
+TEST(Subset, KeepingEveryPointChangesNothing) {
+  const Cloud c = with_step1(cube_cloud(3000));
+  const Step1Subset s = restrict_step1(c.points, c.step1, std::vector<std::uint8_t>(c.points.size(), 1), false, 8.0);
+  EXPECT_EQ(s.points.p, c.points.p);
+  EXPECT_EQ(s.step1.rings.offsets, c.step1.rings.offsets);
+  EXPECT_EQ(s.step1.rings.indices, c.step1.rings.indices);
+  EXPECT_EQ(s.step1.adjacency.indices, c.step1.adjacency.indices);
+  EXPECT_EQ(s.step1.clustering.label, c.step1.clustering.label);
+  EXPECT_EQ(s.step1.clustering.size, c.step1.clustering.size);
+  const Step1Subset regrown = restrict_step1(c.points, c.step1, std::vector<std::uint8_t>(c.points.size(), 1), true, 8.0);
+  // Regrown over input order, not step 1's Morton order: ties between equally flat seeds
+  // may go another way, but the faces are the same six.
+  auto large_sizes = [](const Clustering& cl) {
+    std::multiset<std::uint32_t> out;
+    for (std::uint32_t size : cl.size)
+      if (size * cl.count() >= cl.label.size()) out.insert(size);
+    return out;
+  };
+  EXPECT_EQ(large_sizes(regrown.step1.clustering).size(), 6u);
+  EXPECT_EQ(large_sizes(regrown.step1.clustering), large_sizes(c.step1.clustering));
+}
+
+TEST(Subset, DroppedPointsLeaveNoTraceAndTheRestIsRenumbered) {
+  const Cloud c = with_step1(cube_cloud(3000));
+  std::vector<std::uint8_t> keep(c.points.size(), 1);
+  std::mt19937 rng(1);
+  for (std::size_t i = 0; i < keep.size(); ++i) keep[i] = rng() % 4 != 0;
+  const Step1Subset s = restrict_step1(c.points, c.step1, keep, false, 8.0);
+  const std::size_t m = static_cast<std::size_t>(std::count(keep.begin(), keep.end(), std::uint8_t{1}));
+  ASSERT_EQ(s.points.size(), m);
+  ASSERT_EQ(s.original.size(), m);
+  EXPECT_TRUE(std::is_sorted(s.original.begin(), s.original.end()));
+  EXPECT_TRUE(is_symmetric(s.step1.adjacency));
+  std::size_t total = 0;
+  for (std::uint32_t size : s.step1.clustering.size) {
+    EXPECT_GT(size, 0u);  // clusters left empty are gone
+    total += size;
+  }
+  EXPECT_EQ(total, m);
+  for (std::size_t a = 0; a < m; ++a) {
+    EXPECT_EQ(s.points.p[a], c.points.p[s.original[a]]);
+    EXPECT_EQ(s.step1.normals[a], c.step1.normals[s.original[a]]);
+    // Each kept neighbour of the original point, and only those, renumbered.
+    std::vector<std::uint32_t> expected;
+    for (std::uint32_t j : c.step1.adjacency[s.original[a]])
+      if (keep[j]) expected.push_back(static_cast<std::uint32_t>(std::lower_bound(s.original.begin(), s.original.end(), j) - s.original.begin()));
+    const auto got = s.step1.adjacency[a];
+    EXPECT_EQ(std::vector<std::uint32_t>(got.begin(), got.end()), expected);
+    // Same cluster before and after, in both directions.
+    for (std::size_t b : {std::size_t{0}, m / 2, m - 1})
+      EXPECT_EQ(s.step1.clustering.label[a] == s.step1.clustering.label[b],
+                c.step1.clustering.label[s.original[a]] == c.step1.clustering.label[s.original[b]]);
+  }
+}
+
+TEST(Subset, FirstCopiesGiveTheStepOneProductsOfTheCloudWithoutCopies) {
+  const PointCloud clean = cube_cloud(4000);
+  PointCloud doubled = clean;
+  for (std::size_t i = 0; i < clean.size(); i += 2) doubled.points.push_back(clean.points[i]);
+  std::mt19937_64 rng(3);
+  std::shuffle(doubled.points.begin(), doubled.points.end(), rng);
+  const Cloud a = with_step1(clean);
+  const Cloud b = with_step1(doubled);
+  ASSERT_EQ(b.step1.first_copy.size(), doubled.size());
+  std::vector<std::uint8_t> keep(doubled.size());
+  for (std::size_t i = 0; i < keep.size(); ++i) keep[i] = b.step1.first_copy[i] == i;
+  const Step1Subset s = restrict_step1(b.points, b.step1, keep, false, 8.0);
+  ASSERT_EQ(s.points.size(), clean.size());
+  // Match points by position, then compare rings and cluster sizes point by point.
+  std::map<std::array<float, 3>, std::uint32_t> index_in_a;
+  for (std::size_t i = 0; i < a.points.size(); ++i)
+    index_in_a[{a.points.p[i].x(), a.points.p[i].y(), a.points.p[i].z()}] = static_cast<std::uint32_t>(i);
+  auto to_a = [&](const Step1Subset& sub, std::uint32_t v) {
+    const V3& q = sub.points.p[v];
+    return index_in_a.at({q.x(), q.y(), q.z()});
+  };
+  ASSERT_EQ(s.step1.clustering.count(), a.step1.clustering.count());
+  for (std::uint32_t v = 0; v < s.points.size(); ++v) {
+    const std::uint32_t u = to_a(s, v);
+    std::set<std::uint32_t> ring_s, ring_a(a.step1.rings[u].begin(), a.step1.rings[u].end());
+    for (std::uint32_t w : s.step1.rings[v]) ring_s.insert(to_a(s, w));
+    EXPECT_EQ(ring_s, ring_a) << v;
+    EXPECT_EQ(s.step1.clustering.size[static_cast<std::size_t>(s.step1.clustering.label[v])],
+              a.step1.clustering.size[static_cast<std::size_t>(a.step1.clustering.label[u])]);
+  }
+}
+
+TEST(Subset, MismatchedSizesThrow) {
+  const Cloud c = with_step1(cube_cloud(500));
+  EXPECT_THROW(restrict_step1(c.points, c.step1, std::vector<std::uint8_t>(3, 1), false, 8.0), std::invalid_argument);
+}
