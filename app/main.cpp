@@ -2,6 +2,7 @@
 // Exit codes: 0 done, 2 bad input or usage, 1 internal failure, 130 interrupted (README).
 #include "commands.hpp"
 
+#include "sharplines/atomic_file.hpp"
 #include "sharplines/error.hpp"
 
 #include <csignal>
@@ -9,34 +10,22 @@
 #include <exception>
 #include <iostream>
 #include <new>
-#include <string>
-#include <vector>
 
 #include <unistd.h>
 
 namespace {
 
 // Ctrl-C (or SIGTERM) in the middle of a run: every writer writes `<target>.tmp-<pid>` and
-// renames it when complete, so the only partial files are those temporary ones. Their names
-// are known from the command line before anything runs; the handler removes them (unlink is
-// async-signal-safe) and exits with 130, leaving earlier outputs as they were.
-std::vector<std::string> temp_files;
-
+// renames it when complete (atomic_file.hpp), so the only partial files are those temporary
+// ones, whatever the output (lines, report, labels, --stages, --render). The handler removes
+// those in flight (unlink is async-signal-safe) and exits with 130, leaving earlier outputs
+// as they were.
 extern "C" void on_interrupt(int) {
-  for (const std::string& t : temp_files) ::unlink(t.c_str());
+  sharplines::remove_in_flight_temp_files();
   ::_exit(130);
 }
 
-void remove_temp_files_on_interrupt(int argc, char** argv) {
-  const std::string suffix = ".tmp-" + std::to_string(::getpid());
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    for (const char* flag : {"-o", "--output", "--report", "--labels", "--gt", "--render"}) {
-      const std::string f = flag;
-      if (a == f && i + 1 < argc) temp_files.push_back(argv[i + 1] + suffix);
-      else if (a.rfind(f + "=", 0) == 0) temp_files.push_back(a.substr(f.size() + 1) + suffix);
-    }
-  }
+void exit_cleanly_on_interrupt() {
   for (int sig : {SIGINT, SIGTERM}) {
     // A signal ignored by whoever started us (nohup, a background job) stays ignored.
     if (std::signal(sig, on_interrupt) == SIG_IGN) std::signal(sig, SIG_IGN);
@@ -54,7 +43,7 @@ int main(int argc, char** argv) {
   sharplines::app::add_segment(app);
   sharplines::app::add_detect(app);
   sharplines::app::add_render(app);
-  remove_temp_files_on_interrupt(argc, argv);
+  exit_cleanly_on_interrupt();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -99,22 +99,33 @@ TEST(ExitCodes, InternalFailureIsOne) {
   EXPECT_FALSE(std::filesystem::exists(dir / "lines.obj"));
 }
 
-// Ctrl-C: exit 130, the temporary file of an output being written is removed, and earlier
-// results are left as they were.
+// Ctrl-C: exit 130, no temporary file left behind, and every output either as it was or
+// complete. The signal comes at several moments of a run that writes every kind of output
+// (lines, report, labels, --stages, --render), some of them while one is being written.
 TEST(ExitCodes, InterruptedIsOneHundredThirtyAndLeavesNoPartialOutput) {
   TempDir dir;
-  ASSERT_EQ(run_cli("generate cube -o c.ply --gt c.obj --points 400000", dir).exit_code, 0);
-  std::ofstream(dir / "lines.obj") << "keep me\n";
-  // The stand-in for an output being written when the signal comes: the name the writers
-  // use, `<target>.tmp-<pid>`.
-  ASSERT_EQ(run_script(dir, "set -m  # job control: the background job gets SIGINT like a foreground one\n'" SHARPLINES_CLI "' detect c.ply -o lines.obj --report r.json > out.txt 2> err.txt &\n"
-                            "pid=$!; touch lines.obj.tmp-$pid; sleep 0.3; kill -INT $pid; wait $pid; echo $? > code.txt"),
-            0);
-  EXPECT_EQ(slurp(dir / "code.txt"), "130\n") << slurp(dir / "err.txt");
-  EXPECT_EQ(slurp(dir / "lines.obj"), "keep me\n");
-  EXPECT_FALSE(std::filesystem::exists(dir / "r.json"));
-  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
-    EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+  ASSERT_EQ(run_cli("generate cube -o c.ply --gt c.obj --points 300000", dir).exit_code, 0);
+  std::filesystem::create_directory(dir / "stages");
+  int interrupted = 0;
+  for (const char* delay : {"0.2", "0.5", "0.8", "1.1", "1.4", "1.7", "2.0", "2.5"}) {
+    SCOPED_TRACE(delay);
+    std::ofstream(dir / "lines.obj") << "keep me\n";
+    ASSERT_EQ(run_script(dir, std::string("set -m  # job control: the background job gets SIGINT like a foreground one\n'") +
+                                  SHARPLINES_CLI + "' detect c.ply -o lines.obj --report r.json --labels l.ply --stages stages"
+                                  " --render sheet.png > out.txt 2> err.txt &\npid=$!; sleep " + delay +
+                                  "; kill -INT $pid; wait $pid; echo $? > code.txt"),
+              0);
+    const std::string code = slurp(dir / "code.txt");
+    ASSERT_TRUE(code == "130\n" || code == "0\n") << code << slurp(dir / "err.txt");
+    if (code == "130\n") {
+      ++interrupted;
+      const std::string lines = slurp(dir / "lines.obj");
+      EXPECT_TRUE(lines == "keep me\n" || lines.rfind("# sharplines", 0) == 0) << lines.substr(0, 40);
+    }
+    for (const auto& e : std::filesystem::recursive_directory_iterator(dir.path()))
+      EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+  }
+  EXPECT_GT(interrupted, 0);
 }
 
 }  // namespace
