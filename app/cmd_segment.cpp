@@ -6,6 +6,7 @@
 #include "step1_options.hpp"
 
 #include "sharplines/io.hpp"
+#include "sharplines/noise.hpp"
 #include "sharplines/pipeline.hpp"
 #include "sharplines/resources.hpp"
 
@@ -46,7 +47,8 @@ void run_segment(const SegmentArgs& a) {
   check_memory(a.input, cloud.size(), a.params);
 
   const WorkingPoints points = WorkingPoints::from(cloud);
-  const Step1Result step1 = run_step1(points, a.params, report);
+  Step1Result step1 = run_step1(points, a.params, report);
+  adapt_step1_to_noise(points, step1, a.params, report);
 
   t = std::chrono::steady_clock::now();
   write_points_ply(a.output, cloud, segmentation_attributes(step1));

@@ -46,8 +46,8 @@ int main(int argc, char** argv) {
   Params params;
   params.smooth = smooth == "snap" ? SmoothMethod::snap : smooth == "none" ? SmoothMethod::none : SmoothMethod::taubin;
 
-  std::printf("| shape | sampling | noise | points | large | small | P | R | F1 | chamfer/spacing | border F1 | endpoints | cycles | curves | seconds |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| shape | sampling | noise | est. noise | alpha | points | large | small | P | R | F1 | chamfer/spacing | border F1 | endpoints | cycles | curves | seconds |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<std::string> stage_rows;
   for (const std::string& shape : shapes)
     for (const std::string& sampling : samplings)
@@ -70,8 +70,10 @@ int main(int argc, char** argv) {
             border_f1 = buf;
             break;
           }
-        std::printf("| %s | %s | %s | %zu | %zu | %zu | %.3f | %.3f | %.3f | %.3f | %s | %zu | %zu | %zu | %.2f |\n",
-                    shape.c_str(), sampling.c_str(), noise.c_str(), s.cloud.size(),
+        // The estimate in units of the true spacing, beside the true noise.
+        std::printf("| %s | %s | %s | %.3f | %.1f | %zu | %zu | %zu | %.3f | %.3f | %.3f | %.3f | %s | %zu | %zu | %zu | %.2f |\n",
+                    shape.c_str(), sampling.c_str(), noise.c_str(), report.measure.noise / s.spacing,
+                    report.measure.alpha_deg, s.cloud.size(),
                     report.segmentation.clusters_large, report.segmentation.clusters_small, e.precision,
                     e.recall, e.f1, e.chamfer / s.spacing, border_f1.c_str(), report.lines.endpoints,
                     report.lines.cycles, report.lines.curves, report.timings.total);

@@ -14,10 +14,13 @@ table=./build/bench/quality_table
   echo "distance to the true edges, in units of the point spacing; noise: Gaussian sigma along the"
   echo "normal in spacings; scanner: density varying 3x in stripes. Sharp and border lines are"
   echo "scored apart (the prediction's sharp curves against the sharp GT; border F1 likewise)."
+  echo "est. noise: the noise sharplines measured (report \`measure.noise\`), in true spacings;"
+  echo "alpha: the growth threshold it used (8 on clean clouds; derived from the normal noise on"
+  echo "noisy ones, where normals are refitted and filtered: noise.hpp)."
   echo
   echo "## Default smoothing (snap onto the intersection of the fitted faces)"
   echo
-  $table --smooth snap --shapes cube,cylinders,lblock,cone,brick,opencube,plane --noise 0,0.1,0.3 --sampling uniform,scanner --stages
+  $table --smooth snap --shapes cube,cylinders,lblock,cone,brick,opencube,plane --noise 0,0.1,0.3,0.6,1.0 --sampling uniform,scanner --stages
   echo
   echo "## Taubin smoothing (lambda 0.5, mu -0.53, 20 iterations), for comparison"
   echo

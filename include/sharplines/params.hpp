@@ -9,6 +9,13 @@ struct Params {
   // Step 1.
   int k = 20;                   // nearest neighbours the Delaunay 1-ring is built from (paper: 20)
   double alpha_max_deg = 8.0;   // max angle between normals of adjacent points of a cluster (paper: 8)
+  // Noisy clouds (noise.hpp): when the estimated noise is above noise_threshold spacings,
+  // normals are refitted to the normal_support-ring, filtered by normal_iterations bilateral
+  // passes, and (alpha_auto) alpha is derived from the normal noise left, at most alpha_max_deg.
+  double noise_threshold = 0.05;  // negative: never (the paper's step 1 on every cloud)
+  int normal_support = 3;
+  int normal_iterations = 20;
+  bool alpha_auto = true;         // false: alpha_max_deg exactly, noisy or not (--alpha sets it)
   // Before step 2: parts of the cloud with fewer points (connected by Delaunay edges of at
   // most 8 median edge lengths) are outliers and left out (outliers.hpp). 0: keep all.
   int min_part = 20;

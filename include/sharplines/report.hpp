@@ -35,6 +35,15 @@ struct Report {
     double ring_avg_size = 0.0;   // mean number of Delaunay neighbours per point
   } segmentation;
 
+  struct Measure {               // noise.hpp: the cloud as measured, and what was done about it
+    double spacing = 0, noise = 0, noise_ratio = 0;  // in input units; ratio = noise / spacing
+    double neighbour_angle_deg = 0;   // median angle between adjacent step-1 normals
+    bool filtered = false;            // noise above the threshold: normals refitted and filtered
+    double fitted_angle_deg = 0;      // ... after the wider fit
+    double filtered_angle_deg = 0;    // ... after the bilateral passes
+    double alpha_deg = 0;             // the growth threshold of the segmentation the lines use
+  } measure;
+
   std::vector<StageStats> stages;
 
   struct Timings {              // seconds

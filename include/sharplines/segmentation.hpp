@@ -3,6 +3,7 @@
 #pragma once
 
 #include "sharplines/graph.hpp"
+#include "sharplines/report.hpp"
 #include "sharplines/types.hpp"
 
 #include <Eigen/Core>
@@ -29,5 +30,9 @@ Adjacency symmetrise(const Adjacency& rings);
 // Output:  labels 0 .. count-1 numbered in seed order, and the size of each cluster
 Clustering grow_regions(const Adjacency& adjacency, std::span<const Eigen::Vector3f> normals,
                         std::span<const float> variation, double alpha_max_deg);
+
+// The report's summary of a clustering: large (size >= mean) and small cluster counts, the
+// mean size of the small ones, and the mean ring size.
+Report::Segmentation segmentation_stats(const Clustering& clustering, const Adjacency& rings);
 
 }  // namespace sharplines

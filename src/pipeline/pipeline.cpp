@@ -6,6 +6,7 @@
 #include "sharplines/close.hpp"
 #include "sharplines/cluster_graph.hpp"
 #include "sharplines/curves.hpp"
+#include "sharplines/noise.hpp"
 #include "sharplines/extend.hpp"
 #include "sharplines/mst.hpp"
 #include "sharplines/outliers.hpp"
@@ -60,10 +61,10 @@ void count_lines(const ClusterGraph& g, const Curves& curves, Report::Lines& out
   out.length = curves.length();
 }
 
-// Carries what steps 2-7 found on the restricted points back to every point: the border
-// flags, and the regrown clustering (copies take their first's cluster, each outlier a
-// cluster of its own after the others; sizes count every point, as step 1's do).
-void publish_subset(const Step1Subset& subset, Step1Result& full, bool border) {
+// Carries what was found on the restricted points back to every point: the border flags,
+// the filtered normals, and the regrown clustering (copies take their first's cluster, each
+// outlier a cluster of its own after the others; sizes count every point, as step 1's do).
+void publish_subset(const Step1Subset& subset, Step1Result& full, bool border, bool regrown, bool filtered) {
   const std::size_t n = full.normals.size();
   const auto first = [&](std::size_t i) { return full.first_copy.empty() ? i : std::size_t{full.first_copy[i]}; };
   std::vector<std::uint32_t> kept_index(n, ~0u);
@@ -76,7 +77,15 @@ void publish_subset(const Step1Subset& subset, Step1Result& full, bool border) {
         if (s != ~0u) full.border[i] = subset.step1.border[s];
       }
   }
-  if (full.outlier.empty()) return;  // copies only: step 1's clustering stands
+  if (filtered)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t s = kept_index[first(i)];
+      if (s != ~0u) {
+        full.normals[i] = subset.step1.normals[s];
+        full.variation[i] = subset.step1.variation[s];
+      }
+    }
+  if (!regrown) return;  // copies only: step 1's clustering stands
   Clustering c;
   c.label.assign(n, -1);
   c.size.assign(subset.step1.clustering.count(), 0);
@@ -131,6 +140,9 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   const WorkingPoints& surface = restricted ? subset.points : points;
   Step1Result& step1 = restricted ? subset.step1 : result.step1;
   report.timings.outliers = seconds_since(t_clean);
+
+  // Noisy clouds: wider, filtered normals and a regrown segmentation (noise.hpp).
+  adapt_step1_to_noise(surface, step1, params, report);
 
   const auto t_graph = Clock::now();
   report.stages.clear();
@@ -203,7 +215,9 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
     return smooth_taubin(*closed, params.taubin_lambda, params.taubin_mu, params.smooth_iterations);
   });
   report.timings.graph = seconds_since(t_graph);
-  if (restricted) publish_subset(subset, result.step1, params.border);
+  if (restricted)
+    publish_subset(subset, result.step1, params.border, report.outliers > 0 || report.measure.filtered,
+                   report.measure.filtered);
 
   result.curves = to_curves(result.stages.back(), points.origin);
   count_lines(result.stages.back(), result.curves, report.lines);

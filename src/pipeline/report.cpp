@@ -34,11 +34,23 @@ std::string Report::to_json(int indent) const {
                      {"border", params.border},
                      {"border_angle_deg", params.border_angle_deg},
                      {"min_part", params.min_part},
+                     {"noise_threshold", params.noise_threshold},
+                     {"normal_support", params.normal_support},
+                     {"normal_iterations", params.normal_iterations},
+                     {"alpha_auto", params.alpha_auto},
                      {"threads", params.threads}};
   j["segmentation"] = {{"clusters_small", segmentation.clusters_small},
                        {"clusters_large", segmentation.clusters_large},
                        {"small_avg_size", segmentation.small_avg_size},
                        {"ring_avg_size", segmentation.ring_avg_size}};
+  j["measure"] = {{"spacing", measure.spacing},
+                  {"noise", measure.noise},
+                  {"noise_ratio", measure.noise_ratio},
+                  {"neighbour_angle_deg", measure.neighbour_angle_deg},
+                  {"filtered", measure.filtered},
+                  {"fitted_angle_deg", measure.fitted_angle_deg},
+                  {"filtered_angle_deg", measure.filtered_angle_deg},
+                  {"alpha_deg", measure.alpha_deg}};
   ordered_json stage_list = ordered_json::array();
   for (const StageStats& s : stages)
     stage_list.push_back({{"name", s.name}, {"vertices", s.vertices}, {"edges", s.edges}, {"seconds", s.seconds}});

@@ -101,4 +101,23 @@ Clustering grow_regions(const Adjacency& adjacency, std::span<const Eigen::Vecto
   return c;
 }
 
+Report::Segmentation segmentation_stats(const Clustering& clustering, const Adjacency& rings) {
+  Report::Segmentation seg;
+  const std::size_t n = clustering.label.size();
+  if (n == 0 || clustering.count() == 0) return seg;
+  const double mean = static_cast<double>(n) / static_cast<double>(clustering.count());
+  std::size_t small_points = 0;
+  for (std::uint32_t s : clustering.size) {
+    if (static_cast<double>(s) >= mean) {
+      ++seg.clusters_large;
+    } else {
+      ++seg.clusters_small;
+      small_points += s;
+    }
+  }
+  seg.small_avg_size = seg.clusters_small ? static_cast<double>(small_points) / static_cast<double>(seg.clusters_small) : 0.0;
+  seg.ring_avg_size = static_cast<double>(rings.indices.size()) / static_cast<double>(n);
+  return seg;
+}
+
 }  // namespace sharplines

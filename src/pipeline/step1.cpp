@@ -327,20 +327,7 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
   report.timings.normals = normals_time + pass * part_normal / parts;
   report.timings.region_growing = growing_time;
 
-  auto& seg = report.segmentation;
-  seg = {};
-  const double mean = static_cast<double>(n) / static_cast<double>(r.clustering.count());
-  std::size_t small_points = 0;
-  for (std::uint32_t s : r.clustering.size) {
-    if (static_cast<double>(s) >= mean) {
-      ++seg.clusters_large;
-    } else {
-      ++seg.clusters_small;
-      small_points += s;
-    }
-  }
-  seg.small_avg_size = seg.clusters_small ? static_cast<double>(small_points) / static_cast<double>(seg.clusters_small) : 0.0;
-  seg.ring_avg_size = static_cast<double>(r.rings.indices.size()) / static_cast<double>(n);
+  report.segmentation = segmentation_stats(r.clustering, r.rings);
   return r;
 }
 

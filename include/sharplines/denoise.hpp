@@ -1,0 +1,39 @@
+// Normals that survive noise, for the region growing of noisy scans. The 1-ring normal of
+// the method is fitted to about 7 points within one spacing: at a noise of 0.3 spacing
+// adjacent normals already differ by a median 18 degrees (measured on the generated parts),
+// far above the growth threshold of 8, and step 1 shatters every face. Here the normal is
+// first fitted to a wider neighbourhood (the s-ring), then sharpened back towards the creases
+// by bilateral filtering over the adjacency: each normal becomes the mean of its neighbours'
+// normals weighted by how close they are to it in angle, so faces average out and normals
+// across a crease, far apart in angle, do not mix.
+#pragma once
+
+#include "sharplines/types.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace sharplines {
+
+struct NormalFilterParams {
+  int support_rings = 2;   // the plane is fitted to the point and its s-ring (1: the 1-ring)
+  int iterations = 5;      // bilateral passes (0: none)
+  double range_deg = 20;   // angular width of the bilateral weight exp(-(angle / range)^2)
+};
+
+// Inputs:  points     working points (P)
+//          adjacency  symmetric point adjacency (step 1)
+// Outputs: normals    P unit normals (replaced)
+//          variation  P surface variations of the wider fit (the seed order of the growth)
+// Deterministic: every pass reads the previous pass only, whatever the thread count.
+void filter_normals(const WorkingPoints& points, const Adjacency& adjacency, const NormalFilterParams& params,
+                    std::vector<Eigen::Vector3f>& normals, std::vector<float>& variation);
+
+// The median angle, in degrees, between the normals of adjacent points, over every
+// (P / max_samples)-th point's edges: the normal noise on faces (creases are a minority).
+double median_neighbour_angle_deg(const std::vector<Eigen::Vector3f>& normals, const Adjacency& adjacency,
+                                  std::size_t max_samples = 20000);
+
+}  // namespace sharplines

@@ -1,0 +1,27 @@
+// Step 1 on noisy clouds. The method as published assumes clean points: with Gaussian noise
+// of 0.3 spacing along the normal, adjacent 1-ring normals differ by a median 18 degrees
+// and the 8-degree region growing shatters every face (docs/QUALITY.md, first table of the
+// issue). This stage measures the cloud (measure.hpp) and, when its noise is above
+// params.noise_threshold spacings, replaces step 1's normals by wider, filtered ones
+// (denoise.hpp), derives the growth threshold from the normal noise that remains, and grows
+// the regions again. Clean clouds (noise at or below the threshold) are left exactly as
+// step 1 made them.
+//
+// The rule (measured on the generated parts at noise 0.1 to 1.0 spacing; the alternatives
+// tried are in the README):
+//   normals:   plane fit to the 3-ring, then 20 bilateral passes with an angular width equal
+//              to the median angle between adjacent fitted normals;
+//   alpha:     clamp(6 x the median adjacent angle after filtering, 5, params.alpha_max_deg)
+//              degrees, or params.alpha_max_deg when !params.alpha_auto.
+#pragma once
+
+#include "sharplines/pipeline.hpp"
+
+namespace sharplines {
+
+// Inputs:  points  working points (P); step1: step 1's products over them
+// Output:  step1.normals, variation and clustering replaced when the cloud is noisy;
+//          report.measure filled in every case.
+void adapt_step1_to_noise(const WorkingPoints& points, Step1Result& step1, const Params& params, Report& report);
+
+}  // namespace sharplines

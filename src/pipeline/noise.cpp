@@ -1,0 +1,41 @@
+#include "sharplines/noise.hpp"
+
+#include "sharplines/denoise.hpp"
+#include "sharplines/measure.hpp"
+#include "sharplines/segmentation.hpp"
+
+#include <algorithm>
+
+namespace sharplines {
+
+void adapt_step1_to_noise(const WorkingPoints& points, Step1Result& step1, const Params& params, Report& report) {
+  Report::Measure& out = report.measure;
+  out = {};
+  const CloudMeasure m = measure_cloud(points, step1.adjacency);
+  out.spacing = m.spacing;
+  out.noise = m.noise;
+  out.noise_ratio = m.spacing > 0 ? m.noise / m.spacing : 0.0;
+  out.alpha_deg = params.alpha_max_deg;
+  out.neighbour_angle_deg = median_neighbour_angle_deg(step1.normals, step1.adjacency);
+  if (params.noise_threshold < 0 || !(out.noise_ratio > params.noise_threshold)) return;
+
+  // The wider fit first, alone: its remaining noise sets the bilateral width.
+  NormalFilterParams filter;
+  filter.support_rings = params.normal_support;
+  filter.iterations = 0;
+  filter_normals(points, step1.adjacency, filter, step1.normals, step1.variation);
+  out.fitted_angle_deg = median_neighbour_angle_deg(step1.normals, step1.adjacency);
+  filter.support_rings = 0;
+  filter.iterations = params.normal_iterations;
+  filter.range_deg = std::max(out.fitted_angle_deg, 0.1);
+  filter_normals(points, step1.adjacency, filter, step1.normals, step1.variation);
+  out.filtered_angle_deg = median_neighbour_angle_deg(step1.normals, step1.adjacency);
+  out.filtered = true;
+  out.alpha_deg = params.alpha_auto ? std::clamp(6.0 * out.filtered_angle_deg, std::min(5.0, params.alpha_max_deg),
+                                                 params.alpha_max_deg)
+                                    : params.alpha_max_deg;
+  step1.clustering = grow_regions(step1.adjacency, step1.normals, step1.variation, out.alpha_deg);
+  report.segmentation = segmentation_stats(step1.clustering, step1.rings);
+}
+
+}  // namespace sharplines

@@ -1,0 +1,84 @@
+// Noisy clouds (issue: real scans): the targets that hold reliably, at default parameters.
+// The full table, noise 0 to 1 spacing, is docs/QUALITY.md (scripts/quality.sh).
+#include "sharplines/eval.hpp"
+#include "sharplines/pipeline.hpp"
+#include "sharplines/synth.hpp"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using namespace sharplines;
+
+struct Detection {
+  Report report;
+  PipelineResult result;
+  EvalResult eval;
+  double spacing = 0;
+};
+
+Detection detect(const std::string& shape, double noise, Sampling sampling = Sampling::uniform, Params params = {}) {
+  SynthOptions o;
+  o.noise = noise;
+  o.sampling = sampling;
+  const SynthShape s = generate_shape(shape, o);
+  Detection r;
+  r.result = run_pipeline(s.cloud, params, r.report);
+  EvalOptions e;
+  e.which = CurveKind::sharp;
+  r.eval = evaluate_curves(r.result.curves, s.ground_truth, e);
+  r.spacing = s.spacing;
+  return r;
+}
+
+}  // namespace
+
+TEST(Noise, AtAThirdOfTheSpacingCubeCylindersAndLBlockAreFoundAndClosed) {
+  for (const char* shape : {"cube", "cylinders", "lblock"}) {
+    SCOPED_TRACE(shape);
+    const Detection r = detect(shape, 0.3);
+    EXPECT_TRUE(r.report.measure.filtered);
+    EXPECT_GE(r.eval.f1, 0.9);
+    EXPECT_EQ(r.report.lines.endpoints, 0u);
+  }
+}
+
+TEST(Noise, TheEstimateIsWithinThirtyPercentOfTheTruth) {
+  for (double noise : {0.1, 0.3, 1.0}) {
+    SCOPED_TRACE(noise);
+    const Detection r = detect("cube", noise);
+    EXPECT_NEAR(r.report.measure.noise / (noise * r.spacing), 1.0, 0.3);
+  }
+}
+
+TEST(Noise, CleanCloudsTakeThePapersPathExactly) {
+  for (const char* shape : {"cube", "cylinders", "cone"}) {
+    SCOPED_TRACE(shape);
+    const Detection with = detect(shape, 0.0);
+    EXPECT_FALSE(with.report.measure.filtered);
+    EXPECT_EQ(with.report.measure.alpha_deg, 8.0);
+    Params never;
+    never.noise_threshold = -1;
+    const Detection without = detect(shape, 0.0, Sampling::uniform, never);
+    EXPECT_EQ(with.result.step1.clustering.label, without.result.step1.clustering.label);
+    ASSERT_EQ(with.result.curves.positions.size(), without.result.curves.positions.size());
+    for (std::size_t i = 0; i < with.result.curves.positions.size(); ++i)
+      EXPECT_EQ(with.result.curves.positions[i], without.result.curves.positions[i]);
+  }
+}
+
+TEST(Noise, ScannerSamplingMatchesUniformOnCleanParts) {
+  for (const char* shape : {"cube", "cylinders", "lblock"}) {
+    SCOPED_TRACE(shape);
+    EXPECT_NEAR(detect(shape, 0.0, Sampling::scanner).eval.f1, detect(shape, 0.0).eval.f1, 0.03);
+  }
+}
+
+TEST(Noise, AlphaGivenOnTheCommandLineIsUsedAsIs) {
+  Params fixed;
+  fixed.alpha_max_deg = 8.0;
+  fixed.alpha_auto = false;
+  const Detection r = detect("cube", 0.3, Sampling::uniform, fixed);
+  EXPECT_TRUE(r.report.measure.filtered);
+  EXPECT_EQ(r.report.measure.alpha_deg, 8.0);
+}

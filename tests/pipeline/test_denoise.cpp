@@ -1,0 +1,124 @@
+#include "sharplines/denoise.hpp"
+
+#include "sharplines/normals.hpp"
+#include "sharplines/pipeline.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+using namespace sharplines;
+using V3 = Eigen::Vector3f;
+
+namespace {
+
+// Two faces meeting at a 90-degree crease along the y axis (x <= 0: z = 0; x >= 0: x = 0
+// going down), spacing h, Gaussian noise sigma along each face's normal.
+struct Dihedral {
+  WorkingPoints points;
+  std::vector<V3> true_normal;
+  std::vector<float> crease_distance;
+  Step1Result step1;
+};
+
+Dihedral dihedral(float h, float sigma, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> jitter(-0.3f, 0.3f);
+  std::normal_distribution<float> noise(0.0f, sigma);
+  Dihedral d;
+  for (int i = 0; i < 50; ++i)
+    for (int j = 0; j < 80; ++j) {
+      const float a = (static_cast<float>(i) + 0.5f + jitter(rng)) * h, y = (static_cast<float>(j) + jitter(rng)) * h;
+      d.points.p.push_back(V3(-a, y, noise(rng)));  // top face, normal z
+      d.true_normal.push_back(V3(0, 0, 1));
+      d.crease_distance.push_back(a);
+      d.points.p.push_back(V3(noise(rng), y, -a));  // side face, normal x
+      d.true_normal.push_back(V3(1, 0, 0));
+      d.crease_distance.push_back(a);
+    }
+  Report report;
+  d.step1 = run_step1(d.points, Params{}, report);
+  return d;
+}
+
+// The fraction of points at least `from` away from the crease whose normal is within
+// `degrees` of the true one.
+double fraction_within(const Dihedral& d, const std::vector<V3>& normals, float from, double degrees) {
+  std::size_t in = 0, all = 0;
+  for (std::size_t i = 0; i < normals.size(); ++i)
+    if (d.crease_distance[i] >= from) {
+      ++all;
+      in += normal_angle_deg(normals[i], d.true_normal[i]) <= degrees;
+    }
+  return static_cast<double>(in) / static_cast<double>(all);
+}
+
+}  // namespace
+
+TEST(Denoise, WiderFitThenBilateralPassesCutTheNormalNoiseOnFaces) {
+  const float h = 0.01f;
+  const Dihedral d = dihedral(h, 0.3f * h, 1);
+  const double before = median_neighbour_angle_deg(d.step1.normals, d.step1.adjacency);
+  EXPECT_GT(before, 10.0);  // 1-ring normals at 0.3 spacing: far above the 8-degree growth
+  std::vector<V3> normals = d.step1.normals;
+  std::vector<float> variation = d.step1.variation;
+  NormalFilterParams fit_only;
+  fit_only.support_rings = 3;
+  fit_only.iterations = 0;
+  filter_normals(d.points, d.step1.adjacency, fit_only, normals, variation);
+  const double fitted = median_neighbour_angle_deg(normals, d.step1.adjacency);
+  EXPECT_LT(fitted, before / 2);
+  NormalFilterParams bilateral;
+  bilateral.support_rings = 0;
+  bilateral.iterations = 20;
+  bilateral.range_deg = fitted;
+  filter_normals(d.points, d.step1.adjacency, bilateral, normals, variation);
+  const double filtered = median_neighbour_angle_deg(normals, d.step1.adjacency);
+  EXPECT_LT(filtered, fitted / 2);
+  EXPECT_LT(filtered, 1.5);
+  // Faces: within 5 degrees of the truth from 3 spacings off the crease on.
+  EXPECT_GT(fraction_within(d, normals, 3 * h, 5.0), 0.97);
+  EXPECT_LT(fraction_within(d, d.step1.normals, 3 * h, 5.0), 0.5);
+}
+
+TEST(Denoise, TheCreaseStaysSharp) {
+  // Without the range weight (a plain average) the normals within a few spacings of the
+  // crease would turn towards 45 degrees; with it they keep to their face.
+  const float h = 0.01f;
+  const Dihedral d = dihedral(h, 0.3f * h, 2);
+  std::vector<V3> normals = d.step1.normals;
+  std::vector<float> variation = d.step1.variation;
+  NormalFilterParams p;
+  p.support_rings = 3;
+  p.iterations = 0;
+  filter_normals(d.points, d.step1.adjacency, p, normals, variation);
+  const double fitted_near = fraction_within(d, normals, 1.5f * h, 10.0);
+  p.support_rings = 0;
+  p.iterations = 20;
+  p.range_deg = median_neighbour_angle_deg(normals, d.step1.adjacency);
+  filter_normals(d.points, d.step1.adjacency, p, normals, variation);
+  EXPECT_GT(fraction_within(d, normals, 1.5f * h, 10.0), fitted_near);
+  EXPECT_GT(fraction_within(d, normals, 1.5f * h, 10.0), 0.9);
+}
+
+TEST(Denoise, ACleanPlaneKeepsItsNormals) {
+  WorkingPoints w;
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 40; ++j) w.p.push_back(V3(static_cast<float>(i) * 0.1f + 0.01f * static_cast<float>(j % 3), static_cast<float>(j) * 0.1f, 0));
+  Report report;
+  const Step1Result s = run_step1(w, Params{}, report);
+  std::vector<V3> normals = s.normals;
+  std::vector<float> variation = s.variation;
+  filter_normals(w, s.adjacency, NormalFilterParams{}, normals, variation);
+  for (const V3& n : normals) EXPECT_NEAR(std::abs(n.z()), 1.0f, 1e-5f);
+}
+
+TEST(Denoise, MismatchedSizesThrow) {
+  WorkingPoints w;
+  w.p = {V3(0, 0, 0)};
+  std::vector<V3> normals;
+  std::vector<float> variation;
+  EXPECT_THROW(filter_normals(w, Adjacency{}, NormalFilterParams{}, normals, variation), std::invalid_argument);
+}

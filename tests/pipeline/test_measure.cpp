@@ -1,0 +1,85 @@
+#include "sharplines/measure.hpp"
+
+#include "sharplines/pipeline.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <random>
+#include <vector>
+
+using namespace sharplines;
+using V3 = Eigen::Vector3f;
+
+namespace {
+
+// A jittered grid of spacing h in a tilted plane, with Gaussian noise sigma along its normal.
+struct Plane {
+  WorkingPoints points;
+  Step1Result step1;
+};
+
+Plane noisy_plane(double h, double sigma, unsigned seed, int n = 120) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> jitter(-0.3f, 0.3f);
+  std::normal_distribution<float> noise(0.0f, static_cast<float>(sigma));
+  const V3 u = V3(1, 0.2f, 0.1f).normalized();
+  const V3 normal = u.cross(V3(0, 1, 0)).normalized();
+  const V3 v = normal.cross(u);
+  Plane p;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      p.points.p.push_back(static_cast<float>(h) * ((i + jitter(rng)) * u + (j + jitter(rng)) * v) + noise(rng) * normal);
+  Report report;
+  p.step1 = run_step1(p.points, Params{}, report);
+  return p;
+}
+
+}  // namespace
+
+TEST(Measure, CleanPlaneHasNoNoiseAndItsSpacing) {
+  const Plane p = noisy_plane(0.01, 0.0, 1);
+  const CloudMeasure m = measure_cloud(p.points, p.step1.adjacency);
+  EXPECT_LT(m.noise, 1e-4 * 0.01);
+  // Median Delaunay edge of a jittered unit grid: between the side (1) and the diagonal (1.41).
+  EXPECT_GT(m.spacing, 0.95 * 0.01);
+  EXPECT_LT(m.spacing, 1.3 * 0.01);
+  EXPECT_NEAR(m.spacing, m.edge_median, 1e-9);
+  EXPECT_GT(m.samples, 10000u);
+}
+
+TEST(Measure, NoiseIsEstimatedWithinTenPercentFromATenthToOneSpacing) {
+  const double h = 0.01;
+  const CloudMeasure clean = measure_cloud(noisy_plane(h, 0.0, 2).points, noisy_plane(h, 0.0, 2).step1.adjacency);
+  for (double ratio : {0.1, 0.3, 0.6, 1.0}) {
+    SCOPED_TRACE(ratio);
+    const Plane p = noisy_plane(h, ratio * h, 3);
+    const CloudMeasure m = measure_cloud(p.points, p.step1.adjacency);
+    EXPECT_NEAR(m.noise / (ratio * h), 1.0, 0.1);
+    // The spacing does not grow with the noise as the raw edges do.
+    EXPECT_NEAR(m.spacing / clean.spacing, 1.0, 0.12);
+    EXPECT_GT(m.edge_median, m.spacing);
+  }
+}
+
+TEST(Measure, ScaleFreeAndDeterministic) {
+  Plane p = noisy_plane(0.01, 0.003, 4, 60);
+  const CloudMeasure a = measure_cloud(p.points, p.step1.adjacency);
+  EXPECT_EQ(a.noise, measure_cloud(p.points, p.step1.adjacency).noise);
+  for (V3& x : p.points.p) x *= 1000.0f;
+  const CloudMeasure b = measure_cloud(p.points, p.step1.adjacency);
+  EXPECT_NEAR(b.noise / a.noise, 1000.0, 1e-3);
+  EXPECT_NEAR(b.spacing / a.spacing, 1000.0, 1e-3);
+}
+
+TEST(Measure, NoEdgesGiveZeros) {
+  WorkingPoints w;
+  w.p = {V3(0, 0, 0)};
+  Adjacency a;
+  a.offsets = {0, 0};
+  const CloudMeasure m = measure_cloud(w, a);
+  EXPECT_EQ(m.noise, 0.0);
+  EXPECT_EQ(m.spacing, 0.0);
+  EXPECT_EQ(measure_cloud(WorkingPoints{}, Adjacency{}).samples, 0u);
+}
