@@ -19,9 +19,17 @@ struct OutlierParams {
   double edge_factor = 8.0;
   // Parts (connected over the uncut edges) with fewer points are outliers. 0: none is.
   std::size_t min_part = 20;
+  // Points farther than off_surface_noise x noise + off_surface_spacing x spacing from the
+  // plane through their neighbours are outliers too: stray points near the part (a few
+  // spacings off it) that no edge is long enough to cut off. noise and spacing: measure.hpp;
+  // spacing 0 turns this test off.
+  double noise = 0, spacing = 0;
+  double off_surface_noise = 3.0;
+  double off_surface_spacing = 1.5;
 };
 
-// Flags the outliers: the points of parts of fewer than params.min_part points once the
+// Flags the outliers: the points off the surface (above), and the points of parts of fewer
+// than params.min_part points once the
 // long edges of `adjacency` are cut; the largest part never is. Exact duplicates count once (pass first_copy from step 1,
 // or empty). Deterministic; linear in points + adjacency entries.
 //

@@ -17,7 +17,8 @@ struct Step1Subset {
 
 // Keeps the points with keep[i] != 0. Rings and adjacency lose the entries of dropped
 // points and are renumbered. With regrow, the clustering is grown again over the restricted
-// adjacency (needed when dropped points could have joined regions); without, each cluster
+// adjacency (needed when dropped points could have joined regions), after refitting the
+// normal of every point whose ring lost a member to its remaining ring; without, each cluster
 // keeps its points, clusters left empty disappear and the rest are renumbered in order.
 // Border, first_copy and outlier flags are not carried over.
 // Throws std::invalid_argument when the sizes differ.

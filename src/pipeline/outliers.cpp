@@ -1,5 +1,7 @@
 #include "sharplines/outliers.hpp"
 
+#include "sharplines/normals.hpp"
+
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
@@ -47,12 +49,32 @@ std::vector<std::uint8_t> find_outliers(const WorkingPoints& points, const Adjac
   std::vector<std::uint32_t> part_size(n, 0);
   for (std::size_t i = 0; i < n; ++i)
     if (first_copy.empty() || first_copy[i] == i) ++part_size[find(static_cast<std::uint32_t>(i))];
+  std::vector<std::uint8_t> outlier(n, 0);
+  bool any = false;
+  // Off the surface: the distance to the plane fitted to the neighbours, the point left out.
+  if (params.spacing > 0) {
+    const double limit = params.off_surface_noise * params.noise + params.off_surface_spacing * params.spacing;
+#pragma omp parallel for schedule(dynamic, 4096) reduction(|| : any)
+    for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
+      const auto nb = adjacency[static_cast<std::size_t>(i)];
+      if (nb.size() < 3) continue;
+      const Eigen::Vector3f& p = points.p[nb[0]];
+      const LocalPlane plane = fit_local_plane(p, points.p, nb.subspan(1));
+      // The fit includes nb[0] (as its anchor) and the rest; its centre is their mean.
+      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+      for (std::uint32_t j : nb) centre += points.p[j].cast<double>();
+      centre /= static_cast<double>(nb.size());
+      const double d = std::abs(plane.normal.dot(points.p[static_cast<std::size_t>(i)].cast<double>() - centre));
+      if (d > limit) {
+        outlier[static_cast<std::size_t>(i)] = 1;
+        any = true;
+      }
+    }
+  }
   // The largest part is never an outlier: a cloud smaller than min_part is still a cloud.
   std::uint32_t largest = 0;
   for (std::size_t i = 0; i < n; ++i)
     if (part_size[i] > part_size[largest]) largest = static_cast<std::uint32_t>(i);
-  std::vector<std::uint8_t> outlier(n, 0);
-  bool any = false;
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t root = find(static_cast<std::uint32_t>(i));
     if (root != largest && part_size[root] < params.min_part) {

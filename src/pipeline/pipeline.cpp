@@ -6,6 +6,7 @@
 #include "sharplines/close.hpp"
 #include "sharplines/cluster_graph.hpp"
 #include "sharplines/curves.hpp"
+#include "sharplines/measure.hpp"
 #include "sharplines/noise.hpp"
 #include "sharplines/extend.hpp"
 #include "sharplines/mst.hpp"
@@ -122,6 +123,11 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   const auto t_clean = Clock::now();
   OutlierParams outlier_params;
   outlier_params.min_part = static_cast<std::size_t>(params.min_part);
+  {
+    const CloudMeasure measured = measure_cloud(points, result.step1.adjacency);
+    outlier_params.noise = measured.noise;
+    outlier_params.spacing = measured.spacing;
+  }
   result.step1.outlier = find_outliers(points, result.step1.adjacency, result.step1.first_copy, outlier_params);
   const std::vector<std::uint32_t>& first_copy = result.step1.first_copy;
   const std::vector<std::uint8_t>& outlier = result.step1.outlier;

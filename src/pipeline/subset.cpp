@@ -1,5 +1,6 @@
 #include "sharplines/subset.hpp"
 
+#include "sharplines/normals.hpp"
 #include "sharplines/segmentation.hpp"
 
 #include <stdexcept>
@@ -57,6 +58,14 @@ Step1Subset restrict_step1(const WorkingPoints& points, const Step1Result& step1
 
   Clustering& c = sub.step1.clustering;
   if (regrow) {
+    // Points that lost ring members (to outliers) get the normal of their remaining ring:
+    // a stray point in a ring tilts its plane.
+    for (std::size_t a = 0; a < m; ++a)
+      if (sub.step1.rings[a].size() != step1.rings[sub.original[a]].size()) {
+        const LocalPlane plane = fit_local_plane(sub.points.p[a], sub.points.p, sub.step1.rings[a]);
+        sub.step1.normals[a] = plane.normal.cast<float>();
+        sub.step1.variation[a] = static_cast<float>(plane.variation());
+      }
     c = grow_regions(sub.step1.adjacency, sub.step1.normals, sub.step1.variation, alpha_max_deg);
     return sub;
   }

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 namespace {
 
 using namespace sharplines;
@@ -81,4 +83,25 @@ TEST(Noise, AlphaGivenOnTheCommandLineIsUsedAsIs) {
   const Detection r = detect("cube", 0.3, Sampling::uniform, fixed);
   EXPECT_TRUE(r.report.measure.filtered);
   EXPECT_EQ(r.report.measure.alpha_deg, 8.0);
+}
+
+TEST(Noise, OnePercentOfStrayPointsUpToTenSpacingsOffTheSurfaceCreateNoLines) {
+  for (const char* shape : {"cube", "lblock"}) {
+    SCOPED_TRACE(shape);
+    const SynthShape s = generate_shape(shape, {});
+    PointCloud stray = s.cloud;
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> offset(-10.0, 10.0);
+    for (std::size_t i = 0; i < s.cloud.size() / 100; ++i) {
+      const std::size_t j = rng() % s.cloud.size();
+      stray.points.push_back(s.cloud.points[j] + offset(rng) * s.spacing * s.normals[j]);
+    }
+    Report report;
+    const PipelineResult result = run_pipeline(stray, Params{}, report);
+    EXPECT_GT(report.outliers, s.cloud.size() / 200);  // those more than 1.5 spacings off
+    EvalOptions e;
+    e.which = CurveKind::sharp;
+    EXPECT_GE(evaluate_curves(result.curves, s.ground_truth, e).f1, 0.95);
+    EXPECT_EQ(report.lines.endpoints, 0u);
+  }
 }

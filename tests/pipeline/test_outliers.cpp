@@ -140,3 +140,19 @@ TEST(Outliers, MismatchedSizesThrow) {
   w.p = {V3(0, 0, 0), V3(1, 0, 0)};
   EXPECT_THROW(find_outliers(w, Adjacency{}, {}), std::invalid_argument);
 }
+
+TEST(Outliers, PointsAFewSpacingsOffTheSurfaceAreFlaggedWhenTheSpacingIsKnown) {
+  std::mt19937 rng(7);
+  std::vector<V3> p = grid(60, 0.01f, V3::Zero(), rng);
+  const std::size_t surface = p.size();
+  for (int i = 0; i < 5; ++i) p.push_back(V3(0.1f + 0.08f * static_cast<float>(i), 0.3f, 0.03f + 0.01f * static_cast<float>(i)));
+  const Cloud c = with_step1(p);
+  EXPECT_TRUE(outliers_of(c).empty());  // connected by edges of 3 to 7 spacings: no cut
+  OutlierParams known;
+  known.spacing = 0.01;
+  const auto flags = outliers_of(c, known);
+  ASSERT_EQ(flags.size(), p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(flags[i], i >= surface ? 1 : 0) << i;
+  known.noise = 0.02;  // 3 x noise + 1.5 x spacing = 7.5 spacings: within the noise's reach
+  EXPECT_TRUE(outliers_of(c, known).empty());
+}
