@@ -105,3 +105,24 @@ TEST(Noise, OnePercentOfStrayPointsUpToTenSpacingsOffTheSurfaceCreateNoLines) {
     EXPECT_EQ(report.lines.endpoints, 0u);
   }
 }
+
+TEST(Noise, HalfTheDensityOnOneSideGivesTheSameLines) {
+  for (const char* shape : {"cube", "cylinders", "lblock"}) {
+    SCOPED_TRACE(shape);
+    const SynthShape s = generate_shape(shape, {});
+    double mid = 0;
+    for (const Vec3& p : s.cloud.points) mid += p.x();
+    mid /= static_cast<double>(s.cloud.size());
+    PointCloud thinned;
+    for (std::size_t i = 0; i < s.cloud.size(); ++i)
+      if (s.cloud.points[i].x() < mid || i % 2 == 0) thinned.points.push_back(s.cloud.points[i]);
+    Report report;
+    const PipelineResult result = run_pipeline(thinned, Params{}, report);
+    EvalOptions e;
+    e.which = CurveKind::sharp;
+    const EvalResult thin = evaluate_curves(result.curves, s.ground_truth, e);
+    EXPECT_GE(thin.f1, detect(shape, 0.0).eval.f1 - 0.03) << "P " << thin.precision << " R " << thin.recall;
+    EXPECT_EQ(report.lines.endpoints, 0u);
+    EXPECT_EQ(report.outliers, 0u);
+  }
+}
