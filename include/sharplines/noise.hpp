@@ -21,7 +21,7 @@ namespace sharplines {
 
 // Inputs:  points  working points (P); step1: step 1's products over them
 // Output:  step1.normals, variation and clustering replaced when the cloud is noisy;
-//          report.measure filled in every case.
+//          report.measure and report.timings.noise filled in every case.
 void adapt_step1_to_noise(const WorkingPoints& points, Step1Result& step1, const Params& params, Report& report);
 
 }  // namespace sharplines

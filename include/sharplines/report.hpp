@@ -47,7 +47,7 @@ struct Report {
   std::vector<StageStats> stages;
 
   struct Timings {              // seconds
-    double read = 0, neighbours = 0, rings = 0, normals = 0, region_growing = 0, outliers = 0;
+    double read = 0, neighbours = 0, rings = 0, normals = 0, region_growing = 0, outliers = 0, noise = 0;
     double graph = 0, write = 0, total = 0;
   } timings;
 

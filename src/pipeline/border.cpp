@@ -69,24 +69,34 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
 #pragma omp parallel
   {
     std::vector<Eigen::Vector3f> near;
-    std::vector<std::uint32_t> ids, grown;
-#pragma omp for schedule(static)
+    std::vector<std::uint32_t> ids, frontier, next;
+#pragma omp for schedule(dynamic, 4096)
     for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
       const auto p = static_cast<std::uint32_t>(i);
       if (static_cast<double>(clustering.size[static_cast<std::size_t>(clustering.label[p])]) < mean) continue;
+      // Depth by depth: adding neighbours can only split gaps, so a point whose 1-ring (or
+      // 2-ring) already has no gap above the threshold has none in its 3-ring either. Most
+      // points stop at depth 1 or 2; the result is that of the full ring_depth-ring.
       ids.assign(1, p);
-      for (int depth = 0; depth < params.ring_depth; ++depth) {
-        grown = ids;
-        for (std::uint32_t q : ids)
-          for (std::uint32_t r : rings[q]) grown.push_back(r);
-        std::sort(grown.begin(), grown.end());
-        grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
-        ids.swap(grown);
-      }
+      frontier.assign(1, p);
       near.clear();
-      for (std::uint32_t q : ids)
-        if (q != p) near.push_back(points.p[q]);
-      border[p] = largest_ring_gap(points.p[p], normals[p], near) > threshold;
+      bool gap_above = true;
+      for (int depth = 0; depth < params.ring_depth && gap_above && !frontier.empty(); ++depth) {
+        next.clear();
+        for (std::uint32_t q : frontier)
+          for (std::uint32_t r : rings[q]) next.push_back(r);
+        std::sort(next.begin(), next.end());
+        next.erase(std::unique(next.begin(), next.end()), next.end());
+        frontier.clear();
+        for (std::uint32_t r : next)
+          if (!std::binary_search(ids.begin(), ids.end(), r)) frontier.push_back(r);
+        const std::size_t old_size = ids.size();
+        ids.insert(ids.end(), frontier.begin(), frontier.end());
+        std::inplace_merge(ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(old_size), ids.end());
+        for (std::uint32_t q : frontier) near.push_back(points.p[q]);
+        gap_above = largest_ring_gap(points.p[p], normals[p], near) > threshold;
+      }
+      border[p] = gap_above;
     }
   }
   // Drop the small connected sets.

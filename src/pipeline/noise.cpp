@@ -5,10 +5,23 @@
 #include "sharplines/segmentation.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 namespace sharplines {
 
+namespace {
+
+// Fills report.timings.noise with the time from construction to destruction.
+struct NoiseTimer {
+  Report& report;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  ~NoiseTimer() { report.timings.noise = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
+};
+
+}  // namespace
+
 void adapt_step1_to_noise(const WorkingPoints& points, Step1Result& step1, const Params& params, Report& report) {
+  const NoiseTimer timer{report};
   Report::Measure& out = report.measure;
   out = {};
   const CloudMeasure m = measure_cloud(points, step1.adjacency);

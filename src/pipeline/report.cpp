@@ -61,6 +61,7 @@ std::string Report::to_json(int indent) const {
                   {"normals", timings.normals},
                   {"region_growing", timings.region_growing},
                   {"outliers", timings.outliers},
+                  {"noise", timings.noise},
                   {"graph", timings.graph},
                   {"write", timings.write},
                   {"total", timings.total}};
