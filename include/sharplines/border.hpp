@@ -22,6 +22,11 @@ namespace sharplines {
 double largest_ring_gap(const Eigen::Vector3f& p, const Eigen::Vector3f& normal,
                         std::span<const Eigen::Vector3f> neighbours);
 
+// largest_ring_gap(p, normal, neighbours) > threshold (radians), decided without computing
+// any angle: the border test of every point, so it is the fast form.
+bool ring_gap_exceeds(const Eigen::Vector3f& p, const Eigen::Vector3f& normal,
+                      std::span<const Eigen::Vector3f> neighbours, double threshold);
+
 struct BorderParams {
   double angle_deg = 90.0;  // gap above which a point is on the border (Params::border_angle_deg)
   int ring_depth = 3;       // the gap is measured over the ring's ring's ring (see below)

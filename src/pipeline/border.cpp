@@ -57,6 +57,47 @@ double largest_ring_gap(const Eigen::Vector3f& p, const Eigen::Vector3f& normal,
   return gap;
 }
 
+bool ring_gap_exceeds(const Eigen::Vector3f& p, const Eigen::Vector3f& normal,
+                      std::span<const Eigen::Vector3f> neighbours, double threshold) {
+  if (!(threshold < 2.0 * std::numbers::pi)) return false;
+  const Eigen::Vector3d n = normal.cast<double>().normalized();
+  const Eigen::Vector3d helper = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d u = n.cross(helper).normalized(), v = n.cross(u);
+  double far2 = 0.0;
+  for (const Eigen::Vector3f& q : neighbours) far2 = std::max(far2, (q - p).cast<double>().squaredNorm());
+  struct Direction {
+    double key, x, y;  // key: a pseudo-angle in [0, 4), increasing with the angle
+  };
+  thread_local std::vector<Direction> dirs;
+  dirs.clear();
+  for (const Eigen::Vector3f& q : neighbours) {
+    const Eigen::Vector3d d = (q - p).cast<double>();
+    const double x = d.dot(u), y = d.dot(v);
+    if (x * x + y * y <= 1e-12 * far2) continue;  // as largest_ring_gap: within 1e-6 of the farthest
+    const double r = y / (std::abs(x) + std::abs(y));  // diamond angle
+    dirs.push_back({x >= 0 ? (y >= 0 ? r : 4.0 + r) : 2.0 - r, x, y});
+  }
+  if (dirs.size() < 2) return true;  // a gap of 2 pi
+  std::sort(dirs.begin(), dirs.end(), [](const Direction& a, const Direction& b) { return a.key < b.key; });
+  if (dirs.front().key == dirs.back().key) return true;  // one direction: the wrap is 2 pi, not 0
+  const double c = std::cos(threshold);
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    const Direction& a = dirs[i];
+    const Direction& b = dirs[(i + 1) % dirs.size()];
+    const double cross = a.x * b.y - a.y * b.x, dot = a.x * b.x + a.y * b.y;
+    const double norms = std::sqrt((a.x * a.x + a.y * a.y) * (b.x * b.x + b.y * b.y));
+    // The counter-clockwise angle g from a to b, in [0, 2 pi); g > threshold compared by cosines
+    // on the half where cos is monotone.
+    const bool beyond_pi = cross < 0 || (cross == 0 && dot < 0);
+    if (threshold < std::numbers::pi) {
+      if (beyond_pi || dot < c * norms) return true;
+    } else if (cross < 0 && dot > c * norms) {
+      return true;
+    }
+  }
+  return false;
+}
+
 std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjacency& rings,
                                         const Adjacency& adjacency, const std::vector<Eigen::Vector3f>& normals,
                                         const Clustering& clustering, const BorderParams& params) {
@@ -94,7 +135,7 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
         ids.insert(ids.end(), frontier.begin(), frontier.end());
         std::inplace_merge(ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(old_size), ids.end());
         for (std::uint32_t q : frontier) near.push_back(points.p[q]);
-        gap_above = largest_ring_gap(points.p[p], normals[p], near) > threshold;
+        gap_above = ring_gap_exceeds(points.p[p], normals[p], near, threshold);
       }
       border[p] = gap_above;
     }

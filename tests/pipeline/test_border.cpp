@@ -95,6 +95,33 @@ TEST(LargestRingGap, DuplicatesAndTooFewDirectionsCountAsNothing) {
   EXPECT_DOUBLE_EQ(largest_ring_gap(origin, up, {}), 2 * kPi);
 }
 
+TEST(RingGapExceeds, AgreesWithLargestRingGapOnRandomNeighbourhoods) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  std::uniform_int_distribution<int> count(0, 12);
+  const Eigen::Vector3f p(0.1f, -0.2f, 0.3f);
+  int disagreements = 0, exceeded = 0, tried = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Eigen::Vector3f normal = Eigen::Vector3f(u(rng), u(rng), u(rng)).normalized();
+    std::vector<Eigen::Vector3f> near;
+    const int m = count(rng);
+    for (int j = 0; j < m; ++j) near.push_back(p + Eigen::Vector3f(u(rng), u(rng), u(rng)));
+    if (trial % 7 == 0 && m > 0) near.push_back(near.front());  // a repeated direction
+    if (trial % 11 == 0) near.assign(3, p + Eigen::Vector3f(0.5f, 0.1f, 0));  // one direction only
+    for (double degrees : {45.0, 90.0, 179.0, 200.0, 300.0}) {
+      const double t = degrees * std::numbers::pi / 180.0;
+      const double gap = largest_ring_gap(p, normal, near);
+      if (std::abs(gap - t) < 1e-9) continue;  // a tie: either answer is right
+      ++tried;
+      exceeded += gap > t;
+      disagreements += ring_gap_exceeds(p, normal, near, t) != (gap > t);
+    }
+  }
+  EXPECT_EQ(disagreements, 0);
+  EXPECT_GT(exceeded, tried / 10);
+  EXPECT_LT(exceeded, tried * 9 / 10);
+}
+
 TEST(DetectBorder, GridBorderIsExactlyItsOuterRow) {
   PointCloud grid;
   const int n = 30;
