@@ -57,9 +57,17 @@ double largest_ring_gap(const Eigen::Vector3f& p, const Eigen::Vector3f& normal,
   return gap;
 }
 
-bool ring_gap_exceeds(const Eigen::Vector3f& p, const Eigen::Vector3f& normal,
-                      std::span<const Eigen::Vector3f> neighbours, double threshold) {
-  if (!(threshold < 2.0 * std::numbers::pi)) return false;
+namespace {
+
+constexpr int no_gap = -1;
+constexpr int gap_without_sides = -2;  // fewer than two directions: the gap is 2 pi
+
+// ring_gap_exceeds, also naming a gap above the threshold: returns the position in
+// `neighbours` of the direction it starts from (counter-clockwise) and sets *end to the one
+// it ends at; no_gap or gap_without_sides otherwise.
+int gap_above(const Eigen::Vector3f& p, const Eigen::Vector3f& normal, std::span<const Eigen::Vector3f> neighbours,
+              double threshold, int* end) {
+  if (!(threshold < 2.0 * std::numbers::pi)) return no_gap;
   const Eigen::Vector3d n = normal.cast<double>().normalized();
   const Eigen::Vector3d helper = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   const Eigen::Vector3d u = n.cross(helper).normalized(), v = n.cross(u);
@@ -67,19 +75,20 @@ bool ring_gap_exceeds(const Eigen::Vector3f& p, const Eigen::Vector3f& normal,
   for (const Eigen::Vector3f& q : neighbours) far2 = std::max(far2, (q - p).cast<double>().squaredNorm());
   struct Direction {
     double key, x, y;  // key: a pseudo-angle in [0, 4), increasing with the angle
+    int index;
   };
   thread_local std::vector<Direction> dirs;
   dirs.clear();
-  for (const Eigen::Vector3f& q : neighbours) {
-    const Eigen::Vector3d d = (q - p).cast<double>();
+  for (std::size_t k = 0; k < neighbours.size(); ++k) {
+    const Eigen::Vector3d d = (neighbours[k] - p).cast<double>();
     const double x = d.dot(u), y = d.dot(v);
     if (x * x + y * y <= 1e-12 * far2) continue;  // as largest_ring_gap: within 1e-6 of the farthest
     const double r = y / (std::abs(x) + std::abs(y));  // diamond angle
-    dirs.push_back({x >= 0 ? (y >= 0 ? r : 4.0 + r) : 2.0 - r, x, y});
+    dirs.push_back({x >= 0 ? (y >= 0 ? r : 4.0 + r) : 2.0 - r, x, y, static_cast<int>(k)});
   }
-  if (dirs.size() < 2) return true;  // a gap of 2 pi
+  if (dirs.size() < 2) return gap_without_sides;
   std::sort(dirs.begin(), dirs.end(), [](const Direction& a, const Direction& b) { return a.key < b.key; });
-  if (dirs.front().key == dirs.back().key) return true;  // one direction: the wrap is 2 pi, not 0
+  if (dirs.front().key == dirs.back().key) return gap_without_sides;  // one direction: the wrap is 2 pi
   const double c = std::cos(threshold);
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     const Direction& a = dirs[i];
@@ -89,13 +98,21 @@ bool ring_gap_exceeds(const Eigen::Vector3f& p, const Eigen::Vector3f& normal,
     // The counter-clockwise angle g from a to b, in [0, 2 pi); g > threshold compared by cosines
     // on the half where cos is monotone.
     const bool beyond_pi = cross < 0 || (cross == 0 && dot < 0);
-    if (threshold < std::numbers::pi) {
-      if (beyond_pi || dot < c * norms) return true;
-    } else if (cross < 0 && dot > c * norms) {
-      return true;
+    const bool above = threshold < std::numbers::pi ? (beyond_pi || dot < c * norms) : (cross < 0 && dot > c * norms);
+    if (above) {
+      *end = b.index;
+      return a.index;
     }
   }
-  return false;
+  return no_gap;
+}
+
+}  // namespace
+
+bool ring_gap_exceeds(const Eigen::Vector3f& p, const Eigen::Vector3f& normal,
+                      std::span<const Eigen::Vector3f> neighbours, double threshold) {
+  int end = 0;
+  return gap_above(p, normal, neighbours, threshold, &end) != no_gap;
 }
 
 std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjacency& rings,
@@ -115,14 +132,36 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
     for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
       const auto p = static_cast<std::uint32_t>(i);
       if (static_cast<double>(clustering.size[static_cast<std::size_t>(clustering.label[p])]) < mean) continue;
-      // Depth by depth: adding neighbours can only split gaps, so a point whose 1-ring (or
-      // 2-ring) already has no gap above the threshold has none in its 3-ring either. Most
-      // points stop at depth 1 or 2; the result is that of the full ring_depth-ring.
+      // Adding neighbours can only split gaps, so a point whose 1-ring (or part of its
+      // 2-ring, or 2-ring) already has no gap above the threshold has none in its 3-ring
+      // either; the result is that of the full ring_depth-ring. Most points stop at the 1-ring
+      // or at the rings of the two neighbours bounding its gap (an obtuse Delaunay angle,
+      // closed by the triangle across from it), a few random accesses instead of dozens.
+      const std::span<const std::uint32_t> own = rings[p];
+      near.clear();
+      for (std::uint32_t q : own) near.push_back(points.p[q]);
+      int end = 0;
+      const int start = gap_above(points.p[p], normals[p], near, threshold, &end);
+      if (start == no_gap) continue;
+      if (start >= 0 && params.ring_depth >= 2) {
+        ids.assign(own.begin(), own.end());
+        ids.push_back(p);
+        std::sort(ids.begin(), ids.end());
+        frontier.clear();
+        for (const int side : {start, end})
+          for (std::uint32_t r : rings[own[static_cast<std::size_t>(side)]])
+            if (!std::binary_search(ids.begin(), ids.end(), r) &&
+                std::find(frontier.begin(), frontier.end(), r) == frontier.end())
+              frontier.push_back(r);
+        for (std::uint32_t r : frontier) near.push_back(points.p[r]);
+        frontier.clear();
+        if (gap_above(points.p[p], normals[p], near, threshold, &end) == no_gap) continue;
+      }
       ids.assign(1, p);
       frontier.assign(1, p);
       near.clear();
-      bool gap_above = true;
-      for (int depth = 0; depth < params.ring_depth && gap_above && !frontier.empty(); ++depth) {
+      bool gap_above_threshold = true;
+      for (int depth = 0; depth < params.ring_depth && gap_above_threshold && !frontier.empty(); ++depth) {
         next.clear();
         for (std::uint32_t q : frontier)
           for (std::uint32_t r : rings[q]) next.push_back(r);
@@ -135,9 +174,9 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
         ids.insert(ids.end(), frontier.begin(), frontier.end());
         std::inplace_merge(ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(old_size), ids.end());
         for (std::uint32_t q : frontier) near.push_back(points.p[q]);
-        gap_above = ring_gap_exceeds(points.p[p], normals[p], near, threshold);
+        gap_above_threshold = ring_gap_exceeds(points.p[p], normals[p], near, threshold);
       }
-      border[p] = gap_above;
+      border[p] = gap_above_threshold;
     }
   }
   // Drop the small connected sets.
