@@ -3,6 +3,7 @@
 #include "sharplines/mst.hpp"
 #include "sharplines/prune.hpp"
 
+#include "pipeline/ring_walk.hpp"
 #include "pipeline/vertex_tree.hpp"
 
 #include <algorithm>
@@ -127,7 +128,8 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
 #pragma omp parallel
   {
     std::vector<Eigen::Vector3f> near;
-    std::vector<std::uint32_t> ids, frontier, next;
+    std::vector<std::uint32_t> ids, frontier;
+    detail::RingWalk walk;
 #pragma omp for schedule(dynamic, 4096)
     for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
       const auto p = static_cast<std::uint32_t>(i);
@@ -157,23 +159,11 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
         frontier.clear();
         if (gap_above(points.p[p], normals[p], near, threshold, &end) == no_gap) continue;
       }
-      ids.assign(1, p);
-      frontier.assign(1, p);
+      walk.start(p);
       near.clear();
       bool gap_above_threshold = true;
-      for (int depth = 0; depth < params.ring_depth && gap_above_threshold && !frontier.empty(); ++depth) {
-        next.clear();
-        for (std::uint32_t q : frontier)
-          for (std::uint32_t r : rings[q]) next.push_back(r);
-        std::sort(next.begin(), next.end());
-        next.erase(std::unique(next.begin(), next.end()), next.end());
-        frontier.clear();
-        for (std::uint32_t r : next)
-          if (!std::binary_search(ids.begin(), ids.end(), r)) frontier.push_back(r);
-        const std::size_t old_size = ids.size();
-        ids.insert(ids.end(), frontier.begin(), frontier.end());
-        std::inplace_merge(ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(old_size), ids.end());
-        for (std::uint32_t q : frontier) near.push_back(points.p[q]);
+      for (int depth = 0; depth < params.ring_depth && gap_above_threshold && walk.expand(rings); ++depth) {
+        for (std::uint32_t q : walk.added()) near.push_back(points.p[q]);
         gap_above_threshold = ring_gap_exceeds(points.p[p], normals[p], near, threshold);
       }
       border[p] = gap_above_threshold;

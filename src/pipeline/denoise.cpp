@@ -2,6 +2,8 @@
 
 #include "sharplines/normals.hpp"
 
+#include "pipeline/ring_walk.hpp"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -9,29 +11,6 @@
 #include <stdexcept>
 
 namespace sharplines {
-namespace {
-
-// The s-ring of i (without i), sorted: breadth-first over the adjacency, `seen` stamped per i.
-void gather_rings(const Adjacency& adjacency, std::uint32_t i, int depth, std::vector<std::uint32_t>& out,
-                  std::vector<std::uint32_t>& frontier, std::vector<std::uint32_t>& next) {
-  out.clear();
-  frontier.assign(1, i);
-  for (int d = 0; d < depth && !frontier.empty(); ++d) {
-    next.clear();
-    for (std::uint32_t v : frontier)
-      for (std::uint32_t w : adjacency[v]) next.push_back(w);
-    std::sort(next.begin(), next.end());
-    next.erase(std::unique(next.begin(), next.end()), next.end());
-    frontier.clear();
-    for (std::uint32_t w : next)
-      if (w != i && !std::binary_search(out.begin(), out.end(), w)) frontier.push_back(w);
-    const std::size_t old = out.size();
-    out.insert(out.end(), frontier.begin(), frontier.end());
-    std::inplace_merge(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(old), out.end());
-  }
-}
-
-}  // namespace
 
 void filter_normals(const WorkingPoints& points, const Adjacency& adjacency, const NormalFilterParams& params,
                     std::vector<Eigen::Vector3f>& normals, std::vector<float>& variation) {
@@ -42,10 +21,16 @@ void filter_normals(const WorkingPoints& points, const Adjacency& adjacency, con
   if (params.support_rings >= 1) {
 #pragma omp parallel
     {
-      std::vector<std::uint32_t> support, frontier, next;
+      detail::RingWalk walk;
+      std::vector<std::uint32_t> support;
 #pragma omp for schedule(dynamic, 1024)
       for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
-        gather_rings(adjacency, static_cast<std::uint32_t>(i), params.support_rings, support, frontier, next);
+        walk.start(static_cast<std::uint32_t>(i));
+        for (int depth = 0; depth < params.support_rings; ++depth)
+          if (!walk.expand(adjacency)) break;
+        support.clear();  // the s-ring without i itself
+        for (std::uint32_t j : walk.members())
+          if (j != static_cast<std::uint32_t>(i)) support.push_back(j);
         const LocalPlane plane = fit_local_plane(points.p[static_cast<std::size_t>(i)], points.p, support);
         normals[static_cast<std::size_t>(i)] = plane.normal.cast<float>();
         variation[static_cast<std::size_t>(i)] = static_cast<float>(plane.variation());

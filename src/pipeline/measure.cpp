@@ -2,6 +2,8 @@
 
 #include "sharplines/normals.hpp"
 
+#include "pipeline/ring_walk.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -26,19 +28,18 @@ CloudMeasure measure_cloud(const WorkingPoints& points, const Adjacency& adjacen
 
   std::vector<double> edges, residuals;
   std::vector<std::uint32_t> two_ring;
+  detail::RingWalk walk;
   for (std::size_t i = 0; i < n; i += stride) {
     for (std::uint32_t j : adjacency[i]) {
       const double l = (points.p[i] - points.p[j]).cast<double>().norm();
       if (l > 0.0) edges.push_back(l);
     }
+    walk.start(static_cast<std::uint32_t>(i));
+    walk.expand(adjacency);
+    walk.expand(adjacency);
     two_ring.clear();
-    for (std::uint32_t j : adjacency[i]) {
-      two_ring.push_back(j);
-      for (std::uint32_t k : adjacency[j])
-        if (k != i) two_ring.push_back(k);
-    }
-    std::sort(two_ring.begin(), two_ring.end());
-    two_ring.erase(std::unique(two_ring.begin(), two_ring.end()), two_ring.end());
+    for (std::uint32_t j : walk.members())
+      if (j != i) two_ring.push_back(j);
     const std::size_t fit_points = two_ring.size() + 1;
     if (fit_points < 8) continue;  // too few for a residual worth the name
     const LocalPlane plane = fit_local_plane(points.p[i], points.p, two_ring);
