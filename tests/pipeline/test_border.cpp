@@ -1,5 +1,7 @@
 #include "sharplines/border.hpp"
 
+#include "pipeline/step1_fixture.hpp"
+
 #include "sharplines/pipeline.hpp"
 #include "sharplines/synth.hpp"
 
@@ -25,18 +27,9 @@ std::vector<Eigen::Vector3f> at_angles(const std::vector<double>& degrees, float
   return out;
 }
 
-struct Scan {
-  WorkingPoints points;
-  Step1Result step1;
-};
+using Scan = test::WithStep1;
 
-Scan step1_of(const PointCloud& cloud) {
-  Scan s;
-  s.points = WorkingPoints::from(cloud);
-  Report report;
-  s.step1 = run_step1(s.points, Params{}, report);
-  return s;
-}
+Scan step1_of(const PointCloud& cloud) { return test::with_step1(cloud); }
 
 std::vector<std::uint8_t> border_of(const Scan& s, const BorderParams& params = {}) {
   return detect_border(s.points, s.step1.rings, s.step1.adjacency, s.step1.normals, s.step1.clustering, params);

@@ -1,5 +1,7 @@
 #include "sharplines/outliers.hpp"
 
+#include "pipeline/step1_fixture.hpp"
+
 #include "sharplines/pipeline.hpp"
 
 #include <gtest/gtest.h>
@@ -23,18 +25,8 @@ std::vector<V3> grid(int n, float h, const V3& at, std::mt19937& rng) {
   return p;
 }
 
-struct Cloud {
-  WorkingPoints points;
-  Step1Result step1;
-};
-
-Cloud with_step1(std::vector<V3> p) {
-  Cloud c;
-  c.points.p = std::move(p);
-  Report report;
-  c.step1 = run_step1(c.points, Params{}, report);
-  return c;
-}
+using Cloud = test::WithStep1;
+using test::with_step1;
 
 std::vector<std::uint8_t> outliers_of(const Cloud& c, OutlierParams params = {}) {
   return find_outliers(c.points, c.step1.adjacency, c.step1.first_copy, params);

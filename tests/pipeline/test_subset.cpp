@@ -1,5 +1,7 @@
 #include "sharplines/subset.hpp"
 
+#include "pipeline/step1_fixture.hpp"
+
 #include "sharplines/synth.hpp"
 
 #include <gtest/gtest.h>
@@ -15,18 +17,8 @@ using V3 = Eigen::Vector3f;
 
 namespace {
 
-struct Cloud {
-  WorkingPoints points;
-  Step1Result step1;
-};
-
-Cloud with_step1(const PointCloud& cloud) {
-  Cloud c;
-  c.points = WorkingPoints::from(cloud);
-  Report report;
-  c.step1 = run_step1(c.points, Params{}, report);
-  return c;
-}
+using Cloud = test::WithStep1;
+using test::with_step1;
 
 PointCloud cube_cloud(std::size_t n) {
   SynthOptions o;
