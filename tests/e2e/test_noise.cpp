@@ -1,11 +1,13 @@
 // Noisy clouds (issue: real scans): the targets that hold reliably, at default parameters.
 // The full table, noise 0 to 1 spacing, is docs/QUALITY.md (scripts/quality.sh).
 #include "sharplines/eval.hpp"
+#include "sharplines/noise.hpp"
 #include "sharplines/pipeline.hpp"
 #include "sharplines/synth.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 namespace {
@@ -125,4 +127,23 @@ TEST(Noise, HalfTheDensityOnOneSideGivesTheSameLines) {
     EXPECT_EQ(report.lines.endpoints, 0u);
     EXPECT_EQ(report.outliers, 0u);
   }
+}
+
+TEST(Noise, TheSegmentationFindsTheSixFacesOfANoisyCube) {
+  SynthOptions o;
+  o.noise = 0.3;
+  const SynthShape s = generate_shape("cube", o);
+  const WorkingPoints points = WorkingPoints::from(s.cloud);
+  Report report;
+  Step1Result step1 = run_step1(points, Params{}, report);
+  std::vector<std::uint32_t> sizes = step1.clustering.size;
+  std::sort(sizes.rbegin(), sizes.rend());
+  EXPECT_LT(sizes[0], s.cloud.size() / 20);  // the paper's step 1 alone: no face survives
+  adapt_step1_to_noise(points, step1, Params{}, report);
+  sizes = step1.clustering.size;
+  std::sort(sizes.rbegin(), sizes.rend());
+  std::size_t six = 0;
+  for (int f = 0; f < 6; ++f) six += sizes[static_cast<std::size_t>(f)];
+  EXPECT_GT(six, s.cloud.size() * 3 / 4);  // six faces hold most points; small clusters line the edges
+  EXPECT_LT(sizes[6], sizes[5] / 10);      // and nothing else comes close
 }
