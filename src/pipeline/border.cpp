@@ -145,20 +145,32 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
       int end = 0;
       const int start = gap_above(points.p[p], normals[p], near, threshold, &end);
       if (start == no_gap) continue;
-      if (start >= 0 && params.ring_depth >= 2) {
-        ids.assign(own.begin(), own.end());
-        ids.push_back(p);
-        std::sort(ids.begin(), ids.end());
-        frontier.clear();
-        for (const int side : {start, end})
-          for (std::uint32_t r : rings[own[static_cast<std::size_t>(side)]])
-            if (!std::binary_search(ids.begin(), ids.end(), r) &&
-                std::find(frontier.begin(), frontier.end(), r) == frontier.end())
-              frontier.push_back(r);
-        for (std::uint32_t r : frontier) near.push_back(points.p[r]);
-        frontier.clear();
-        if (gap_above(points.p[p], normals[p], near, threshold, &end) == no_gap) continue;
+      // Each round adds the rings of the two points bounding a gap still above the threshold.
+      // Round r draws on points of the (r + 1)-ring, so their rings stay within the
+      // ring_depth-ring for r <= ring_depth - 2.
+      ids.assign(own.begin(), own.end());
+      ids.push_back(p);
+      std::sort(ids.begin(), ids.end());
+      std::vector<std::uint32_t>& members = frontier;  // ids, in the order of `near`
+      members.assign(own.begin(), own.end());
+      bool closed = false;
+      for (int round = 0, first = start, last = end; round + 2 <= params.ring_depth && first >= 0; ++round) {
+        const std::uint32_t sides[2] = {members[static_cast<std::size_t>(first)], members[static_cast<std::size_t>(last)]};
+        for (const std::uint32_t side : sides)
+          for (std::uint32_t r : rings[side]) {
+            const auto at = std::lower_bound(ids.begin(), ids.end(), r);
+            if (at != ids.end() && *at == r) continue;
+            ids.insert(at, r);
+            members.push_back(r);
+            near.push_back(points.p[r]);
+          }
+        first = gap_above(points.p[p], normals[p], near, threshold, &last);
+        if (first == no_gap) {
+          closed = true;
+          break;
+        }
       }
+      if (closed) continue;
       walk.start(p);
       near.clear();
       bool gap_above_threshold = true;
