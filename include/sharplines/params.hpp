@@ -35,7 +35,7 @@ struct Params {
   bool border = true;           // extract the border of open scans and join it to the lines
   double border_angle_deg = 90; // angular gap in the ring above which a point is on the border
   // Execution.
-  int threads = 0;              // 0: all cores. Results do not depend on it.
+  int threads = 0;              // 0: all cores; every stage. Results do not depend on it.
 
   // Throws InputError (with an empty file name) naming the first invalid parameter.
   void validate() const;

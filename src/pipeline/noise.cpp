@@ -4,6 +4,8 @@
 #include "sharplines/measure.hpp"
 #include "sharplines/segmentation.hpp"
 
+#include "pipeline/thread_count.hpp"
+
 #include <algorithm>
 #include <chrono>
 
@@ -22,6 +24,7 @@ struct NoiseTimer {
 
 void adapt_step1_to_noise(const WorkingPoints& points, Step1Result& step1, const Params& params, Report& report) {
   const NoiseTimer timer{report};
+  const detail::ThreadCount thread_count(params.threads);
   Report::Measure& out = report.measure;
   out = {};
   const CloudMeasure m = measure_cloud(points, step1.adjacency);

@@ -15,6 +15,8 @@
 #include "sharplines/smooth.hpp"
 #include "sharplines/subset.hpp"
 
+#include "pipeline/thread_count.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <numeric>
@@ -109,6 +111,7 @@ void publish_subset(const Step1Subset& subset, Step1Result& full, bool border, b
 
 PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Report& report) {
   params.validate();
+  const detail::ThreadCount thread_count(params.threads);  // every stage, not only step 1
   const auto t_total = Clock::now();
   PipelineResult result;
   report.input_points = cloud.size();

@@ -7,7 +7,7 @@
 #include "sharplines/ring.hpp"
 #include "sharplines/segmentation.hpp"
 
-#include <omp.h>
+#include "pipeline/thread_count.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -23,18 +23,6 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // Sets the OpenMP team size for the duration of step 1 and restores it after.
-class ThreadCount {
- public:
-  explicit ThreadCount(int threads) : saved_(omp_get_max_threads()) {
-    if (threads > 0) omp_set_num_threads(threads);
-  }
-  ~ThreadCount() { omp_set_num_threads(saved_); }
-  ThreadCount(const ThreadCount&) = delete;
-  ThreadCount& operator=(const ThreadCount&) = delete;
-
- private:
-  int saved_;
-};
 
 std::uint64_t spread_bits(std::uint64_t x) {  // 21 bits -> every third bit of 63
   x &= 0x1fffff;
@@ -189,7 +177,7 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
     if (!points.p[i].allFinite())
       throw InputError("", "point " + std::to_string(i) + " has a non-finite coordinate");
   if (n >= std::size_t{0xffffffffu}) throw InputError("", "too many points for 32-bit indices");
-  const ThreadCount thread_count(params.threads);
+  const detail::ThreadCount thread_count(params.threads);
   Step1Result r;
   if (n == 0) return r;
 

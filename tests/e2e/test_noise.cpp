@@ -147,3 +147,28 @@ TEST(Noise, TheSegmentationFindsTheSixFacesOfANoisyCube) {
   EXPECT_GT(six, s.cloud.size() * 3 / 4);  // six faces hold most points; small clusters line the edges
   EXPECT_LT(sizes[6], sizes[5] / 10);      // and nothing else comes close
 }
+
+TEST(Noise, OneThreadAndTwoGiveTheSameBits) {
+  // Noisy, with stray points and copies: every stage past step 1 runs too.
+  SynthOptions o;
+  o.noise = 0.3;
+  o.points = 6000;
+  const SynthShape s = generate_shape("opencube", o);
+  PointCloud cloud = s.cloud;
+  for (std::size_t i = 0; i < 50; ++i) cloud.points.push_back(s.cloud.points[i * 7] + 6.0 * s.spacing * s.normals[i * 7]);
+  for (std::size_t i = 0; i < 100; ++i) cloud.points.push_back(s.cloud.points[i * 3]);
+  Params one, two;
+  one.threads = 1;
+  two.threads = 2;
+  Report ra, rb;
+  const PipelineResult a = run_pipeline(cloud, one, ra), b = run_pipeline(cloud, two, rb);
+  EXPECT_TRUE(ra.measure.filtered);
+  EXPECT_GT(ra.outliers, 0u);
+  EXPECT_GT(ra.duplicates, 0u);
+  EXPECT_EQ(a.step1.clustering.label, b.step1.clustering.label);
+  EXPECT_EQ(a.step1.border, b.step1.border);
+  ASSERT_EQ(a.curves.positions.size(), b.curves.positions.size());
+  for (std::size_t i = 0; i < a.curves.positions.size(); ++i) EXPECT_EQ(a.curves.positions[i], b.curves.positions[i]);
+  ASSERT_EQ(a.curves.curves.size(), b.curves.curves.size());
+  for (std::size_t i = 0; i < a.curves.curves.size(); ++i) EXPECT_EQ(a.curves.curves[i].vertices, b.curves.curves[i].vertices);
+}
