@@ -168,7 +168,7 @@ cmdline="bash scripts/performance.sh"
   if [ $quick -eq 1 ]; then
     echo "Made by \`$cmdline\`: 100k cube only, no peers. The full table: \`bash scripts/performance.sh\`."
   else
-    echo "Regenerate with \`$cmdline\` (about 20 minutes on 2 cores; \`--quick\`: 100k cube only, no peers)."
+    echo "Regenerate with \`$cmdline\` (builds in \$BUILD_DIR, default \`build\`; took the duration below on 2 shared cores, most of it 4M and 10M; \`--quick\`: 100k cube only, no peers)."
   fi
   echo
   echo "**How to read this.** Each row is one generated cloud (binary PLY, x y z as double, points in"
@@ -199,6 +199,7 @@ cmdline="bash scripts/performance.sh"
   echo "| load at end | \`$load_end\` |"
   echo "| duration | $(awk -v a="$t_start" -v b="$t_end" 'BEGIN { printf "%.0f s", b - a }') |"
   [ $have_time -eq 1 ] || echo "| peak memory | not measured: /usr/bin/time (Debian package \`time\`) missing |"
+  awk -v c="$(nproc)" '$7 > m { m = $7 } END { if (m > c) printf "| noise | the 1-minute load reached %s on %d cores while measuring: the machine was shared, times are noisy |\n", m, c }' "$ours_tsv"
   echo
   echo "## sharplines detect, per stage (seconds)"
   echo
