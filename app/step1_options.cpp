@@ -16,6 +16,9 @@ void add_step1_options(CLI::App* cmd, Params& params) {
       ->capture_default_str();
   cmd->add_option("--normal-iterations", params.normal_iterations, "Bilateral normal passes on noisy clouds")
       ->capture_default_str();
+  cmd->add_option("--normal-shift", params.normal_shift,
+                  "Rings searched for a shifted normal fit on noisy clouds (-1: automatic, 0: none)")
+      ->capture_default_str();
   cmd->add_option("--threads", params.threads, "Worker threads (0: all cores); results do not depend on it")
       ->capture_default_str();
 }

@@ -21,6 +21,11 @@ struct NormalFilterParams {
   int support_rings = 2;   // the plane is fitted to the point and its s-ring (1: the 1-ring)
   int iterations = 5;      // bilateral passes (0: none)
   double range_deg = 20;   // angular width of the bilateral weight exp(-(angle / range)^2)
+  // Shifted fits: each point takes the wider fit, among those of its shift_rings-ring, with
+  // the least surface variation whose plane passes within shift_distance of it: near a
+  // crease a fit wholly on the point's own face wins over one straddling the crease.
+  int shift_rings = 0;     // 0: each point keeps its own fit
+  double shift_distance = 0;
 };
 
 // Inputs:  points     working points (P)

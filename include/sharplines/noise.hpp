@@ -9,8 +9,11 @@
 //
 // The rule (measured on the generated parts at noise 0.1 to 1.0 spacing; the alternatives
 // tried are in the README):
-//   normals:   plane fit to the 3-ring, then 20 bilateral passes with an angular width equal
-//              to the median angle between adjacent fitted normals;
+//   normals:   plane fit to the 3-ring; each point then takes, among the fits of its 1-ring
+//              (noise below 0.2 spacing) or 2-ring (above), the one of least surface
+//              variation whose plane passes within 1 (0.5) sigma of it, so that points near
+//              a crease take a fit wholly on their own face; then 20 bilateral passes with
+//              an angular width equal to the median angle between adjacent fitted normals;
 //   alpha:     clamp(6 x the median adjacent angle after filtering, 5, params.alpha_max_deg)
 //              degrees, or params.alpha_max_deg when !params.alpha_auto.
 #pragma once

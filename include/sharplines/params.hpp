@@ -15,6 +15,7 @@ struct Params {
   double noise_threshold = 0.05;  // negative: never (the paper's step 1 on every cloud)
   int normal_support = 3;
   int normal_iterations = 20;
+  int normal_shift = -1;          // rings searched for a shifted fit (-1: 1 below 0.2 spacing of noise, 2 above)
   bool alpha_auto = true;         // false: alpha_max_deg exactly, noisy or not (--alpha sets it)
   // Before step 2: parts of the cloud with fewer points (connected by Delaunay edges of at
   // most 8 median edge lengths) are outliers and left out (outliers.hpp). 0: keep all.

@@ -39,7 +39,8 @@ struct Report {
     double spacing = 0, noise = 0, noise_ratio = 0;  // in input units; ratio = noise / spacing
     double neighbour_angle_deg = 0;   // median angle between adjacent step-1 normals
     bool filtered = false;            // noise above the threshold: normals refitted and filtered
-    double fitted_angle_deg = 0;      // ... after the wider fit
+    int shift_rings = 0;              // rings searched for shifted fits (noise.hpp)
+    double fitted_angle_deg = 0;      // ... after the wider (shifted) fit
     double filtered_angle_deg = 0;    // ... after the bilateral passes
     double alpha_deg = 0;             // the growth threshold of the segmentation the lines use
   } measure;

@@ -18,6 +18,7 @@ void filter_normals(const WorkingPoints& points, const Adjacency& adjacency, con
   if (adjacency.size() != n) throw std::invalid_argument("filter_normals: points and adjacency differ in size");
   normals.resize(n);
   variation.resize(n);
+  std::vector<Eigen::Vector3f> centre(params.shift_rings > 0 && params.support_rings >= 1 ? n : 0);
   if (params.support_rings >= 1) {
 #pragma omp parallel
     {
@@ -34,8 +35,36 @@ void filter_normals(const WorkingPoints& points, const Adjacency& adjacency, con
         const LocalPlane plane = fit_local_plane(points.p[static_cast<std::size_t>(i)], points.p, support);
         normals[static_cast<std::size_t>(i)] = plane.normal.cast<float>();
         variation[static_cast<std::size_t>(i)] = static_cast<float>(plane.variation());
+        if (params.shift_rings > 0) {
+          Eigen::Vector3d c = points.p[static_cast<std::size_t>(i)].cast<double>();
+          for (std::uint32_t j : support) c += points.p[j].cast<double>();
+          centre[static_cast<std::size_t>(i)] = (c / static_cast<double>(support.size() + 1)).cast<float>();
+        }
       }
     }
+  }
+  if (params.support_rings >= 1 && params.shift_rings > 0) {
+    const std::vector<Eigen::Vector3f> fitted = normals;
+    const std::vector<float> fitted_variation = variation;
+#pragma omp parallel
+    {
+      detail::RingWalk walk;
+#pragma omp for schedule(dynamic, 1024)
+      for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
+        const Eigen::Vector3f& p = points.p[static_cast<std::size_t>(i)];
+        walk.start(static_cast<std::uint32_t>(i));
+        for (int depth = 0; depth < params.shift_rings; ++depth)
+          if (!walk.expand(adjacency)) break;
+        std::uint32_t best = static_cast<std::uint32_t>(i);
+        for (std::uint32_t j : walk.members()) {  // sorted: ties go to the lowest index
+          if (fitted_variation[j] >= fitted_variation[best]) continue;
+          if (std::abs(fitted[j].dot(p - centre[j])) <= params.shift_distance) best = j;
+        }
+        normals[static_cast<std::size_t>(i)] = fitted[best];
+        variation[static_cast<std::size_t>(i)] = fitted_variation[best];
+      }
+    }
+    std::vector<Eigen::Vector3f>().swap(centre);
   }
   const double range = params.range_deg * (3.14159265358979323846 / 180.0);
   std::vector<Eigen::Vector3f> previous;

@@ -25,6 +25,7 @@ void Params::validate() const {
   if (!std::isfinite(noise_threshold)) invalid("--noise-threshold", "a number (negative: never filter)", noise_threshold);
   if (normal_support < 1 || normal_support > 5) invalid("--normal-support", "between 1 and 5 rings", normal_support);
   if (normal_iterations < 0 || normal_iterations > 1000) invalid("--normal-iterations", "between 0 and 1000", normal_iterations);
+  if (normal_shift < -1 || normal_shift > 5) invalid("--normal-shift", "between 0 and 5 rings (-1: automatic)", normal_shift);
   if (min_part < 0) invalid("--min-part", "at least 0 (0: keep every point)", min_part);
   if (d_max < 1) invalid("--dmax", "at least 1", d_max);
   if (n < 0) invalid("--n", "at least 0 (0: automatic)", n);

@@ -37,6 +37,7 @@ std::string Report::to_json(int indent) const {
                      {"noise_threshold", params.noise_threshold},
                      {"normal_support", params.normal_support},
                      {"normal_iterations", params.normal_iterations},
+                     {"normal_shift", params.normal_shift},
                      {"alpha_auto", params.alpha_auto},
                      {"threads", params.threads}};
   j["segmentation"] = {{"clusters_small", segmentation.clusters_small},
@@ -48,6 +49,7 @@ std::string Report::to_json(int indent) const {
                   {"noise_ratio", measure.noise_ratio},
                   {"neighbour_angle_deg", measure.neighbour_angle_deg},
                   {"filtered", measure.filtered},
+                  {"shift_rings", measure.shift_rings},
                   {"fitted_angle_deg", measure.fitted_angle_deg},
                   {"filtered_angle_deg", measure.filtered_angle_deg},
                   {"alpha_deg", measure.alpha_deg}};

@@ -172,3 +172,12 @@ TEST(Noise, OneThreadAndTwoGiveTheSameBits) {
   ASSERT_EQ(a.curves.curves.size(), b.curves.curves.size());
   for (std::size_t i = 0; i < a.curves.curves.size(); ++i) EXPECT_EQ(a.curves.curves[i].vertices, b.curves.curves[i].vertices);
 }
+
+TEST(Noise, AtOneSpacingTheLinesAreStillMostlyThere) {
+  for (const char* shape : {"cube", "cylinders", "lblock"}) {
+    SCOPED_TRACE(shape);
+    const Detection r = detect(shape, 1.0);
+    EXPECT_GE(r.eval.f1, 0.7);
+    EXPECT_EQ(r.report.lines.endpoints, 0u);
+  }
+}

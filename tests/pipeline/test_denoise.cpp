@@ -122,3 +122,31 @@ TEST(Denoise, MismatchedSizesThrow) {
   std::vector<float> variation;
   EXPECT_THROW(filter_normals(w, Adjacency{}, NormalFilterParams{}, normals, variation), std::invalid_argument);
 }
+
+TEST(Denoise, ShiftedFitsKeepPointsNearACreaseOnTheirOwnFace) {
+  const float h = 0.01f;
+  const Dihedral d = dihedral(h, 0.3f * h, 3);
+  auto fitted = [&](int shift) {
+    std::vector<V3> normals = d.step1.normals;
+    std::vector<float> variation = d.step1.variation;
+    NormalFilterParams p;
+    p.support_rings = 3;
+    p.iterations = 0;
+    p.shift_rings = shift;
+    p.shift_distance = 1.0 * 0.3 * h;
+    filter_normals(d.points, d.step1.adjacency, p, normals, variation);
+    return normals;
+  };
+  // Within 1 to 3 spacings of the crease the 3-ring straddles it; a neighbour's fit need not.
+  std::size_t own = 0, shifted = 0, all = 0;
+  const std::vector<V3> a = fitted(0), b = fitted(2);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (d.crease_distance[i] >= 1.0f * h && d.crease_distance[i] <= 3.0f * h) {
+      ++all;
+      own += normal_angle_deg(a[i], d.true_normal[i]) <= 10.0;
+      shifted += normal_angle_deg(b[i], d.true_normal[i]) <= 10.0;
+    }
+  EXPECT_GT(shifted, own + all / 10) << own << " " << shifted << " of " << all;
+  // Far from the crease nothing changes for the worse.
+  EXPECT_GT(fraction_within(d, b, 5 * h, 5.0), 0.95);
+}
