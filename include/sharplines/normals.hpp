@@ -19,6 +19,7 @@ struct LocalPlane {
   Eigen::Vector3d normal;     // eigenvector of the smallest eigenvalue of the covariance
   Eigen::Vector3d u, v;       // in-plane axes: (normal, u, v) is orthonormal
   Eigen::Vector3d lambda;     // covariance eigenvalues, increasing
+  Eigen::Vector3d centre;     // centre of mass of the fitted points (the plane passes through it)
   // Surface variation lambda0 / (lambda0 + lambda1 + lambda2), in [0, 1/3]: 0 on a plane.
   double variation() const;
 };

@@ -32,6 +32,7 @@ LocalPlane fit(const Eigen::Vector3f& p, std::size_t m, Point point) {
     plane.u = Eigen::Vector3d::UnitX();
     plane.v = Eigen::Vector3d::UnitY();
     plane.lambda = Eigen::Vector3d::Zero();
+    plane.centre = origin + sum / static_cast<double>(m + 1);
     return plane;
   }
   const double count = static_cast<double>(m + 1);  // p itself is the point at 0
@@ -43,6 +44,7 @@ LocalPlane fit(const Eigen::Vector3f& p, std::size_t m, Point point) {
   plane.u = eig.eigenvectors().col(1).normalized();
   plane.v = plane.normal.cross(plane.u);
   plane.lambda = eig.eigenvalues();
+  plane.centre = origin + mean;
   return plane;
 }
 

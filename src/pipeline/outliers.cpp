@@ -58,13 +58,9 @@ std::vector<std::uint8_t> find_outliers(const WorkingPoints& points, const Adjac
     for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
       const auto nb = adjacency[static_cast<std::size_t>(i)];
       if (nb.size() < 3) continue;
-      const Eigen::Vector3f& p = points.p[nb[0]];
-      const LocalPlane plane = fit_local_plane(p, points.p, nb.subspan(1));
-      // The fit includes nb[0] (as its anchor) and the rest; its centre is their mean.
-      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-      for (std::uint32_t j : nb) centre += points.p[j].cast<double>();
-      centre /= static_cast<double>(nb.size());
-      const double d = std::abs(plane.normal.dot(points.p[static_cast<std::size_t>(i)].cast<double>() - centre));
+      // The plane through the neighbours alone: nb[0] anchors the fit, the rest join it.
+      const LocalPlane plane = fit_local_plane(points.p[nb[0]], points.p, nb.subspan(1));
+      const double d = std::abs(plane.normal.dot(points.p[static_cast<std::size_t>(i)].cast<double>() - plane.centre));
       if (d > limit) {
         outlier[static_cast<std::size_t>(i)] = 1;
         any = true;
