@@ -17,10 +17,8 @@
 
 namespace sharplines {
 
-struct NormalFilterParams {
-  int support_rings = 2;   // the plane is fitted to the point and its s-ring (1: the 1-ring)
-  int iterations = 5;      // bilateral passes (0: none)
-  double range_deg = 20;   // angular width of the bilateral weight exp(-(angle / range)^2)
+struct WideFitParams {
+  int support_rings = 3;   // the plane is fitted to the point and its s-ring (1: the 1-ring)
   // Shifted fits: each point takes the wider fit, among those of its shift_rings-ring, with
   // the least surface variation whose plane passes within shift_distance of it: near a
   // crease a fit wholly on the point's own face wins over one straddling the crease.
@@ -28,13 +26,28 @@ struct NormalFilterParams {
   double shift_distance = 0;
 };
 
+// Normals (and surface variations, the seed order of the growth) of planes fitted to wider
+// neighbourhoods than the 1-ring, optionally shifted as above.
+//
 // Inputs:  points     working points (P)
 //          adjacency  symmetric point adjacency (step 1)
 // Outputs: normals    P unit normals (replaced)
-//          variation  P surface variations of the wider fit (the seed order of the growth)
-// Deterministic: every pass reads the previous pass only, whatever the thread count.
-void filter_normals(const WorkingPoints& points, const Adjacency& adjacency, const NormalFilterParams& params,
-                    std::vector<Eigen::Vector3f>& normals, std::vector<float>& variation);
+//          variation  P surface variations of the chosen fits (replaced)
+// Throws std::invalid_argument when the sizes differ.
+void fit_wide_normals(const WorkingPoints& points, const Adjacency& adjacency, const WideFitParams& params,
+                      std::vector<Eigen::Vector3f>& normals, std::vector<float>& variation);
+
+struct BilateralParams {
+  int iterations = 20;     // passes (0: none)
+  double range_deg = 20;   // angular width of the weight exp(-(angle / range)^2)
+};
+
+// Bilateral passes over the adjacency: each normal becomes the mean of its own and its
+// neighbours' normals weighted by their angle to it. Deterministic: every pass reads the
+// previous pass only, whatever the thread count.
+// Throws std::invalid_argument when normals and adjacency differ in size.
+void bilateral_filter_normals(const Adjacency& adjacency, const BilateralParams& params,
+                              std::vector<Eigen::Vector3f>& normals);
 
 // The median angle, in degrees, between the normals of adjacent points, over every
 // (P / max_samples)-th point's edges: the normal noise on faces (creases are a minority).

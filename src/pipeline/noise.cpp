@@ -35,25 +35,23 @@ void adapt_step1_to_noise(const WorkingPoints& points, Step1Result& step1, const
   out.neighbour_angle_deg = median_neighbour_angle_deg(step1.normals, step1.adjacency);
   if (params.noise_threshold < 0 || !(out.noise_ratio > params.noise_threshold)) return;
 
-  // The wider fit first, alone: its remaining noise sets the bilateral width.
-  NormalFilterParams filter;
-  filter.support_rings = params.normal_support;
-  filter.iterations = 0;
+  // The wider fit first: its remaining noise sets the bilateral width.
   // Shifted fits (measured, mean F1 over the six parts, uniform and scanner sampling): below
   // 0.2 spacings of noise the 1-ring of candidates within 1 sigma (0.1: 0.961 against 0.950
   // unshifted, 0.933 with the 2-ring); above, the 2-ring within 0.5 sigma (0.6: 0.951
   // against 0.887 with the 1-ring; 1.0: 0.835 against 0.741 and 0.682 unshifted).
   const bool strong = out.noise_ratio >= 0.2;
-  filter.shift_rings = params.normal_shift >= 0 ? params.normal_shift : (strong ? 2 : 1);
-  filter.shift_distance = (strong ? 0.5 : 1.0) * m.noise;
-  filter_normals(points, step1.adjacency, filter, step1.normals, step1.variation);
-  out.shift_rings = filter.shift_rings;
+  WideFitParams fit;
+  fit.support_rings = params.normal_support;
+  fit.shift_rings = params.normal_shift >= 0 ? params.normal_shift : (strong ? 2 : 1);
+  fit.shift_distance = (strong ? 0.5 : 1.0) * m.noise;
+  fit_wide_normals(points, step1.adjacency, fit, step1.normals, step1.variation);
+  out.shift_rings = fit.shift_rings;
   out.fitted_angle_deg = median_neighbour_angle_deg(step1.normals, step1.adjacency);
-  filter.support_rings = 0;
-  filter.shift_rings = 0;
-  filter.iterations = params.normal_iterations;
-  filter.range_deg = std::max(out.fitted_angle_deg, 0.1);
-  filter_normals(points, step1.adjacency, filter, step1.normals, step1.variation);
+  BilateralParams bilateral;
+  bilateral.iterations = params.normal_iterations;
+  bilateral.range_deg = std::max(out.fitted_angle_deg, 0.1);
+  bilateral_filter_normals(step1.adjacency, bilateral, step1.normals);
   out.filtered_angle_deg = median_neighbour_angle_deg(step1.normals, step1.adjacency);
   out.filtered = true;
   out.alpha_deg = params.alpha_auto ? std::clamp(6.0 * out.filtered_angle_deg, std::min(5.0, params.alpha_max_deg),

@@ -55,6 +55,27 @@ double fraction_within(const Dihedral& d, const std::vector<V3>& normals, float 
   return static_cast<double>(in) / static_cast<double>(all);
 }
 
+// The normals of planes fitted to the 3-ring of each point (shifted over shift_rings).
+std::vector<V3> wide_normals(const Dihedral& d, int shift_rings = 0, double shift_distance = 0) {
+  std::vector<V3> normals;
+  std::vector<float> variation;
+  WideFitParams p;
+  p.support_rings = 3;
+  p.shift_rings = shift_rings;
+  p.shift_distance = shift_distance;
+  fit_wide_normals(d.points, d.step1.adjacency, p, normals, variation);
+  return normals;
+}
+
+// 20 bilateral passes over `normals` with the given width.
+std::vector<V3> bilateral(const Dihedral& d, std::vector<V3> normals, double range_deg) {
+  BilateralParams p;
+  p.iterations = 20;
+  p.range_deg = range_deg;
+  bilateral_filter_normals(d.step1.adjacency, p, normals);
+  return normals;
+}
+
 }  // namespace
 
 TEST(Denoise, WiderFitThenBilateralPassesCutTheNormalNoiseOnFaces) {
@@ -62,19 +83,10 @@ TEST(Denoise, WiderFitThenBilateralPassesCutTheNormalNoiseOnFaces) {
   const Dihedral d = dihedral(h, 0.3f * h, 1);
   const double before = median_neighbour_angle_deg(d.step1.normals, d.step1.adjacency);
   EXPECT_GT(before, 10.0);  // 1-ring normals at 0.3 spacing: far above the 8-degree growth
-  std::vector<V3> normals = d.step1.normals;
-  std::vector<float> variation = d.step1.variation;
-  NormalFilterParams fit_only;
-  fit_only.support_rings = 3;
-  fit_only.iterations = 0;
-  filter_normals(d.points, d.step1.adjacency, fit_only, normals, variation);
-  const double fitted = median_neighbour_angle_deg(normals, d.step1.adjacency);
+  const std::vector<V3> fitted_normals = wide_normals(d);
+  const double fitted = median_neighbour_angle_deg(fitted_normals, d.step1.adjacency);
   EXPECT_LT(fitted, before / 2);
-  NormalFilterParams bilateral;
-  bilateral.support_rings = 0;
-  bilateral.iterations = 20;
-  bilateral.range_deg = fitted;
-  filter_normals(d.points, d.step1.adjacency, bilateral, normals, variation);
+  const std::vector<V3> normals = bilateral(d, fitted_normals, fitted);
   const double filtered = median_neighbour_angle_deg(normals, d.step1.adjacency);
   EXPECT_LT(filtered, fitted / 2);
   EXPECT_LT(filtered, 1.5);
@@ -88,17 +100,9 @@ TEST(Denoise, TheCreaseStaysSharp) {
   // crease would turn towards 45 degrees; with it they keep to their face.
   const float h = 0.01f;
   const Dihedral d = dihedral(h, 0.3f * h, 2);
-  std::vector<V3> normals = d.step1.normals;
-  std::vector<float> variation = d.step1.variation;
-  NormalFilterParams p;
-  p.support_rings = 3;
-  p.iterations = 0;
-  filter_normals(d.points, d.step1.adjacency, p, normals, variation);
-  const double fitted_near = fraction_within(d, normals, 1.5f * h, 10.0);
-  p.support_rings = 0;
-  p.iterations = 20;
-  p.range_deg = median_neighbour_angle_deg(normals, d.step1.adjacency);
-  filter_normals(d.points, d.step1.adjacency, p, normals, variation);
+  const std::vector<V3> fitted = wide_normals(d);
+  const double fitted_near = fraction_within(d, fitted, 1.5f * h, 10.0);
+  const std::vector<V3> normals = bilateral(d, fitted, median_neighbour_angle_deg(fitted, d.step1.adjacency));
   EXPECT_GT(fraction_within(d, normals, 1.5f * h, 10.0), fitted_near);
   EXPECT_GT(fraction_within(d, normals, 1.5f * h, 10.0), 0.9);
 }
@@ -109,9 +113,10 @@ TEST(Denoise, ACleanPlaneKeepsItsNormals) {
     for (int j = 0; j < 40; ++j) w.p.push_back(V3(static_cast<float>(i) * 0.1f + 0.01f * static_cast<float>(j % 3), static_cast<float>(j) * 0.1f, 0));
   Report report;
   const Step1Result s = run_step1(w, Params{}, report);
-  std::vector<V3> normals = s.normals;
-  std::vector<float> variation = s.variation;
-  filter_normals(w, s.adjacency, NormalFilterParams{}, normals, variation);
+  std::vector<V3> normals;
+  std::vector<float> variation;
+  fit_wide_normals(w, s.adjacency, WideFitParams{}, normals, variation);
+  bilateral_filter_normals(s.adjacency, BilateralParams{}, normals);
   for (const V3& n : normals) EXPECT_NEAR(std::abs(n.z()), 1.0f, 1e-5f);
 }
 
@@ -120,26 +125,17 @@ TEST(Denoise, MismatchedSizesThrow) {
   w.p = {V3(0, 0, 0)};
   std::vector<V3> normals;
   std::vector<float> variation;
-  EXPECT_THROW(filter_normals(w, Adjacency{}, NormalFilterParams{}, normals, variation), std::invalid_argument);
+  EXPECT_THROW(fit_wide_normals(w, Adjacency{}, WideFitParams{}, normals, variation), std::invalid_argument);
+  normals.resize(1);
+  EXPECT_THROW(bilateral_filter_normals(Adjacency{}, BilateralParams{}, normals), std::invalid_argument);
 }
 
 TEST(Denoise, ShiftedFitsKeepPointsNearACreaseOnTheirOwnFace) {
   const float h = 0.01f;
   const Dihedral d = dihedral(h, 0.3f * h, 3);
-  auto fitted = [&](int shift) {
-    std::vector<V3> normals = d.step1.normals;
-    std::vector<float> variation = d.step1.variation;
-    NormalFilterParams p;
-    p.support_rings = 3;
-    p.iterations = 0;
-    p.shift_rings = shift;
-    p.shift_distance = 1.0 * 0.3 * h;
-    filter_normals(d.points, d.step1.adjacency, p, normals, variation);
-    return normals;
-  };
   // Within 1 to 3 spacings of the crease the 3-ring straddles it; a neighbour's fit need not.
   std::size_t own = 0, shifted = 0, all = 0;
-  const std::vector<V3> a = fitted(0), b = fitted(2);
+  const std::vector<V3> a = wide_normals(d), b = wide_normals(d, 2, 0.3 * h);
   for (std::size_t i = 0; i < a.size(); ++i)
     if (d.crease_distance[i] >= 1.0f * h && d.crease_distance[i] <= 3.0f * h) {
       ++all;
