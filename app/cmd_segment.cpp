@@ -48,7 +48,7 @@ void run_segment(const SegmentArgs& a) {
 
   const WorkingPoints points = WorkingPoints::from(cloud);
   Step1Result step1 = run_step1(points, a.params, report);
-  adapt_step1_to_noise(points, step1, a.params, report);
+  adapt_step1_to_noise(points, step1, measure_cloud(points, step1.adjacency), a.params, report);
 
   t = std::chrono::steady_clock::now();
   write_points_ply(a.output, cloud, segmentation_attributes(step1));

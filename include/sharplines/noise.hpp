@@ -18,13 +18,17 @@
 //              degrees, or params.alpha_max_deg when !params.alpha_auto.
 #pragma once
 
+#include "sharplines/measure.hpp"
 #include "sharplines/pipeline.hpp"
 
 namespace sharplines {
 
-// Inputs:  points  working points (P); step1: step 1's products over them
+// Inputs:  points    working points (P); step1: step 1's products over them
+//          measured  measure_cloud of these points (or of the cloud they were taken from:
+//                    the pipeline measures once, before leaving outliers out)
 // Output:  step1.normals, variation and clustering replaced when the cloud is noisy;
 //          report.measure and report.timings.noise filled in every case.
-void adapt_step1_to_noise(const WorkingPoints& points, Step1Result& step1, const Params& params, Report& report);
+void adapt_step1_to_noise(const WorkingPoints& points, Step1Result& step1, const CloudMeasure& measured,
+                          const Params& params, Report& report);
 
 }  // namespace sharplines

@@ -22,12 +22,12 @@ struct NoiseTimer {
 
 }  // namespace
 
-void adapt_step1_to_noise(const WorkingPoints& points, Step1Result& step1, const Params& params, Report& report) {
+void adapt_step1_to_noise(const WorkingPoints& points, Step1Result& step1, const CloudMeasure& m,
+                          const Params& params, Report& report) {
   const NoiseTimer timer{report};
   const detail::ThreadCount thread_count(params.threads);
   Report::Measure& out = report.measure;
   out = {};
-  const CloudMeasure m = measure_cloud(points, step1.adjacency);
   out.spacing = m.spacing;
   out.noise = m.noise;
   out.noise_ratio = m.spacing > 0 ? m.noise / m.spacing : 0.0;

@@ -126,11 +126,11 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   const auto t_clean = Clock::now();
   OutlierParams outlier_params;
   outlier_params.min_part = static_cast<std::size_t>(params.min_part);
-  {
-    const CloudMeasure measured = measure_cloud(points, result.step1.adjacency);
-    outlier_params.noise = measured.noise;
-    outlier_params.spacing = measured.spacing;
-  }
+  // One measurement serves the outlier test and the noise stage (the medians it takes
+  // are not moved by the few points the outliers are).
+  const CloudMeasure measured = measure_cloud(points, result.step1.adjacency);
+  outlier_params.noise = measured.noise;
+  outlier_params.spacing = measured.spacing;
   result.step1.outlier = find_outliers(points, result.step1.adjacency, result.step1.first_copy, outlier_params);
   const std::vector<std::uint32_t>& first_copy = result.step1.first_copy;
   const std::vector<std::uint8_t>& outlier = result.step1.outlier;
@@ -151,7 +151,7 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   report.timings.outliers = seconds_since(t_clean);
 
   // Noisy clouds: wider, filtered normals and a regrown segmentation (noise.hpp).
-  adapt_step1_to_noise(surface, step1, params, report);
+  adapt_step1_to_noise(surface, step1, measured, params, report);
 
   const auto t_graph = Clock::now();
   report.stages.clear();

@@ -139,7 +139,7 @@ TEST(Noise, TheSegmentationFindsTheSixFacesOfANoisyCube) {
   std::vector<std::uint32_t> sizes = step1.clustering.size;
   std::sort(sizes.rbegin(), sizes.rend());
   EXPECT_LT(sizes[0], s.cloud.size() / 20);  // the paper's step 1 alone: no face survives
-  adapt_step1_to_noise(points, step1, Params{}, report);
+  adapt_step1_to_noise(points, step1, measure_cloud(points, step1.adjacency), Params{}, report);
   sizes = step1.clustering.size;
   std::sort(sizes.rbegin(), sizes.rend());
   std::size_t six = 0;
