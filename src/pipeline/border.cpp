@@ -33,14 +33,20 @@ bool within_path(const ClusterGraph& g, std::uint32_t a, std::uint32_t b, int de
   return false;
 }
 
+// Any orthonormal basis (u, v) of the plane normal to `normal`.
+void tangent_basis(const Eigen::Vector3f& normal, Eigen::Vector3d& u, Eigen::Vector3d& v) {
+  const Eigen::Vector3d n = normal.cast<double>().normalized();
+  const Eigen::Vector3d helper = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  u = n.cross(helper).normalized();
+  v = n.cross(u);
+}
+
 }  // namespace
 
 double largest_ring_gap(const Eigen::Vector3f& p, const Eigen::Vector3f& normal,
                         std::span<const Eigen::Vector3f> neighbours) {
-  const Eigen::Vector3d n = normal.cast<double>().normalized();
-  // Any basis of the plane normal to n.
-  const Eigen::Vector3d helper = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d u = n.cross(helper).normalized(), v = n.cross(u);
+  Eigen::Vector3d u, v;
+  tangent_basis(normal, u, v);
   double far = 0.0;
   for (const Eigen::Vector3f& q : neighbours) far = std::max(far, (q - p).cast<double>().norm());
   std::vector<double> angles;
@@ -69,9 +75,8 @@ constexpr int gap_without_sides = -2;  // fewer than two directions: the gap is 
 int gap_above(const Eigen::Vector3f& p, const Eigen::Vector3f& normal, std::span<const Eigen::Vector3f> neighbours,
               double threshold, int* end) {
   if (!(threshold < 2.0 * std::numbers::pi)) return no_gap;
-  const Eigen::Vector3d n = normal.cast<double>().normalized();
-  const Eigen::Vector3d helper = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d u = n.cross(helper).normalized(), v = n.cross(u);
+  Eigen::Vector3d u, v;
+  tangent_basis(normal, u, v);
   double far2 = 0.0;
   for (const Eigen::Vector3f& q : neighbours) far2 = std::max(far2, (q - p).cast<double>().squaredNorm());
   struct Direction {
@@ -116,6 +121,37 @@ bool ring_gap_exceeds(const Eigen::Vector3f& p, const Eigen::Vector3f& normal,
   return gap_above(p, normal, neighbours, threshold, &end) != no_gap;
 }
 
+namespace {
+
+// Whether adding, round by round, the rings of the two points bounding a gap still above
+// the threshold closes every such gap. `near` holds the positions of p's ring on entry, and
+// (first, last) its gap. Round r draws on points of the (r + 1)-ring, so `rounds` up to
+// ring_depth - 1 stay within the ring_depth-ring and a true answer is that of the full test.
+bool gap_sides_close(const WorkingPoints& points, const Adjacency& rings, std::uint32_t p, const Eigen::Vector3f& normal,
+                     double threshold, int rounds, int first, int last, std::vector<std::uint32_t>& ids,
+                     std::vector<std::uint32_t>& members, std::vector<Eigen::Vector3f>& near) {
+  const auto own = rings[p];
+  members.assign(own.begin(), own.end());  // the ids of `near`, in its order
+  ids.assign(own.begin(), own.end());      // the same and p, sorted
+  ids.push_back(p);
+  std::sort(ids.begin(), ids.end());
+  for (int round = 0; round < rounds && first >= 0; ++round) {
+    for (const std::uint32_t side : {members[static_cast<std::size_t>(first)], members[static_cast<std::size_t>(last)]})
+      for (std::uint32_t r : rings[side]) {
+        const auto at = std::lower_bound(ids.begin(), ids.end(), r);
+        if (at != ids.end() && *at == r) continue;
+        ids.insert(at, r);
+        members.push_back(r);
+        near.push_back(points.p[r]);
+      }
+    first = gap_above(points.p[p], normal, near, threshold, &last);
+    if (first == no_gap) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjacency& rings,
                                         const Adjacency& adjacency, const std::vector<Eigen::Vector3f>& normals,
                                         const Clustering& clustering, const BorderParams& params) {
@@ -128,7 +164,7 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
 #pragma omp parallel
   {
     std::vector<Eigen::Vector3f> near;
-    std::vector<std::uint32_t> ids, frontier;
+    std::vector<std::uint32_t> ids, members;
     detail::RingWalk walk;
 #pragma omp for schedule(dynamic, 4096)
     for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
@@ -145,38 +181,15 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
       int end = 0;
       const int start = gap_above(points.p[p], normals[p], near, threshold, &end);
       if (start == no_gap) continue;
-      // Each round adds the rings of the two points bounding a gap still above the threshold.
-      // Round r draws on points of the (r + 1)-ring, so their rings stay within the
-      // ring_depth-ring for r <= ring_depth - 2.
-      ids.assign(own.begin(), own.end());
-      ids.push_back(p);
-      std::sort(ids.begin(), ids.end());
-      std::vector<std::uint32_t>& members = frontier;  // ids, in the order of `near`
-      members.assign(own.begin(), own.end());
-      bool closed = false;
-      for (int round = 0, first = start, last = end; round + 2 <= params.ring_depth && first >= 0; ++round) {
-        const std::uint32_t sides[2] = {members[static_cast<std::size_t>(first)], members[static_cast<std::size_t>(last)]};
-        for (const std::uint32_t side : sides)
-          for (std::uint32_t r : rings[side]) {
-            const auto at = std::lower_bound(ids.begin(), ids.end(), r);
-            if (at != ids.end() && *at == r) continue;
-            ids.insert(at, r);
-            members.push_back(r);
-            near.push_back(points.p[r]);
-          }
-        first = gap_above(points.p[p], normals[p], near, threshold, &last);
-        if (first == no_gap) {
-          closed = true;
-          break;
-        }
-      }
-      if (closed) continue;
+      if (start >= 0 && gap_sides_close(points, rings, p, normals[p], threshold, params.ring_depth - 1, start, end,
+                                        ids, members, near))
+        continue;
       walk.start(p);
       near.clear();
-      bool gap_above_threshold = true;
+      bool gap_above_threshold = true;  // the 1-ring's, found above
       for (int depth = 0; depth < params.ring_depth && gap_above_threshold && walk.expand(rings); ++depth) {
         for (std::uint32_t q : walk.added()) near.push_back(points.p[q]);
-        gap_above_threshold = ring_gap_exceeds(points.p[p], normals[p], near, threshold);
+        if (depth > 0) gap_above_threshold = ring_gap_exceeds(points.p[p], normals[p], near, threshold);
       }
       border[p] = gap_above_threshold;
     }
