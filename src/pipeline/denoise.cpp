@@ -27,9 +27,7 @@ void fit_wide_normals(const WorkingPoints& points, const Adjacency& adjacency, c
 #pragma omp for schedule(dynamic, 1024)
     for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
       const auto u = static_cast<std::size_t>(i);
-      walk.start(static_cast<std::uint32_t>(u));
-      for (int depth = 0; depth < params.support_rings; ++depth)
-        if (!walk.expand(adjacency)) break;
+      walk.reach(static_cast<std::uint32_t>(u), adjacency, params.support_rings);
       support.clear();  // the s-ring without the point itself (the fit always has it)
       for (std::uint32_t j : walk.members())
         if (j != u) support.push_back(j);
@@ -48,9 +46,7 @@ void fit_wide_normals(const WorkingPoints& points, const Adjacency& adjacency, c
 #pragma omp for schedule(dynamic, 1024)
     for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
       const auto u = static_cast<std::size_t>(i);
-      walk.start(static_cast<std::uint32_t>(u));
-      for (int depth = 0; depth < params.shift_rings; ++depth)
-        if (!walk.expand(adjacency)) break;
+      walk.reach(static_cast<std::uint32_t>(u), adjacency, params.shift_rings);
       std::uint32_t best = static_cast<std::uint32_t>(u);
       for (std::uint32_t j : walk.members()) {  // sorted: ties go to the lowest index
         if (fitted_variation[j] >= fitted_variation[best]) continue;

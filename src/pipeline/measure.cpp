@@ -34,9 +34,7 @@ CloudMeasure measure_cloud(const WorkingPoints& points, const Adjacency& adjacen
       const double l = (points.p[i] - points.p[j]).cast<double>().norm();
       if (l > 0.0) edges.push_back(l);
     }
-    walk.start(static_cast<std::uint32_t>(i));
-    walk.expand(adjacency);
-    walk.expand(adjacency);
+    walk.reach(static_cast<std::uint32_t>(i), adjacency, 2);
     two_ring.clear();
     for (std::uint32_t j : walk.members())
       if (j != i) two_ring.push_back(j);

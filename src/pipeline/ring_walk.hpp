@@ -33,6 +33,12 @@ class RingWalk {
     std::inplace_merge(members_.begin(), members_.begin() + static_cast<std::ptrdiff_t>(old), members_.end());
     return !frontier_.empty();
   }
+  // start(centre), then up to `depth` rings: members() is the depth-ring of centre.
+  void reach(std::uint32_t centre, const Adjacency& lists, int depth) {
+    start(centre);
+    for (int d = 0; d < depth; ++d)
+      if (!expand(lists)) break;
+  }
   const std::vector<std::uint32_t>& members() const { return members_; }  // sorted, the centre included
   const std::vector<std::uint32_t>& added() const { return frontier_; }   // by the last expand, sorted
 
