@@ -51,7 +51,7 @@ void write_stage_graphs(const std::filesystem::path& dir, const PipelineResult& 
 void print_stats(const Report& report) {
   std::fprintf(stderr, "%-18s %9s %9s %9s\n", "stage", "vertices", "edges", "seconds");
   std::fprintf(stderr, "%-18s %9zu %9s %9.3f\n", "points", report.input_points, "-",
-               report.timings.neighbours + report.timings.rings + report.timings.normals +
+               report.timings.order + report.timings.neighbours + report.timings.rings + report.timings.normals +
                    report.timings.region_growing);
   for (const StageStats& s : report.stages)
     std::fprintf(stderr, "%-18s %9zu %9zu %9.3f\n", s.name.c_str(), s.vertices, s.edges, s.seconds);

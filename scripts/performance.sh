@@ -88,7 +88,8 @@ report_fields() {
       for (i = 1; i <= n; i++) printf "%s ", (keys[i] in v) ? v[keys[i]] : "nan"
       n = split("G_all G_extended G_pruned_mst G_pruned_branches G_closed G_smooth", keys, " ")
       for (i = 1; i <= n; i++) printf "%s ", (keys[i] in st) ? st[keys[i]] : "nan"
-      printf "%s", ("noise" in v) ? v["noise"] : "nan"  # last: added after the columns above
+      printf "%s ", ("noise" in v) ? v["noise"] : "nan"  # last: added after the columns above
+      printf "%s", ("order" in v) ? v["order"] : "nan"
       printf "\n"
     }' "$1"
 }
@@ -204,14 +205,14 @@ cmdline="bash scripts/performance.sh"
   echo
   echo "## sharplines detect, per stage (seconds)"
   echo
-  echo "| shape | points | runs | load | read | neighbours | rings | normals | region growing | outliers | noise | graph | write | total | wall | points/s | peak B/pt | B/pt over file | graph % |"
-  echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+  echo "| shape | points | runs | load | read | order | neighbours | rings | normals | region growing | outliers | noise | graph | write | total | wall | points/s | peak B/pt | B/pt over file | graph % |"
+  echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
   for shape in "${shapes[@]}"; do
     for n in "${sizes[@]}"; do
-      read -r _ _ _ wall rss bytes ld rd nb rg nm grow outl graph wr total _ _ _ _ _ _ noi <<< "$(median_ours "$shape" "$n")"
+      read -r _ _ _ wall rss bytes ld rd nb rg nm grow outl graph wr total _ _ _ _ _ _ noi ord <<< "$(median_ours "$shape" "$n")"
       runs=$(awk -v s="$shape" -v n="$n" '$1 == s && $2 == n' "$ours_tsv" | wc -l)
       mem=$(awk -v r="$rss" -v n="$n" -v b="$bytes" 'BEGIN { if (r == "nan") print "n/a | n/a"; else printf "%.0f | %.0f", r * 1024 / n, (r * 1024 - b) / n }')
-      echo "| $shape | $(pretty_n "$n") | $runs | $ld | $(fmt "$rd") | $(fmt "$nb") | $(fmt "$rg") | $(fmt "$nm") | $(fmt "$grow") | $(fmt "$outl") | $(fmt "$noi") | $(fmt "$graph") | $(fmt "$wr") | $(fmt "$total") | $(fmt "$wall") | $(awk -v n="$n" -v w="$wall" 'BEGIN { printf "%.0f", n / w }') | $mem | $(awk -v g="$graph" -v t="$total" 'BEGIN { printf "%.1f", 100 * g / t }') |"
+      echo "| $shape | $(pretty_n "$n") | $runs | $ld | $(fmt "$rd") | $(fmt "$ord") | $(fmt "$nb") | $(fmt "$rg") | $(fmt "$nm") | $(fmt "$grow") | $(fmt "$outl") | $(fmt "$noi") | $(fmt "$graph") | $(fmt "$wr") | $(fmt "$total") | $(fmt "$wall") | $(awk -v n="$n" -v w="$wall" 'BEGIN { printf "%.0f", n / w }') | $mem | $(awk -v g="$graph" -v t="$total" 'BEGIN { printf "%.1f", 100 * g / t }') |"
     done
   done
   echo

@@ -33,6 +33,9 @@ struct Step1Result {
 Step1Result run_step1(const WorkingPoints& points, const Params& params, Report& report);
 
 struct PipelineResult {
+  // Per input point (normals, variation, clustering, border, first_copy, outlier). The
+  // pipeline runs on the points in its own (Morton) order; its rings and adjacency stay in
+  // that order and are not returned (empty here): run_step1 gives them in input order.
   Step1Result step1;
   std::vector<ClusterGraph> stages;  // G_all .. G_smooth, in order (positions re-centred)
   Curves curves;                     // final lines, in input coordinates

@@ -48,7 +48,9 @@ struct Report {
   std::vector<StageStats> stages;
 
   struct Timings {              // seconds
-    double read = 0, neighbours = 0, rings = 0, normals = 0, region_growing = 0, outliers = 0, noise = 0;
+    // order: sorting the points along a Morton curve before step 1 and carrying the
+    // per-point results back to input order after step 7 (run_pipeline).
+    double read = 0, order = 0, neighbours = 0, rings = 0, normals = 0, region_growing = 0, outliers = 0, noise = 0;
     double graph = 0, write = 0, total = 0;
   } timings;
 

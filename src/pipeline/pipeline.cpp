@@ -15,6 +15,7 @@
 #include "sharplines/smooth.hpp"
 #include "sharplines/subset.hpp"
 
+#include "pipeline/spatial_order.hpp"
 #include "pipeline/thread_count.hpp"
 
 #include <algorithm>
@@ -117,7 +118,19 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   report.input_points = cloud.size();
   report.params = params;
 
-  const WorkingPoints points = WorkingPoints::from(cloud);
+  // Every stage runs on the points in Morton order (spatial_order.hpp): each per-point pass
+  // then walks memory locally, and the lines do not depend on the order of the file. Only
+  // the per-point results are carried back to input order, at the end.
+  const auto t_order = Clock::now();
+  std::vector<std::uint32_t> order;
+  WorkingPoints points;
+  {
+    WorkingPoints input = WorkingPoints::from(cloud);
+    order = detail::morton_order(input.p);
+    points.origin = input.origin;
+    points.p = detail::gather(input.p, order);
+  }
+  report.timings.order = seconds_since(t_order);
   result.origin = points.origin;
   result.step1 = run_step1(points, params, report);
 
@@ -227,6 +240,10 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   if (restricted)
     publish_subset(subset, result.step1, params.border, report.outliers > 0 || report.measure.filtered,
                    report.measure.filtered);
+
+  const auto t_back = Clock::now();
+  result.step1 = detail::per_point_to_input_order(std::move(result.step1), order);
+  report.timings.order += seconds_since(t_back);
 
   result.curves = to_curves(result.stages.back(), points.origin);
   count_lines(result.stages.back(), result.curves, report.lines);

@@ -58,6 +58,7 @@ std::string Report::to_json(int indent) const {
     stage_list.push_back({{"name", s.name}, {"vertices", s.vertices}, {"edges", s.edges}, {"seconds", s.seconds}});
   j["stages"] = std::move(stage_list);
   j["timings"] = {{"read", timings.read},
+                  {"order", timings.order},
                   {"neighbours", timings.neighbours},
                   {"rings", timings.rings},
                   {"normals", timings.normals},

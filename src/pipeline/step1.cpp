@@ -7,6 +7,7 @@
 #include "sharplines/ring.hpp"
 #include "sharplines/segmentation.hpp"
 
+#include "pipeline/spatial_order.hpp"
 #include "pipeline/thread_count.hpp"
 
 #include <algorithm>
@@ -22,67 +23,28 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// Sets the OpenMP team size for the duration of step 1 and restores it after.
-
-std::uint64_t spread_bits(std::uint64_t x) {  // 21 bits -> every third bit of 63
-  x &= 0x1fffff;
-  x = (x | x << 32) & 0x1f00000000ffffULL;
-  x = (x | x << 16) & 0x1f0000ff0000ffULL;
-  x = (x | x << 8) & 0x100f00f00f00f00fULL;
-  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
-  x = (x | x << 2) & 0x1249249249249249ULL;
-  return x;
-}
-
-// The points without exact duplicates, in Morton (Z-order) order, so that the tree, the
-// per-point pass and the region growing touch memory in a local order whatever the input
-// order. The order is fixed by the coordinates alone (ties between equal Morton codes by
-// x, y, z), so it does not depend on the input order or on duplicates.
+// The points without exact duplicates, in Morton (Z-order) order (spatial_order.hpp), so
+// that the tree, the per-point pass and the region growing touch memory in a local order
+// whatever the input order. run_pipeline hands step 1 points already in that order; then
+// the order is the identity and every mapping below is a sequential copy.
 struct MortonOrder {
   std::vector<Eigen::Vector3f> points;       // unique points, Morton order
   std::vector<std::uint32_t> first;          // per unique point: lowest input index with it
   std::vector<std::uint32_t> unique_of;      // per input point: its unique point
   bool has_duplicates = false;
+  bool identity = false;                     // no duplicates, and already in Morton order
 };
 
 MortonOrder morton_order(const std::vector<Eigen::Vector3f>& p) {
   const std::size_t n = p.size();
-  Eigen::Vector3f lo = p[0], hi = p[0];
-  for (const Eigen::Vector3f& x : p) {
-    lo = lo.cwiseMin(x);
-    hi = hi.cwiseMax(x);
-  }
-  const float extent = std::max((hi - lo).maxCoeff(), 1e-30f);
-  const double scale = 2097151.0 / extent;
-  struct Key {
-    std::uint64_t code;
-    std::uint32_t index;
-  };
-  std::vector<Key> keys(n);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
-    std::uint64_t code = 0;
-    for (int a = 0; a < 3; ++a) {
-      const double t = std::clamp((static_cast<double>(p[i][a]) - lo[a]) * scale, 0.0, 2097151.0);
-      code |= spread_bits(static_cast<std::uint64_t>(t)) << a;
-    }
-    keys[i] = {code, static_cast<std::uint32_t>(i)};
-  }
-  std::sort(keys.begin(), keys.end(), [&](const Key& a, const Key& b) {
-    if (a.code != b.code) return a.code < b.code;
-    const Eigen::Vector3f& x = p[a.index];
-    const Eigen::Vector3f& y = p[b.index];
-    for (int c = 0; c < 3; ++c)
-      if (x[c] != y[c]) return x[c] < y[c];
-    return a.index < b.index;
-  });
+  const std::vector<std::uint32_t> order = detail::morton_order(p);
   MortonOrder m;
   m.unique_of.resize(n);
   m.points.reserve(n);
   m.first.reserve(n);
   for (std::size_t s = 0; s < n; ++s) {
-    const std::uint32_t i = keys[s].index;
-    if (s > 0 && p[i] == p[keys[s - 1].index]) {
+    const std::uint32_t i = order[s];
+    if (s > 0 && p[i] == p[order[s - 1]]) {
       m.has_duplicates = true;  // equal coordinates sort together; the first has the lowest index
     } else {
       m.points.push_back(p[i]);
@@ -92,6 +54,7 @@ MortonOrder morton_order(const std::vector<Eigen::Vector3f>& p) {
   }
   m.points.shrink_to_fit();
   m.first.shrink_to_fit();
+  m.identity = !m.has_duplicates && detail::is_identity(order);
   return m;
 }
 
@@ -282,31 +245,42 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
   clusters_m = Clustering();
   const double growing_time = seconds_since(t);
 
-  // Back to input order; each Morton-order array freed once mapped (peak memory).
+  // Back to input order; each Morton-order array freed once mapped (peak memory). Points
+  // already in Morton order (run_pipeline's) keep the arrays as they are.
   t = Clock::now();
-  r.normals.resize(n);
-  r.variation.resize(n);
-  for (std::size_t u = 0; u < u_count; ++u) {  // scattered writes: see to_input_order
-    r.normals[m.first[u]] = normals_m[u];
-    r.variation[m.first[u]] = variation_m[u];
-  }
-  if (m.has_duplicates)
-    for (std::size_t i = 0; i < n; ++i) {
-      r.normals[i] = normals_m[m.unique_of[i]];
-      r.variation[i] = variation_m[m.unique_of[i]];
+  if (m.identity) {
+    r.normals = std::move(normals_m);
+    r.variation = std::move(variation_m);
+  } else {
+    r.normals.resize(n);
+    r.variation.resize(n);
+    for (std::size_t u = 0; u < u_count; ++u) {  // scattered writes: see to_input_order
+      r.normals[m.first[u]] = normals_m[u];
+      r.variation[m.first[u]] = variation_m[u];
     }
-  std::vector<Eigen::Vector3f>().swap(normals_m);
-  std::vector<float>().swap(variation_m);
+    if (m.has_duplicates)
+      for (std::size_t i = 0; i < n; ++i) {
+        r.normals[i] = normals_m[m.unique_of[i]];
+        r.variation[i] = variation_m[m.unique_of[i]];
+      }
+    std::vector<Eigen::Vector3f>().swap(normals_m);
+    std::vector<float>().swap(variation_m);
+  }
   const double normals_time = seconds_since(t);
   t = Clock::now();
-  r.rings = to_input_order(rings_m, m);
-  rings_m = Adjacency();
-  if (m.has_duplicates) {
-    r.first_copy.resize(n);
-    for (std::size_t i = 0; i < n; ++i) r.first_copy[i] = m.first[m.unique_of[i]];
+  if (m.identity) {
+    r.rings = std::move(rings_m);
+    r.adjacency = std::move(adjacency_m);
+  } else {
+    r.rings = to_input_order(rings_m, m);
+    rings_m = Adjacency();
+    if (m.has_duplicates) {
+      r.first_copy.resize(n);
+      for (std::size_t i = 0; i < n; ++i) r.first_copy[i] = m.first[m.unique_of[i]];
+    }
+    r.adjacency = adjacency_to_input_order(adjacency_m, m);
+    adjacency_m = Adjacency();
   }
-  r.adjacency = adjacency_to_input_order(adjacency_m, m);
-  adjacency_m = Adjacency();
   rings_time += seconds_since(t);
 
   // Neighbours and rings share one pass; each gets its measured share of it.

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numeric>
 #include <random>
 
 namespace {
@@ -171,6 +172,40 @@ TEST(Noise, OneThreadAndTwoGiveTheSameBits) {
   for (std::size_t i = 0; i < a.curves.positions.size(); ++i) EXPECT_EQ(a.curves.positions[i], b.curves.positions[i]);
   ASSERT_EQ(a.curves.curves.size(), b.curves.curves.size());
   for (std::size_t i = 0; i < a.curves.curves.size(); ++i) EXPECT_EQ(a.curves.curves[i].vertices, b.curves.curves[i].vertices);
+}
+
+TEST(Noise, ShuffledInputGivesTheSameLinesAndLabels) {
+  // The pipeline runs on the points in Morton order, fixed by the coordinates alone: the
+  // order of the file changes nothing but the order of the per-point results.
+  SynthOptions o;
+  o.noise = 0.3;
+  o.points = 6000;
+  const SynthShape s = generate_shape("opencube", o);
+  PointCloud cloud = s.cloud;
+  for (std::size_t i = 0; i < 50; ++i) cloud.points.push_back(s.cloud.points[i * 7] + 6.0 * s.spacing * s.normals[i * 7]);
+  for (std::size_t i = 0; i < 100; ++i) cloud.points.push_back(s.cloud.points[i * 3]);
+  std::vector<std::size_t> from(cloud.size());  // shuffled point j is cloud point from[j]
+  std::iota(from.begin(), from.end(), std::size_t{0});
+  std::mt19937 rng(7);
+  std::shuffle(from.begin(), from.end(), rng);
+  PointCloud shuffled;
+  for (std::size_t j : from) shuffled.points.push_back(cloud.points[j]);
+  Report ra, rb;
+  const PipelineResult a = run_pipeline(cloud, Params{}, ra), b = run_pipeline(shuffled, Params{}, rb);
+  EXPECT_GT(ra.outliers, 0u);
+  EXPECT_GT(ra.duplicates, 0u);
+  EXPECT_EQ(ra.outliers, rb.outliers);
+  ASSERT_EQ(a.curves.positions.size(), b.curves.positions.size());
+  for (std::size_t i = 0; i < a.curves.positions.size(); ++i) EXPECT_EQ(a.curves.positions[i], b.curves.positions[i]);
+  ASSERT_EQ(a.curves.curves.size(), b.curves.curves.size());
+  for (std::size_t i = 0; i < a.curves.curves.size(); ++i) EXPECT_EQ(a.curves.curves[i].vertices, b.curves.curves[i].vertices);
+  ASSERT_EQ(b.step1.clustering.label.size(), shuffled.size());
+  std::size_t differ = 0;
+  for (std::size_t j = 0; j < from.size(); ++j)
+    differ += b.step1.clustering.label[j] != a.step1.clustering.label[from[j]] ||
+              b.step1.border[j] != a.step1.border[from[j]] || b.step1.outlier[j] != a.step1.outlier[from[j]] ||
+              b.step1.normals[j] != a.step1.normals[from[j]];
+  EXPECT_EQ(differ, 0u);
 }
 
 TEST(Noise, AtOneSpacingTheLinesAreStillMostlyThere) {

@@ -1,0 +1,108 @@
+#include "pipeline/spatial_order.hpp"
+
+#include <algorithm>
+#include <cstddef>
+
+namespace sharplines::detail {
+
+namespace {
+
+std::uint64_t spread_bits(std::uint64_t x) {  // 21 bits -> every third bit of 63
+  x &= 0x1fffff;
+  x = (x | x << 32) & 0x1f00000000ffffULL;
+  x = (x | x << 16) & 0x1f0000ff0000ffULL;
+  x = (x | x << 8) & 0x100f00f00f00f00fULL;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+  x = (x | x << 2) & 0x1249249249249249ULL;
+  return x;
+}
+
+template <class T>
+void scatter(std::vector<T>& values, const std::vector<std::uint32_t>& order) {
+  if (values.empty()) return;
+  std::vector<T> out(values.size());
+  for (std::size_t s = 0; s < order.size(); ++s) out[order[s]] = values[s];
+  values.swap(out);
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> morton_order(const std::vector<Eigen::Vector3f>& p) {
+  const std::size_t n = p.size();
+  std::vector<std::uint32_t> order(n);
+  if (n == 0) return order;
+  Eigen::Vector3f lo = p[0], hi = p[0];
+  for (const Eigen::Vector3f& x : p) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  const float extent = std::max((hi - lo).maxCoeff(), 1e-30f);
+  const double scale = 2097151.0 / extent;
+  struct Key {
+    std::uint64_t code;
+    std::uint32_t index;
+  };
+  std::vector<Key> keys(n);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
+    std::uint64_t code = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double t = std::clamp((static_cast<double>(p[i][a]) - lo[a]) * scale, 0.0, 2097151.0);
+      code |= spread_bits(static_cast<std::uint64_t>(t)) << a;
+    }
+    keys[i] = {code, static_cast<std::uint32_t>(i)};
+  }
+  const auto before = [&](const Key& a, const Key& b) {
+    if (a.code != b.code) return a.code < b.code;
+    const Eigen::Vector3f& x = p[a.index];
+    const Eigen::Vector3f& y = p[b.index];
+    for (int c = 0; c < 3; ++c)
+      if (x[c] != y[c]) return x[c] < y[c];
+    return a.index < b.index;
+  };
+  if (!std::is_sorted(keys.begin(), keys.end(), before)) std::sort(keys.begin(), keys.end(), before);
+  for (std::size_t s = 0; s < n; ++s) order[s] = keys[s].index;
+  return order;
+}
+
+bool is_identity(const std::vector<std::uint32_t>& order) {
+  for (std::size_t s = 0; s < order.size(); ++s)
+    if (order[s] != s) return false;
+  return true;
+}
+
+std::vector<Eigen::Vector3f> gather(const std::vector<Eigen::Vector3f>& p, const std::vector<std::uint32_t>& order) {
+  std::vector<Eigen::Vector3f> out(order.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t s = 0; s < static_cast<std::int64_t>(order.size()); ++s)
+    out[static_cast<std::size_t>(s)] = p[order[static_cast<std::size_t>(s)]];
+  return out;
+}
+
+Step1Result per_point_to_input_order(Step1Result sorted, const std::vector<std::uint32_t>& order) {
+  Step1Result r;
+  if (is_identity(order)) {
+    r = std::move(sorted);
+    r.rings = r.adjacency = Adjacency();
+    return r;
+  }
+  r.normals = std::move(sorted.normals);
+  scatter(r.normals, order);
+  r.variation = std::move(sorted.variation);
+  scatter(r.variation, order);
+  r.clustering.size = std::move(sorted.clustering.size);
+  r.clustering.label = std::move(sorted.clustering.label);
+  scatter(r.clustering.label, order);
+  r.border = std::move(sorted.border);
+  scatter(r.border, order);
+  r.outlier = std::move(sorted.outlier);
+  scatter(r.outlier, order);
+  if (!sorted.first_copy.empty()) {
+    // A copy's first is the lowest input index of its position: copies sort by input index.
+    r.first_copy.resize(order.size());
+    for (std::size_t s = 0; s < order.size(); ++s) r.first_copy[order[s]] = order[sorted.first_copy[s]];
+  }
+  return r;
+}
+
+}  // namespace sharplines::detail
