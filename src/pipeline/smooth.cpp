@@ -1,9 +1,12 @@
 #include "sharplines/smooth.hpp"
 
+#include "pipeline/spatial_order.hpp"
+
 #include <Eigen/Dense>
 #include <nanoflann.hpp>
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -96,10 +99,33 @@ ClusterGraph smooth_snap(const ClusterGraph& lines, const ClusterGraph& all, con
   const double radius = params.radius * spacing, max_move = params.max_move * spacing;
   const double min_sin = std::sin(params.min_angle_deg * std::numbers::pi / 180.0);
 
+  // Points within the radius of a vertex. Points in Morton order (run_pipeline's) are
+  // searched by ranges of that order; others through a tree built here (on 1M points the
+  // tree took most of this stage). Both keep exactly the points with d2 < r2, d2 summed
+  // in float as nanoflann's L2_Simple does; the members are sorted before use.
+  const detail::MortonRanges ranges(points.p);
   PointCloudAdaptor cloud{&points};
-  PointTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  std::optional<PointTree> tree;
+  if (!ranges.valid()) tree.emplace(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   std::vector<std::pair<std::uint32_t, float>> found;
   const nanoflann::SearchParams unsorted(32, 0.0f, false);
+  const float r2 = static_cast<float>(radius * radius);
+  const auto within_radius = [&](const Eigen::Vector3f& q) {
+    found.clear();
+    if (tree) {
+      tree->radiusSearch(q.data(), r2, found, unsorted);
+      return;
+    }
+    const Eigen::Vector3f half = Eigen::Vector3f::Constant(static_cast<float>(radius));
+    ranges.for_each_in_box(q - half, q + half, [&](std::size_t i) {
+      float d2 = 0.0f;
+      for (int a = 0; a < 3; ++a) {
+        const float d = q[a] - points.p[i][a];
+        d2 += d * d;
+      }
+      if (d2 < r2) found.emplace_back(static_cast<std::uint32_t>(i), d2);
+    });
+  };
   std::vector<std::int32_t> slot(all.vertex_count(), -1);  // candidate index of a large cluster
   std::vector<std::vector<std::uint32_t>> members;
   std::vector<std::uint32_t> candidates, order;
@@ -129,8 +155,7 @@ ClusterGraph smooth_snap(const ClusterGraph& lines, const ClusterGraph& all, con
     for (std::uint32_t k = 0; k < candidates.size(); ++k) slot[candidates[k]] = static_cast<std::int32_t>(k);
     members.assign(candidates.size(), {});
     const Eigen::Vector3f q = g.position[v].cast<float>();
-    found.clear();
-    tree.radiusSearch(q.data(), static_cast<float>(radius * radius), found, unsorted);
+    within_radius(q);
     for (const auto& [i, d2] : found) {
       const std::int32_t s = slot[static_cast<std::size_t>(clustering.label[i])];
       if (s >= 0) members[static_cast<std::size_t>(s)].push_back(i);

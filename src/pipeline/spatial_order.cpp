@@ -5,8 +5,6 @@
 
 namespace sharplines::detail {
 
-namespace {
-
 std::uint64_t spread_bits(std::uint64_t x) {  // 21 bits -> every third bit of 63
   x &= 0x1fffff;
   x = (x | x << 32) & 0x1f00000000ffffULL;
@@ -16,6 +14,47 @@ std::uint64_t spread_bits(std::uint64_t x) {  // 21 bits -> every third bit of 6
   x = (x | x << 2) & 0x1249249249249249ULL;
   return x;
 }
+
+MortonGrid MortonGrid::of(std::span<const Eigen::Vector3f> p) {
+  MortonGrid g;
+  if (p.empty()) return g;
+  Eigen::Vector3f hi = p[0];
+  g.lo = p[0];
+  for (const Eigen::Vector3f& x : p) {
+    g.lo = g.lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  g.scale = 2097151.0 / std::max((hi - g.lo).maxCoeff(), 1e-30f);
+  return g;
+}
+
+std::uint32_t MortonGrid::cell(float x, int axis) const {
+  return static_cast<std::uint32_t>(std::clamp((static_cast<double>(x) - lo[axis]) * scale, 0.0, 2097151.0));
+}
+
+std::uint64_t MortonGrid::code(const Eigen::Vector3f& x) const {
+  return spread_bits(cell(x[0], 0)) | spread_bits(cell(x[1], 1)) << 1 | spread_bits(cell(x[2], 2)) << 2;
+}
+
+MortonRanges::MortonRanges(std::span<const Eigen::Vector3f> p) : p_(p), grid_(MortonGrid::of(p)) {
+  bool sorted = true;
+#pragma omp parallel for schedule(static) reduction(&& : sorted)
+  for (std::int64_t i = 1; i < static_cast<std::int64_t>(p.size()); ++i)
+    sorted = sorted && grid_.code(p[static_cast<std::size_t>(i) - 1]) <= grid_.code(p[static_cast<std::size_t>(i)]);
+  valid_ = sorted;
+}
+
+std::size_t MortonRanges::lower_bound(std::uint64_t code) const {
+  std::size_t lo = 0, hi = p_.size();
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (grid_.code(p_[mid]) < code) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
+namespace {
 
 template <class T>
 void scatter(std::vector<T>& values, const std::vector<std::uint32_t>& order) {
@@ -31,13 +70,7 @@ std::vector<std::uint32_t> morton_order(const std::vector<Eigen::Vector3f>& p) {
   const std::size_t n = p.size();
   std::vector<std::uint32_t> order(n);
   if (n == 0) return order;
-  Eigen::Vector3f lo = p[0], hi = p[0];
-  for (const Eigen::Vector3f& x : p) {
-    lo = lo.cwiseMin(x);
-    hi = hi.cwiseMax(x);
-  }
-  const float extent = std::max((hi - lo).maxCoeff(), 1e-30f);
-  const double scale = 2097151.0 / extent;
+  const MortonGrid grid = MortonGrid::of(p);
   struct Key {
     std::uint64_t code;
     std::uint32_t index;
@@ -45,12 +78,7 @@ std::vector<std::uint32_t> morton_order(const std::vector<Eigen::Vector3f>& p) {
   std::vector<Key> keys(n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
-    std::uint64_t code = 0;
-    for (int a = 0; a < 3; ++a) {
-      const double t = std::clamp((static_cast<double>(p[i][a]) - lo[a]) * scale, 0.0, 2097151.0);
-      code |= spread_bits(static_cast<std::uint64_t>(t)) << a;
-    }
-    keys[i] = {code, static_cast<std::uint32_t>(i)};
+    keys[i] = {grid.code(p[static_cast<std::size_t>(i)]), static_cast<std::uint32_t>(i)};
   }
   const auto before = [&](const Key& a, const Key& b) {
     if (a.code != b.code) return a.code < b.code;

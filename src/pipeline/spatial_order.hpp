@@ -11,7 +11,37 @@
 #include <cstdint>
 #include <vector>
 
+#include <span>
+
 namespace sharplines::detail {
+
+// The Morton grid of a point set: 2^21 cells per axis over its bounding box's largest side.
+struct MortonGrid {
+  Eigen::Vector3f lo = Eigen::Vector3f::Zero();
+  double scale = 0.0;  // cells per unit length
+
+  static MortonGrid of(std::span<const Eigen::Vector3f> p);
+  std::uint32_t cell(float x, int axis) const;  // clamped to the grid
+  std::uint64_t code(const Eigen::Vector3f& x) const;
+};
+
+// Box queries over points in Morton order, without a tree: the points of one cell of the
+// grid at any level are one contiguous range of them, found by binary search.
+class MortonRanges {
+ public:
+  // valid() is false when the points are not in the Morton order of their own grid.
+  explicit MortonRanges(std::span<const Eigen::Vector3f> p);
+  bool valid() const { return valid_; }
+  // Calls f(i) for every point i in the box [lo, hi] (and some outside it), each once.
+  template <class F>
+  void for_each_in_box(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, F&& f) const;
+
+ private:
+  std::size_t lower_bound(std::uint64_t code) const;
+  std::span<const Eigen::Vector3f> p_;
+  MortonGrid grid_;
+  bool valid_ = false;
+};
 
 // order[s]: the input index of the point at position s. The order is fixed by the
 // coordinates alone (equal Morton codes by x, y, z, then equal points by input index), so it
@@ -28,5 +58,29 @@ std::vector<Eigen::Vector3f> gather(const std::vector<Eigen::Vector3f>& p, const
 // Step 1's per-point products over the sorted points carried back to input order (values
 // moved to order[s]); the rings and adjacency are dropped (see PipelineResult).
 Step1Result per_point_to_input_order(Step1Result sorted, const std::vector<std::uint32_t>& order);
+
+std::uint64_t spread_bits(std::uint64_t x);  // 21 bits -> every third bit of 63
+
+template <class F>
+void MortonRanges::for_each_in_box(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, F&& f) const {
+  if (p_.empty()) return;
+  std::uint32_t a[3], b[3];
+  for (int axis = 0; axis < 3; ++axis) {
+    a[axis] = grid_.cell(lo[axis], axis);  // cell() is monotone: points in the box fall in [a, b]
+    b[axis] = grid_.cell(hi[axis], axis);
+  }
+  int level = 0;  // the coarsest cells span at most two per axis
+  while (level < 21 && ((a[0] >> level) + 1 < (b[0] >> level) || (a[1] >> level) + 1 < (b[1] >> level) ||
+                        (a[2] >> level) + 1 < (b[2] >> level)))
+    ++level;
+  const int shift = 3 * level;
+  for (std::uint32_t z = a[2] >> level; z <= b[2] >> level; ++z)
+    for (std::uint32_t y = a[1] >> level; y <= b[1] >> level; ++y)
+      for (std::uint32_t x = a[0] >> level; x <= b[0] >> level; ++x) {
+        const std::uint64_t prefix = spread_bits(x) | spread_bits(y) << 1 | spread_bits(z) << 2;
+        const std::size_t begin = lower_bound(prefix << shift), end = lower_bound((prefix + 1) << shift);
+        for (std::size_t i = begin; i < end; ++i) f(i);
+      }
+}
 
 }  // namespace sharplines::detail

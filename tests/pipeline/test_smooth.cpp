@@ -1,5 +1,7 @@
 #include "sharplines/smooth.hpp"
 
+#include "pipeline/spatial_order.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -156,4 +158,31 @@ TEST(SmoothSnap, NearlyParallelFacesFallBackToTaubin) {
   EXPECT_EQ(st.fell_back, 20u);
   EXPECT_EQ(s.position, smooth_taubin(smooth_taubin(w.line, 0.5, -0.53, 20), 0.5, -0.53, 2).position);
   EXPECT_THROW(smooth_snap(w.line, w.all, WorkingPoints{}, Adjacency{}, w.clustering, p), std::invalid_argument);
+}
+
+TEST(SmoothSnap, PointsInMortonOrderGiveTheSameLinesAsAnyOther) {
+  // Points in Morton order are searched by ranges of that order, others through a tree:
+  // both must keep the same points (a point more or less moves a fit far above 1e-12).
+  const double h = 0.1;
+  const Wedge w = make_wedge(h, true);
+  const std::vector<std::uint32_t> order = detail::morton_order(w.points.p);
+  ASSERT_FALSE(detail::is_identity(order));  // the wedge is built in another order
+  Wedge sorted = w;
+  sorted.points.p = detail::gather(w.points.p, order);
+  for (std::size_t s = 0; s < order.size(); ++s) sorted.clustering.label[s] = w.clustering.label[order[s]];
+  ASSERT_TRUE(detail::MortonRanges(sorted.points.p).valid());
+  ASSERT_FALSE(detail::MortonRanges(w.points.p).valid());
+  for (const double radius : {1.0, 3.0, 7.5}) {
+    SnapParams p;
+    p.spacing = h;
+    p.radius = radius;
+    SnapStats a, b;
+    const ClusterGraph by_tree = smooth_snap(w.line, w.all, w.points, Adjacency{}, w.clustering, p, &a);
+    const ClusterGraph by_ranges = smooth_snap(w.line, w.all, sorted.points, Adjacency{}, sorted.clustering, p, &b);
+    EXPECT_EQ(a.snapped, b.snapped);
+    EXPECT_EQ(a.fell_back, b.fell_back);
+    // The same points fitted, summed in another order: equal up to rounding.
+    for (std::uint32_t v = 0; v < by_tree.vertex_count(); ++v)
+      EXPECT_LT((by_tree.position[v] - by_ranges.position[v]).norm(), 1e-12) << radius << " " << v;
+  }
 }

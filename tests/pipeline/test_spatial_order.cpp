@@ -1,0 +1,116 @@
+// The Morton order every stage runs in, its box queries, and the way back to input order.
+#include "pipeline/spatial_order.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+#include <set>
+
+namespace sharplines::detail {
+namespace {
+
+std::vector<Eigen::Vector3f> random_points(std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-2.0f, 3.0f);
+  std::vector<Eigen::Vector3f> p(n);
+  for (auto& x : p) x = Eigen::Vector3f(u(rng), u(rng), 0.25f * u(rng));  // flat: unequal extents
+  return p;
+}
+
+TEST(SpatialOrder, IsAPermutationFixedByTheCoordinatesAlone) {
+  std::vector<Eigen::Vector3f> p = random_points(5000, 1);
+  for (std::size_t i = 0; i < 40; ++i) p.push_back(p[i * 11]);  // copies
+  const std::vector<std::uint32_t> order = morton_order(p);
+  std::vector<std::uint32_t> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<std::uint32_t> all(p.size());
+  std::iota(all.begin(), all.end(), 0u);
+  EXPECT_EQ(sorted, all);
+  // Copies sit together, lowest index first.
+  for (std::size_t s = 1; s < order.size(); ++s)
+    if (p[order[s]] == p[order[s - 1]]) {
+      EXPECT_LT(order[s - 1], order[s]);
+    }
+  // Shuffled input: the same sequence of positions.
+  std::vector<std::uint32_t> from(p.size());
+  std::iota(from.begin(), from.end(), 0u);
+  std::mt19937 rng(3);
+  std::shuffle(from.begin(), from.end(), rng);
+  std::vector<Eigen::Vector3f> q;
+  for (std::uint32_t j : from) q.push_back(p[j]);
+  const std::vector<std::uint32_t> order_q = morton_order(q);
+  for (std::size_t s = 0; s < order.size(); ++s) EXPECT_EQ(q[order_q[s]], p[order[s]]);
+  EXPECT_FALSE(is_identity(order));
+  EXPECT_TRUE(is_identity(morton_order(gather(p, order))));
+}
+
+TEST(SpatialOrder, BoxQueriesFindExactlyThePointsInTheBox) {
+  const std::vector<Eigen::Vector3f> raw = random_points(20000, 2);
+  const std::vector<Eigen::Vector3f> p = gather(raw, morton_order(raw));
+  const MortonRanges ranges(p);
+  ASSERT_TRUE(ranges.valid());
+  EXPECT_FALSE(MortonRanges(raw).valid());
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-2.5f, 3.5f), side(0.0f, 1.5f);
+  for (int t = 0; t < 300; ++t) {
+    const Eigen::Vector3f c(u(rng), u(rng), 0.25f * u(rng));
+    const Eigen::Vector3f h = Eigen::Vector3f::Constant(t % 10 == 0 ? 10.0f : side(rng) * side(rng));
+    const Eigen::Vector3f lo = c - h, hi = c + h;
+    std::set<std::size_t> expected, got;
+    std::size_t calls = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if ((p[i].array() >= lo.array()).all() && (p[i].array() <= hi.array()).all()) expected.insert(i);
+    ranges.for_each_in_box(lo, hi, [&](std::size_t i) {
+      ++calls;
+      if ((p[i].array() >= lo.array()).all() && (p[i].array() <= hi.array()).all()) got.insert(i);
+    });
+    EXPECT_EQ(got, expected);
+    std::set<std::size_t> distinct;
+    ranges.for_each_in_box(lo, hi, [&](std::size_t i) { distinct.insert(i); });
+    EXPECT_EQ(distinct.size(), calls);  // each point once
+  }
+  // A box on a single point (zero size) and an empty set.
+  std::size_t hits = 0;
+  ranges.for_each_in_box(p[123], p[123], [&](std::size_t i) { hits += i == 123; });
+  EXPECT_EQ(hits, 1u);
+  const std::vector<Eigen::Vector3f> none;
+  MortonRanges(none).for_each_in_box(p[0], p[0], [](std::size_t) { FAIL(); });
+}
+
+TEST(SpatialOrder, PerPointResultsGoBackToInputOrder) {
+  const std::vector<Eigen::Vector3f> raw = random_points(100, 4);
+  const std::vector<std::uint32_t> order = morton_order(raw);
+  Step1Result sorted;
+  sorted.normals = gather(raw, order);  // any per-point value: the point itself
+  sorted.variation.resize(100);
+  sorted.clustering.label.resize(100);
+  sorted.border.resize(100);
+  sorted.outlier.resize(100);
+  sorted.first_copy.resize(100);
+  for (std::size_t s = 0; s < 100; ++s) {
+    sorted.variation[s] = static_cast<float>(order[s]);
+    sorted.clustering.label[s] = static_cast<std::int32_t>(s % 7);
+    sorted.border[s] = s % 2;
+    sorted.outlier[s] = s % 3 == 0;
+    sorted.first_copy[s] = static_cast<std::uint32_t>(s - s % 2);  // pairs of "copies"
+  }
+  sorted.clustering.size.assign(7, 1);
+  sorted.rings.offsets.assign(101, 0);
+  const Step1Result r = per_point_to_input_order(sorted, order);
+  EXPECT_EQ(r.normals, raw);
+  EXPECT_EQ(r.rings.size(), 0u);  // lists stay in the pipeline's order: not returned
+  for (std::size_t s = 0; s < 100; ++s) {
+    const std::uint32_t i = order[s];
+    EXPECT_EQ(r.variation[i], static_cast<float>(i));
+    EXPECT_EQ(r.clustering.label[i], sorted.clustering.label[s]);
+    EXPECT_EQ(r.border[i], sorted.border[s]);
+    EXPECT_EQ(r.outlier[i], sorted.outlier[s]);
+    EXPECT_EQ(r.first_copy[i], order[sorted.first_copy[s]]);
+  }
+  EXPECT_EQ(r.clustering.size, sorted.clustering.size);
+}
+
+}  // namespace
+}  // namespace sharplines::detail
