@@ -3,6 +3,7 @@
 #include "sharplines/mst.hpp"
 #include "sharplines/prune.hpp"
 
+#include "pipeline/parallel_error.hpp"
 #include "pipeline/ring_walk.hpp"
 #include "pipeline/vertex_tree.hpp"
 
@@ -161,15 +162,16 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
   const double threshold = params.angle_deg * std::numbers::pi / 180.0;
   const double mean = clustering.count() ? static_cast<double>(n) / static_cast<double>(clustering.count()) : 0.0;
   std::vector<std::uint8_t> border(n, 0);
+  detail::ParallelError error;
 #pragma omp parallel
   {
     std::vector<Eigen::Vector3f> near;
     std::vector<std::uint32_t> ids, members;
     detail::RingWalk walk;
 #pragma omp for schedule(dynamic, 4096)
-    for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
+    for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) error.run([&] {
       const auto p = static_cast<std::uint32_t>(i);
-      if (static_cast<double>(clustering.size[static_cast<std::size_t>(clustering.label[p])]) < mean) continue;
+      if (static_cast<double>(clustering.size[static_cast<std::size_t>(clustering.label[p])]) < mean) return;
       // Adding neighbours can only split gaps, so a point whose 1-ring (or part of its
       // 2-ring, or 2-ring) already has no gap above the threshold has none in its 3-ring
       // either; the result is that of the full ring_depth-ring. Most points stop at the 1-ring
@@ -180,10 +182,10 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
       for (std::uint32_t q : own) near.push_back(points.p[q]);
       int end = 0;
       const int start = gap_above(points.p[p], normals[p], near, threshold, &end);
-      if (start == no_gap) continue;
+      if (start == no_gap) return;
       if (start >= 0 && gap_sides_close(points, rings, p, normals[p], threshold, params.ring_depth - 1, start, end,
                                         ids, members, near))
-        continue;
+        return;
       walk.start(p);
       near.clear();
       bool gap_above_threshold = true;  // the 1-ring's, found above
@@ -192,8 +194,9 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
         if (depth > 0) gap_above_threshold = ring_gap_exceeds(points.p[p], normals[p], near, threshold);
       }
       border[p] = gap_above_threshold;
-    }
+    });
   }
+  error.rethrow();
   // Drop the small connected sets.
   std::vector<std::uint8_t> seen(n, 0);
   std::vector<std::uint32_t> piece, stack;

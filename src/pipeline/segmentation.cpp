@@ -85,7 +85,14 @@ Clustering grow_regions(const Adjacency& adjacency, std::span<const Eigen::Vecto
     c.label[seed] = id;
     queue.clear();
     queue.push_back(seed);
+    // Breadth first; the processed front of the queue is dropped now and then, so that the
+    // queue holds about a front of the region, not the whole face (memory on big clouds).
+    std::size_t size = 1;
     for (std::size_t head = 0; head < queue.size(); ++head) {
+      if (head >= 4096 && 2 * head >= queue.size()) {
+        queue.erase(queue.begin(), queue.begin() + static_cast<std::ptrdiff_t>(head));
+        head = 0;
+      }
       const std::uint32_t p = queue[head];
       const Eigen::Vector3f np = normals[p];
       for (std::uint32_t q : adjacency[p]) {
@@ -93,10 +100,11 @@ Clustering grow_regions(const Adjacency& adjacency, std::span<const Eigen::Vecto
         if (std::abs(static_cast<double>(np.dot(normals[q]))) >= min_cos) {
           c.label[q] = id;
           queue.push_back(q);
+          ++size;
         }
       }
     }
-    c.size.push_back(static_cast<std::uint32_t>(queue.size()));
+    c.size.push_back(static_cast<std::uint32_t>(size));
   }
   return c;
 }

@@ -7,8 +7,11 @@
 #include "sharplines/ring.hpp"
 #include "sharplines/segmentation.hpp"
 
+#include "pipeline/parallel_error.hpp"
 #include "pipeline/spatial_order.hpp"
 #include "pipeline/thread_count.hpp"
+
+#include <omp.h>
 
 #include <algorithm>
 #include <chrono>
@@ -28,7 +31,8 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 // whatever the input order. run_pipeline hands step 1 points already in that order; then
 // the order is the identity and every mapping below is a sequential copy.
 struct MortonOrder {
-  std::vector<Eigen::Vector3f> points;       // unique points, Morton order
+  std::span<const Eigen::Vector3f> view;     // unique points, Morton order: `points`, or the input
+  std::vector<Eigen::Vector3f> points;       // (when identity: then this and the maps are empty)
   std::vector<std::uint32_t> first;          // per unique point: lowest input index with it
   std::vector<std::uint32_t> unique_of;      // per input point: its unique point
   bool has_duplicates = false;
@@ -39,6 +43,12 @@ MortonOrder morton_order(const std::vector<Eigen::Vector3f>& p) {
   const std::size_t n = p.size();
   const std::vector<std::uint32_t> order = detail::morton_order(p);
   MortonOrder m;
+  m.identity = detail::is_identity(order);
+  for (std::size_t s = 1; s < n && m.identity; ++s) m.identity = p[s] != p[s - 1];
+  if (m.identity) {  // no copy of the points and no maps (8 bytes a point less at the peak)
+    m.view = p;
+    return m;
+  }
   m.unique_of.resize(n);
   m.points.reserve(n);
   m.first.reserve(n);
@@ -54,7 +64,7 @@ MortonOrder morton_order(const std::vector<Eigen::Vector3f>& p) {
   }
   m.points.shrink_to_fit();
   m.first.shrink_to_fit();
-  m.identity = !m.has_duplicates && detail::is_identity(order);
+  m.view = m.points;
   return m;
 }
 
@@ -147,10 +157,10 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
   // Neighbours: order, duplicates, tree.
   auto t = Clock::now();
   MortonOrder m = morton_order(points.p);
-  const std::size_t u_count = m.points.size();
+  const std::size_t u_count = m.view.size();
   double prepare = seconds_since(t);
   t = Clock::now();
-  auto tree = std::make_unique<const NeighbourSearch>(m.points);
+  auto tree = std::make_unique<const NeighbourSearch>(m.view);
   const NeighbourSearch& search = *tree;
   prepare += seconds_since(t);
 
@@ -158,7 +168,7 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
   // result depends only on the point, so any thread count gives the same bits. One point
   // in 8 is timed by part, to split the pass's wall time among neighbours, rings, normals.
   t = Clock::now();
-  const double tolerance = position_tolerance(m.points);
+  const double tolerance = position_tolerance(m.view);
   const int k = params.k;
   constexpr std::size_t block = 1024;
   const std::size_t blocks = (u_count + block - 1) / block;
@@ -167,16 +177,31 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
   std::vector<Eigen::Vector3f> normals_m(u_count);
   std::vector<float> variation_m(u_count);
   double part_knn = 0, part_ring = 0, part_normal = 0;
+  // Per-thread buffers, allocated here and not in the parallel region (see ParallelError).
+  struct Buffers {
+    std::vector<std::uint32_t> nb, ring;
+    std::vector<float> d2;
+    std::vector<Eigen::Vector3f> nb_pos;
+    RingScratch scratch;
+  };
+  std::vector<Buffers> buffers(static_cast<std::size_t>(omp_get_max_threads()));
+  for (Buffers& b : buffers) {
+    b.nb.resize(static_cast<std::size_t>(k));
+    b.d2.resize(static_cast<std::size_t>(k));
+    b.nb_pos.resize(static_cast<std::size_t>(k));
+    b.ring.reserve(static_cast<std::size_t>(k));
+  }
+  detail::ParallelError error;
 #pragma omp parallel reduction(+ : part_knn, part_ring, part_normal)
   {
-    std::vector<std::uint32_t> nb(static_cast<std::size_t>(k));
-    std::vector<float> d2(static_cast<std::size_t>(k));
-    std::vector<Eigen::Vector3f> nb_pos(static_cast<std::size_t>(k));
-    std::vector<std::uint32_t> ring;
-    ring.reserve(static_cast<std::size_t>(k));
-    RingScratch scratch;
+    Buffers& buf = buffers[static_cast<std::size_t>(omp_get_thread_num())];
+    std::vector<std::uint32_t>& nb = buf.nb;
+    std::vector<float>& d2 = buf.d2;
+    std::vector<Eigen::Vector3f>& nb_pos = buf.nb_pos;
+    std::vector<std::uint32_t>& ring = buf.ring;
+    RingScratch& scratch = buf.scratch;
 #pragma omp for schedule(dynamic, 1)
-    for (std::int64_t b = 0; b < static_cast<std::int64_t>(blocks); ++b) {
+    for (std::int64_t b = 0; b < static_cast<std::int64_t>(blocks); ++b) error.run([&] {
       const std::size_t lo = static_cast<std::size_t>(b) * block, hi = std::min(u_count, lo + block);
       auto& out = block_rings[static_cast<std::size_t>(b)];
       std::size_t prev_found = 0;
@@ -192,12 +217,12 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
                                : search.query(static_cast<std::uint32_t>(u), k, nb.data(), d2.data());
         prev_found = static_cast<std::size_t>(found);
         prev_kth = found > 0 ? d2[static_cast<std::size_t>(found - 1)] : 0.0f;
-        for (int j = 0; j < found; ++j) nb_pos[static_cast<std::size_t>(j)] = m.points[nb[static_cast<std::size_t>(j)]];
+        for (int j = 0; j < found; ++j) nb_pos[static_cast<std::size_t>(j)] = m.view[nb[static_cast<std::size_t>(j)]];
         const std::span<const Eigen::Vector3f> neighbours(nb_pos.data(), static_cast<std::size_t>(found));
         const Clock::time_point t1 = timed ? Clock::now() : Clock::time_point{};
-        local_delaunay_ring(m.points[u], neighbours, tolerance, ring, scratch);
+        local_delaunay_ring(m.view[u], neighbours, tolerance, ring, scratch);
         const Clock::time_point t2 = timed ? Clock::now() : Clock::time_point{};
-        const LocalPlane plane = fit_local_plane(m.points[u], neighbours, ring);
+        const LocalPlane plane = fit_local_plane(m.view[u], neighbours, ring);
         normals_m[u] = plane.normal.cast<float>();
         variation_m[u] = static_cast<float>(plane.variation());
         const std::size_t first = out.size();
@@ -211,10 +236,12 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
           part_normal += std::chrono::duration<double>(t3 - t2).count();
         }
       }
-    }
+    });
   }
+  error.rethrow();
   tree.reset();  // only the mapping to input order is needed from here on
   std::vector<Eigen::Vector3f>().swap(m.points);
+  m.view = {};
   const double pass = seconds_since(t);
   const double parts = std::max(part_knn + part_ring + part_normal, 1e-300);
 
@@ -235,12 +262,16 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
   // Region growing over the unique points (sequential: linear and memory-local).
   t = Clock::now();
   Clustering clusters_m = grow_regions(adjacency_m, normals_m, variation_m, params.alpha_max_deg);
-  r.clustering.label.resize(n);
-  r.clustering.size.assign(clusters_m.count(), 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::int32_t c = clusters_m.label[m.unique_of[i]];
-    r.clustering.label[i] = c;
-    ++r.clustering.size[static_cast<std::size_t>(c)];  // duplicates counted: sizes match labels
+  if (m.identity) {
+    r.clustering = std::move(clusters_m);
+  } else {
+    r.clustering.label.resize(n);
+    r.clustering.size.assign(clusters_m.count(), 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::int32_t c = clusters_m.label[m.unique_of[i]];
+      r.clustering.label[i] = c;
+      ++r.clustering.size[static_cast<std::size_t>(c)];  // duplicates counted: sizes match labels
+    }
   }
   clusters_m = Clustering();
   const double growing_time = seconds_since(t);
