@@ -108,12 +108,9 @@ std::vector<Eigen::Vector3f> gather(const std::vector<Eigen::Vector3f>& p, const
 }
 
 Step1Result per_point_to_input_order(Step1Result sorted, const std::vector<std::uint32_t>& order) {
+  sorted.rings = sorted.adjacency = Adjacency();  // first: the scatters below allocate
+  if (is_identity(order)) return sorted;
   Step1Result r;
-  if (is_identity(order)) {
-    r = std::move(sorted);
-    r.rings = r.adjacency = Adjacency();
-    return r;
-  }
   r.normals = std::move(sorted.normals);
   scatter(r.normals, order);
   r.variation = std::move(sorted.variation);
