@@ -70,21 +70,20 @@ namespace {
 constexpr int no_gap = -1;
 constexpr int gap_without_sides = -2;  // fewer than two directions: the gap is 2 pi
 
+struct Direction {
+  double key, x, y;  // key: a pseudo-angle in [0, 4), increasing with the angle
+  int index;
+};
+
 // ring_gap_exceeds, also naming a gap above the threshold: returns the position in
 // `neighbours` of the direction it starts from (counter-clockwise) and sets *end to the one
-// it ends at; no_gap or gap_without_sides otherwise.
-int gap_above(const Eigen::Vector3f& p, const Eigen::Vector3f& normal, std::span<const Eigen::Vector3f> neighbours,
-              double threshold, int* end) {
+// it ends at; no_gap or gap_without_sides otherwise. (u, v): the tangent basis of p's
+// normal, computed once per point; `dirs`: a buffer.
+int gap_above(const Eigen::Vector3f& p, const Eigen::Vector3d& u, const Eigen::Vector3d& v,
+              std::span<const Eigen::Vector3f> neighbours, double threshold, int* end, std::vector<Direction>& dirs) {
   if (!(threshold < 2.0 * std::numbers::pi)) return no_gap;
-  Eigen::Vector3d u, v;
-  tangent_basis(normal, u, v);
   double far2 = 0.0;
   for (const Eigen::Vector3f& q : neighbours) far2 = std::max(far2, (q - p).cast<double>().squaredNorm());
-  struct Direction {
-    double key, x, y;  // key: a pseudo-angle in [0, 4), increasing with the angle
-    int index;
-  };
-  thread_local std::vector<Direction> dirs;
   dirs.clear();
   for (std::size_t k = 0; k < neighbours.size(); ++k) {
     const Eigen::Vector3d d = (neighbours[k] - p).cast<double>();
@@ -94,7 +93,14 @@ int gap_above(const Eigen::Vector3f& p, const Eigen::Vector3f& normal, std::span
     dirs.push_back({x >= 0 ? (y >= 0 ? r : 4.0 + r) : 2.0 - r, x, y, static_cast<int>(k)});
   }
   if (dirs.size() < 2) return gap_without_sides;
-  std::sort(dirs.begin(), dirs.end(), [](const Direction& a, const Direction& b) { return a.key < b.key; });
+  // Insertion sort: a ring or two of neighbours, a few dozen at most. Equal keys may come in
+  // any order: they only choose which side of a gap is named, never whether there is one.
+  for (std::size_t i = 1; i < dirs.size(); ++i) {
+    const Direction d = dirs[i];
+    std::size_t j = i;
+    for (; j > 0 && dirs[j - 1].key > d.key; --j) dirs[j] = dirs[j - 1];
+    dirs[j] = d;
+  }
   if (dirs.front().key == dirs.back().key) return gap_without_sides;  // one direction: the wrap is 2 pi
   const double c = std::cos(threshold);
   for (std::size_t i = 0; i < dirs.size(); ++i) {
@@ -118,8 +124,11 @@ int gap_above(const Eigen::Vector3f& p, const Eigen::Vector3f& normal, std::span
 
 bool ring_gap_exceeds(const Eigen::Vector3f& p, const Eigen::Vector3f& normal,
                       std::span<const Eigen::Vector3f> neighbours, double threshold) {
+  Eigen::Vector3d u, v;
+  tangent_basis(normal, u, v);
+  thread_local std::vector<Direction> dirs;
   int end = 0;
-  return gap_above(p, normal, neighbours, threshold, &end) != no_gap;
+  return gap_above(p, u, v, neighbours, threshold, &end, dirs) != no_gap;
 }
 
 namespace {
@@ -128,9 +137,10 @@ namespace {
 // the threshold closes every such gap. `near` holds the positions of p's ring on entry, and
 // (first, last) its gap. Round r draws on points of the (r + 1)-ring, so `rounds` up to
 // ring_depth - 1 stay within the ring_depth-ring and a true answer is that of the full test.
-bool gap_sides_close(const WorkingPoints& points, const Adjacency& rings, std::uint32_t p, const Eigen::Vector3f& normal,
-                     double threshold, int rounds, int first, int last, std::vector<std::uint32_t>& ids,
-                     std::vector<std::uint32_t>& members, std::vector<Eigen::Vector3f>& near) {
+bool gap_sides_close(const WorkingPoints& points, const Adjacency& rings, std::uint32_t p, const Eigen::Vector3d& u,
+                     const Eigen::Vector3d& v, double threshold, int rounds, int first, int last,
+                     std::vector<std::uint32_t>& ids, std::vector<std::uint32_t>& members,
+                     std::vector<Eigen::Vector3f>& near, std::vector<Direction>& dirs) {
   const auto own = rings[p];
   members.assign(own.begin(), own.end());  // the ids of `near`, in its order
   ids.assign(own.begin(), own.end());      // the same and p, sorted
@@ -145,7 +155,7 @@ bool gap_sides_close(const WorkingPoints& points, const Adjacency& rings, std::u
         members.push_back(r);
         near.push_back(points.p[r]);
       }
-    first = gap_above(points.p[p], normal, near, threshold, &last);
+    first = gap_above(points.p[p], u, v, near, threshold, &last, dirs);
     if (first == no_gap) return true;
   }
   return false;
@@ -167,6 +177,7 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
   {
     std::vector<Eigen::Vector3f> near;
     std::vector<std::uint32_t> ids, members;
+    std::vector<Direction> dirs;
     detail::RingWalk walk;
 #pragma omp for schedule(dynamic, 4096)
     for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) error.run([&] {
@@ -181,10 +192,12 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
       near.clear();
       for (std::uint32_t q : own) near.push_back(points.p[q]);
       int end = 0;
-      const int start = gap_above(points.p[p], normals[p], near, threshold, &end);
+      Eigen::Vector3d u, v;
+      tangent_basis(normals[p], u, v);
+      const int start = gap_above(points.p[p], u, v, near, threshold, &end, dirs);
       if (start == no_gap) return;
-      if (start >= 0 && gap_sides_close(points, rings, p, normals[p], threshold, params.ring_depth - 1, start, end,
-                                        ids, members, near))
+      if (start >= 0 && gap_sides_close(points, rings, p, u, v, threshold, params.ring_depth - 1, start, end, ids,
+                                        members, near, dirs))
         return;
       walk.start(p);
       near.clear();
