@@ -7,6 +7,7 @@
 #include "sharplines/ring.hpp"
 #include "sharplines/segmentation.hpp"
 
+#include "pipeline/cell_neighbours.hpp"
 #include "pipeline/parallel_error.hpp"
 #include "pipeline/spatial_order.hpp"
 #include "pipeline/thread_count.hpp"
@@ -160,8 +161,9 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
   const std::size_t u_count = m.view.size();
   double prepare = seconds_since(t);
   t = Clock::now();
-  auto tree = std::make_unique<const NeighbourSearch>(m.view);
-  const NeighbourSearch& search = *tree;
+  // The unique points are in Morton order: neighbours from the grid's cells (exactly the
+  // KD-tree's answer; the tree itself is built only if some point needs it).
+  auto search = std::make_unique<const detail::CellNeighbours>(m.view, params.k);
   prepare += seconds_since(t);
 
   // The fused pass, in blocks of points (dynamic schedule: border points cost more). Every
@@ -183,6 +185,7 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
     std::vector<float> d2;
     std::vector<Eigen::Vector3f> nb_pos;
     RingScratch scratch;
+    detail::CellNeighbours::Scratch cells;
   };
   std::vector<Buffers> buffers(static_cast<std::size_t>(omp_get_max_threads()));
   for (Buffers& b : buffers) {
@@ -204,19 +207,11 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
     for (std::int64_t b = 0; b < static_cast<std::int64_t>(blocks); ++b) error.run([&] {
       const std::size_t lo = static_cast<std::size_t>(b) * block, hi = std::min(u_count, lo + block);
       auto& out = block_rings[static_cast<std::size_t>(b)];
-      std::size_t prev_found = 0;
-      float prev_kth = 0.0f;
       out.reserve((hi - lo) * 7);
       for (std::size_t u = lo; u < hi; ++u) {
         const bool timed = (u & 7) == 0;
         const Clock::time_point t0 = timed ? Clock::now() : Clock::time_point{};
-        // Within a block, the previous point (a Morton neighbour) bounds the search.
-        const bool warm = u > lo && prev_found == std::min<std::size_t>(static_cast<std::size_t>(k), u_count - 1);
-        const int found = warm ? search.query_near(static_cast<std::uint32_t>(u), k, static_cast<std::uint32_t>(u - 1),
-                                                   prev_kth, nb.data(), d2.data())
-                               : search.query(static_cast<std::uint32_t>(u), k, nb.data(), d2.data());
-        prev_found = static_cast<std::size_t>(found);
-        prev_kth = found > 0 ? d2[static_cast<std::size_t>(found - 1)] : 0.0f;
+        const int found = search->query(static_cast<std::uint32_t>(u), nb.data(), d2.data(), buf.cells);
         for (int j = 0; j < found; ++j) nb_pos[static_cast<std::size_t>(j)] = m.view[nb[static_cast<std::size_t>(j)]];
         const std::span<const Eigen::Vector3f> neighbours(nb_pos.data(), static_cast<std::size_t>(found));
         const Clock::time_point t1 = timed ? Clock::now() : Clock::time_point{};
@@ -239,7 +234,7 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
     });
   }
   error.rethrow();
-  tree.reset();  // only the mapping to input order is needed from here on
+  search.reset();  // only the mapping to input order is needed from here on
   std::vector<Eigen::Vector3f>().swap(m.points);
   m.view = {};
   const double pass = seconds_since(t);
