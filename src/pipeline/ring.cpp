@@ -62,9 +62,11 @@ void delaunay_ring_of_origin(std::span<const Eigen::Vector2d> q, double toleranc
   s.state.assign(n, interior);
   std::vector<std::uint32_t>& chain = s.hull;
   chain.clear();
+  // cross > t |ob|, squared (no root per test: the chain makes about 2n of them).
   auto turns_left = [&](std::uint32_t o, std::uint32_t a, std::uint32_t b) {
     const Eigen::Vector2d ob = s.w[b] - s.w[o];
-    return cross(s.w[a] - s.w[o], ob) > (s.tol[a] + std::max(s.tol[o], s.tol[b])) * ob.norm();
+    const double c = cross(s.w[a] - s.w[o], ob), t = s.tol[a] + std::max(s.tol[o], s.tol[b]);
+    return c > 0.0 && c * c > t * t * ob.squaredNorm();
   };
   for (std::uint32_t j : idx) {
     while (chain.size() >= 2 && !turns_left(chain[chain.size() - 2], chain.back(), j)) chain.pop_back();
