@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <utility>
 
 namespace sharplines::detail {
 
@@ -88,7 +89,30 @@ std::vector<std::uint32_t> morton_order(const std::vector<Eigen::Vector3f>& p) {
       if (x[c] != y[c]) return x[c] < y[c];
     return a.index < b.index;
   };
-  if (!std::is_sorted(keys.begin(), keys.end(), before)) std::sort(keys.begin(), keys.end(), before);
+  if (!std::is_sorted(keys.begin(), keys.end(), before)) {
+    // By code: a stable LSD radix sort, 11 bits a pass (6 passes cover the 63 bits; a pass
+    // whose digit is the same for all is skipped). Then the rare runs of equal codes (points
+    // within one finest cell) by coordinates and index, as `before` orders them.
+    constexpr int bits = 11;
+    constexpr std::size_t bins = std::size_t{1} << bits;
+    std::vector<Key> other(n);
+    std::vector<std::size_t> count(bins);
+    for (int shift = 0; shift < 63; shift += bits) {
+      std::fill(count.begin(), count.end(), 0);
+      for (const Key& key : keys) ++count[(key.code >> shift) & (bins - 1)];
+      if (std::find(count.begin(), count.end(), n) != count.end()) continue;
+      std::size_t sum = 0;
+      for (std::size_t& c : count) sum += std::exchange(c, sum);
+      for (const Key& key : keys) other[count[(key.code >> shift) & (bins - 1)]++] = key;
+      keys.swap(other);
+    }
+    for (std::size_t a = 0; a < n;) {
+      std::size_t b = a + 1;
+      while (b < n && keys[b].code == keys[a].code) ++b;
+      if (b - a > 1) std::sort(keys.begin() + static_cast<std::ptrdiff_t>(a), keys.begin() + static_cast<std::ptrdiff_t>(b), before);
+      a = b;
+    }
+  }
   for (std::size_t s = 0; s < n; ++s) order[s] = keys[s].index;
   return order;
 }

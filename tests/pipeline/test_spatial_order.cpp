@@ -22,12 +22,23 @@ std::vector<Eigen::Vector3f> random_points(std::size_t n, unsigned seed) {
 TEST(SpatialOrder, IsAPermutationFixedByTheCoordinatesAlone) {
   std::vector<Eigen::Vector3f> p = random_points(5000, 1);
   for (std::size_t i = 0; i < 40; ++i) p.push_back(p[i * 11]);  // copies
+  for (std::size_t i = 0; i < 40; ++i) p.push_back(p[i * 13] + Eigen::Vector3f(1e-7f, 0, 0));  // one finest cell
   const std::vector<std::uint32_t> order = morton_order(p);
   std::vector<std::uint32_t> sorted = order;
   std::sort(sorted.begin(), sorted.end());
   std::vector<std::uint32_t> all(p.size());
   std::iota(all.begin(), all.end(), 0u);
   EXPECT_EQ(sorted, all);
+  // By code, then (equal codes: points within one finest cell) by x, y, z, then by index.
+  const MortonGrid grid = MortonGrid::of(p);
+  for (std::size_t s = 1; s < order.size(); ++s) {
+    const Eigen::Vector3f &a = p[order[s - 1]], &b = p[order[s]];
+    const std::uint64_t ca = grid.code(a), cb = grid.code(b);
+    ASSERT_LE(ca, cb);
+    if (ca == cb)
+      EXPECT_TRUE(std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3) ||
+                  (a == b && order[s - 1] < order[s]));
+  }
   // Copies sit together, lowest index first.
   for (std::size_t s = 1; s < order.size(); ++s)
     if (p[order[s]] == p[order[s - 1]]) {
