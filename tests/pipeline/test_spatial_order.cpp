@@ -35,9 +35,10 @@ TEST(SpatialOrder, IsAPermutationFixedByTheCoordinatesAlone) {
     const Eigen::Vector3f &a = p[order[s - 1]], &b = p[order[s]];
     const std::uint64_t ca = grid.code(a), cb = grid.code(b);
     ASSERT_LE(ca, cb);
-    if (ca == cb)
+    if (ca == cb) {
       EXPECT_TRUE(std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3) ||
                   (a == b && order[s - 1] < order[s]));
+    }
   }
   // Copies sit together, lowest index first.
   for (std::size_t s = 1; s < order.size(); ++s)
