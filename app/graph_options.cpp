@@ -14,8 +14,12 @@ void add_graph_options(CLI::App* cmd, Params& params, std::string& smooth) {
       ->capture_default_str();
   cmd->add_option("--d", params.d, "Min path length, in edges, between vertices that get joined (0: automatic)")
       ->capture_default_str();
-  cmd->add_option("--smooth", smooth, "Line smoothing: none, taubin, or snap (onto the fitted faces' intersection)")
-      ->capture_default_str();
+  CLI::Option* smooth_option =
+      cmd->add_option("--smooth", smooth, "Line smoothing: none, taubin, or snap (onto the fitted faces' intersection)")
+          ->capture_default_str();
+  cmd->add_flag_callback("--snap", [&smooth] { smooth = "snap"; },
+                         "Snap line vertices onto the intersection of the fitted faces: --smooth snap, the default")
+      ->excludes(smooth_option);
   cmd->add_option("--smooth-iterations", params.smooth_iterations, "Taubin iterations")->capture_default_str();
   cmd->add_option("--border-angle", params.border_angle_deg,
                   "Largest angular gap (degrees) between a point's projected neighbours above which it is on the border")

@@ -19,6 +19,7 @@ foreach(component ${components})
       add_dependencies(${name} sharplines_cli)
     else()
       target_link_libraries(${name} PRIVATE sharplines_${component} sharplines_synth GTest::gtest_main)
+      add_dependencies(${name} sharplines_cli)  # a few (render) also run the tool
     endif()
     target_compile_definitions(${name} PRIVATE
       SHARPLINES_CLI="$<TARGET_FILE:sharplines_cli>"

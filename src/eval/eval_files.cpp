@@ -39,15 +39,22 @@ bool ply_has_edges(const std::filesystem::path& path) {
   return false;
 }
 
+// An OBJ with `l` lines, or with no vertex at all: the empty lines file `detect` writes for
+// a part without features is an empty set of lines, not a point file lacking points.
 bool obj_has_lines(const std::filesystem::path& path) {
   std::ifstream in = open(path);
   std::string line;
+  bool vertices = false;
+  const auto starts = [](const std::string& text, std::size_t i, char c) {
+    return text[i] == c && i + 1 < text.size() && (text[i + 1] == ' ' || text[i + 1] == '\t');
+  };
   while (std::getline(in, line)) {
     std::size_t i = line.find_first_not_of(" \t");
-    if (i != std::string::npos && line[i] == 'l' && i + 1 < line.size() && (line[i + 1] == ' ' || line[i + 1] == '\t'))
-      return true;
+    if (i == std::string::npos) continue;
+    if (starts(line, i, 'l')) return true;
+    vertices = vertices || starts(line, i, 'v');
   }
-  return false;
+  return !vertices;
 }
 
 }  // namespace

@@ -37,7 +37,7 @@ Png load(const std::filesystem::path& p) {
 class RenderCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!std::filesystem::exists(SHARPLINES_CLI)) GTEST_SKIP() << "the tool is not built: " << SHARPLINES_CLI;
+    ASSERT_TRUE(std::filesystem::exists(SHARPLINES_CLI)) << "the tool is not built: " << SHARPLINES_CLI;
     const SynthShape cube = generate_shape("cube", {.seed = 3});
     std::ofstream xyz(dir / "cube.xyz");
     for (const Vec3& p : cube.cloud.points) xyz << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';

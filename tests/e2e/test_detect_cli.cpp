@@ -1,0 +1,96 @@
+// `sharplines detect` run as a user would: the report's keys, --stats, --stages, --snap, and a
+// part without features (no lines is a normal result: exit 0, an empty but valid file).
+#include "e2e/cli.hpp"
+
+#include "sharplines/io.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+
+namespace sharplines {
+namespace {
+
+using test::CliResult;
+using test::run_cli;
+using test::slurp;
+using test::TempDir;
+
+TEST(DetectCli, FeaturelessPartGivesAnEmptyValidLinesFileThatScores) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate sphere -o s.ply --gt s_gt.obj", dir).exit_code, 0);
+  ASSERT_EQ(run_cli("generate cube -o c.ply --gt c_gt.obj", dir).exit_code, 0);
+  for (const char* lines : {"s_lines.obj", "s_lines.ply"}) {
+    SCOPED_TRACE(lines);
+    const CliResult r = run_cli(std::string("detect s.ply -o ") + lines + " --report r.json", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+    EXPECT_EQ(read_curves(dir / lines).curves.size(), 0u);
+    const nlohmann::json j = nlohmann::json::parse(slurp(dir / "r.json"));
+    EXPECT_EQ(j["lines"]["curves"], 0);
+    // Scored like any other prediction: nothing to find and nothing found is perfect;
+    // against the cube's edges it finds none of them.
+    const CliResult self = run_cli(std::string("eval ") + lines + " s_gt.obj --json", dir);
+    ASSERT_EQ(self.exit_code, 0) << self.err;
+    EXPECT_DOUBLE_EQ(nlohmann::json::parse(self.out)["f1"].get<double>(), 1.0);
+    const CliResult cube = run_cli(std::string("eval ") + lines + " c_gt.obj --json", dir);
+    ASSERT_EQ(cube.exit_code, 0) << cube.err;
+    EXPECT_DOUBLE_EQ(nlohmann::json::parse(cube.out)["recall"].get<double>(), 0.0);
+  }
+}
+
+TEST(DetectCli, ReportHasEveryKeyStatsPrintsTheStagesAndStagesWritesTheSixGraphs) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate cube -o c.ply --gt c_gt.obj", dir).exit_code, 0);
+  std::filesystem::create_directory(dir / "st");
+  const CliResult r = run_cli("detect c.ply -o lines.obj --report r.json --stats --stages st", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir / "r.json"));
+  EXPECT_EQ(j["input"]["points"], 15206);
+  for (const char* key : {"k", "alpha_max_deg", "d_max", "n", "d", "n_auto", "d_auto"})
+    EXPECT_TRUE(j["parameters"].contains(key)) << key;
+  EXPECT_TRUE(j["parameters"]["n_auto"].get<bool>());
+  for (const char* key : {"clusters_small", "clusters_large", "small_avg_size"})
+    EXPECT_TRUE(j["segmentation"].contains(key)) << key;
+  EXPECT_EQ(j["segmentation"]["clusters_large"], 6);
+  for (const char* key : {"read", "order", "neighbours", "rings", "normals", "region_growing", "graph", "write", "total"})
+    EXPECT_TRUE(j["timings"].contains(key)) << key;
+  for (const char* key : {"curves", "closed_loops", "endpoints", "junctions", "cycles", "length"})
+    EXPECT_TRUE(j["lines"].contains(key)) << key;
+  EXPECT_EQ(j["lines"]["cycles"], 5);
+  const char* names[] = {"G_all", "G_extended", "G_pruned_mst", "G_pruned_branches", "G_closed", "G_smooth"};
+  ASSERT_EQ(j["stages"].size(), 6u);
+  for (std::size_t i = 0; i < 6; ++i) {
+    const nlohmann::json& stage = j["stages"][i];
+    EXPECT_EQ(stage["name"], names[i]);
+    // --stats: one row per stage with the report's counts; --stages: the graph as a file.
+    const std::string row = std::string(names[i]) + " ";
+    const std::size_t at = r.err.find(row);
+    ASSERT_NE(at, std::string::npos) << row << " not in\n" << r.err;
+    std::istringstream words(r.err.substr(at + row.size()));
+    std::size_t vertices = 0, edges = 0;
+    words >> vertices >> edges;
+    EXPECT_EQ(vertices, stage["vertices"].get<std::size_t>()) << names[i];
+    EXPECT_EQ(edges, stage["edges"].get<std::size_t>()) << names[i];
+    const auto file = dir / ("st/lines_" + std::to_string(i + 1) + "_" + names[i] + ".obj");
+    ASSERT_TRUE(std::filesystem::exists(file)) << file;
+    const Curves graph = read_curves(file);
+    EXPECT_EQ(graph.segment_count(), stage["edges"].get<std::size_t>()) << names[i];
+  }
+}
+
+TEST(DetectCli, SnapIsTheDefaultSmoothingAndHasItsOwnFlag) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate cube -o c.ply --gt c_gt.obj --points 6000", dir).exit_code, 0);
+  ASSERT_EQ(run_cli("detect c.ply -o a.obj", dir).exit_code, 0);
+  ASSERT_EQ(run_cli("detect c.ply -o b.obj --snap", dir).exit_code, 0);
+  ASSERT_EQ(run_cli("detect c.ply -o t.obj --smooth taubin", dir).exit_code, 0);
+  EXPECT_EQ(slurp(dir / "a.obj"), slurp(dir / "b.obj"));
+  EXPECT_NE(slurp(dir / "a.obj"), slurp(dir / "t.obj"));
+  EXPECT_EQ(run_cli("detect c.ply -o x.obj --snap --smooth taubin", dir).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace sharplines
