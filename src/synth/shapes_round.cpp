@@ -110,17 +110,21 @@ ShapeSpec make_brick() {
   ShapeSpec s = make_prism(rect, {Eigen::Vector4d(-2, -1, 2, 1)}, -0.5, 0.0, false, true);
   const std::vector<Vec3> feet{{-1.3, -0.5, 0}, {1.3, -0.5, 0}, {1.3, 0.5, 0}, {-1.3, 0.5, 0}, {0, 0, 0}};
   const double radius = 0.3, tube = 0.8, small = 0.4;
-  // The plate's top face has a hole inside each foot (patch 0 is the top face).
+  // ALGORITHM.md: four open tubes standing out of the plate on one side, one small capped
+  // cylinder on the other. The top face has a hole inside each tube's foot (patch 0 is the
+  // top face); the small cylinder hangs below it, inside the open box, where the plate
+  // covers its foot (a crease where three sheets meet: the face on either side and the
+  // cylinder).
   s.patches[0].face = [feet, radius](const Vec3& p) {
-    for (const Vec3& c : feet)
-      if ((p - c).squaredNorm() < radius * radius) return -1;
+    for (std::size_t i = 0; i < 4; ++i)
+      if ((p - feet[i]).squaredNorm() < radius * radius) return -1;
     return 0;
   };
-  s.face_area[0] -= static_cast<double>(feet.size()) * kPi * radius * radius;
+  s.face_area[0] -= 4.0 * kPi * radius * radius;
   const Vec3 z = Vec3::UnitZ();
   for (std::size_t i = 0; i < 4; ++i) s.patches.push_back(cylinder_side(feet[i], z, radius, 0.0, tube, 5 + int(i)));
-  s.patches.push_back(cylinder_side(feet[4], z, radius, 0.0, small, 9));
-  s.patches.push_back(disc(feet[4] + small * z, z, radius, 10));
+  s.patches.push_back(cylinder_side(feet[4], z, radius, -small, 0.0, 9));
+  s.patches.push_back(disc(feet[4] - small * z, -z, radius, 10));
   for (std::size_t i = s.patches.size() - 6; i < s.patches.size(); ++i) s.face_area.push_back(s.patches[i].area);
   s.default_points = 41'432;
 
@@ -132,7 +136,7 @@ ShapeSpec make_brick() {
       gt.circle(feet[i] + tube * z, z, radius, CurveKind::border);
     }
     gt.circle(feet[4], z, radius, CurveKind::sharp);
-    gt.circle(feet[4] + small * z, z, radius, CurveKind::sharp);
+    gt.circle(feet[4] - small * z, z, radius, CurveKind::sharp);
   };
   return s;
 }

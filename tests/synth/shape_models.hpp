@@ -117,9 +117,9 @@ inline std::vector<Face> faces_of(const std::string& shape, bool equal_radii = f
     f.push_back(disc_face(0, Vec3(-2, 0, 0), r, -1.0));
   } else if (shape == "brick") {
     const std::vector<Vec3> feet{{-1.3, -0.5, 0}, {1.3, -0.5, 0}, {1.3, 0.5, 0}, {-1.3, 0.5, 0}, {0, 0, 0}};
-    const auto off_feet = [feet](const Vec3& p) {
-      for (const Vec3& c : feet)
-        if (std::hypot(p.x() - c.x(), p.y() - c.y()) < 0.3 - kEps) return false;
+    const auto off_feet = [feet](const Vec3& p) {  // holes under the four tubes only
+      for (int i = 0; i < 4; ++i)
+        if (std::hypot(p.x() - feet[i].x(), p.y() - feet[i].y()) < 0.3 - kEps) return false;
       return true;
     };
     const Vec3 lo(-2, -1, -0.5), hi(2, 1, 0);
@@ -127,8 +127,8 @@ inline std::vector<Face> faces_of(const std::string& shape, bool equal_radii = f
     for (int k = 0; k < 2; ++k)
       for (double s : {1.0, -1.0}) f.push_back(plane_face(k, s * hi[k], lo, hi, s));
     for (int i = 0; i < 4; ++i) f.push_back(cylinder_face(2, feet[i], 0.3, 0.0, 0.8));
-    f.push_back(cylinder_face(2, feet[4], 0.3, 0.0, 0.4));
-    f.push_back(disc_face(2, Vec3(0, 0, 0.4), 0.3, 1.0));
+    f.push_back(cylinder_face(2, feet[4], 0.3, -0.4, 0.0));  // the small one hangs below
+    f.push_back(disc_face(2, Vec3(0, 0, -0.4), 0.3, -1.0));
   }
   return f;
 }

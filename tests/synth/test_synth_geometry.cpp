@@ -136,7 +136,7 @@ TEST(SynthGeometry, AreasAndPointSharesMatchAnalyticAreas) {
   const std::map<std::string, std::vector<double>> areas{
       {"cone", {kPi, 2 * kPi, kPi * 1.5 * std::sqrt(0.5), kPi * 0.25}},
       {"lblock", {3, 3, 2, 1, 1, 1, 1, 2}},
-      {"brick", {8 - 5 * kPi * 0.09, 4 * 0.5, 4 * 0.5, 2 * 0.5, 2 * 0.5, 2 * kPi * 0.24, 2 * kPi * 0.24,
+      {"brick", {8 - 4 * kPi * 0.09 /* holes under the 4 tubes only */, 4 * 0.5, 4 * 0.5, 2 * 0.5, 2 * 0.5, 2 * kPi * 0.24, 2 * kPi * 0.24,
                  2 * kPi * 0.24, 2 * kPi * 0.24, 2 * kPi * 0.12, kPi * 0.09}},
   };
   for (const auto& [shape, expected] : areas) {
