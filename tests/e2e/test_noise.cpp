@@ -149,8 +149,10 @@ TEST(Noise, TheSegmentationFindsTheSixFacesOfANoisyCube) {
   EXPECT_LT(sizes[6], sizes[5] / 10);      // and nothing else comes close
 }
 
-TEST(Noise, OneThreadAndTwoGiveTheSameBits) {
-  // Noisy, with stray points and copies: every stage past step 1 runs too.
+namespace {
+
+// A noisy open cube with stray points and copies: every stage past step 1 runs on it.
+PointCloud noisy_opencube_with_strays_and_copies() {
   SynthOptions o;
   o.noise = 0.3;
   o.points = 6000;
@@ -158,6 +160,20 @@ TEST(Noise, OneThreadAndTwoGiveTheSameBits) {
   PointCloud cloud = s.cloud;
   for (std::size_t i = 0; i < 50; ++i) cloud.points.push_back(s.cloud.points[i * 7] + 6.0 * s.spacing * s.normals[i * 7]);
   for (std::size_t i = 0; i < 100; ++i) cloud.points.push_back(s.cloud.points[i * 3]);
+  return cloud;
+}
+
+void expect_same_curves(const Curves& a, const Curves& b) {
+  ASSERT_EQ(a.positions.size(), b.positions.size());
+  for (std::size_t i = 0; i < a.positions.size(); ++i) EXPECT_EQ(a.positions[i], b.positions[i]);
+  ASSERT_EQ(a.curves.size(), b.curves.size());
+  for (std::size_t i = 0; i < a.curves.size(); ++i) EXPECT_EQ(a.curves[i].vertices, b.curves[i].vertices);
+}
+
+}  // namespace
+
+TEST(Noise, OneThreadAndTwoGiveTheSameBits) {
+  const PointCloud cloud = noisy_opencube_with_strays_and_copies();
   Params one, two;
   one.threads = 1;
   two.threads = 2;
@@ -168,22 +184,13 @@ TEST(Noise, OneThreadAndTwoGiveTheSameBits) {
   EXPECT_GT(ra.duplicates, 0u);
   EXPECT_EQ(a.step1.clustering.label, b.step1.clustering.label);
   EXPECT_EQ(a.step1.border, b.step1.border);
-  ASSERT_EQ(a.curves.positions.size(), b.curves.positions.size());
-  for (std::size_t i = 0; i < a.curves.positions.size(); ++i) EXPECT_EQ(a.curves.positions[i], b.curves.positions[i]);
-  ASSERT_EQ(a.curves.curves.size(), b.curves.curves.size());
-  for (std::size_t i = 0; i < a.curves.curves.size(); ++i) EXPECT_EQ(a.curves.curves[i].vertices, b.curves.curves[i].vertices);
+  expect_same_curves(a.curves, b.curves);
 }
 
 TEST(Noise, ShuffledInputGivesTheSameLinesAndLabels) {
   // The pipeline runs on the points in Morton order, fixed by the coordinates alone: the
   // order of the file changes nothing but the order of the per-point results.
-  SynthOptions o;
-  o.noise = 0.3;
-  o.points = 6000;
-  const SynthShape s = generate_shape("opencube", o);
-  PointCloud cloud = s.cloud;
-  for (std::size_t i = 0; i < 50; ++i) cloud.points.push_back(s.cloud.points[i * 7] + 6.0 * s.spacing * s.normals[i * 7]);
-  for (std::size_t i = 0; i < 100; ++i) cloud.points.push_back(s.cloud.points[i * 3]);
+  const PointCloud cloud = noisy_opencube_with_strays_and_copies();
   std::vector<std::size_t> from(cloud.size());  // shuffled point j is cloud point from[j]
   std::iota(from.begin(), from.end(), std::size_t{0});
   std::mt19937 rng(7);
@@ -195,10 +202,7 @@ TEST(Noise, ShuffledInputGivesTheSameLinesAndLabels) {
   EXPECT_GT(ra.outliers, 0u);
   EXPECT_GT(ra.duplicates, 0u);
   EXPECT_EQ(ra.outliers, rb.outliers);
-  ASSERT_EQ(a.curves.positions.size(), b.curves.positions.size());
-  for (std::size_t i = 0; i < a.curves.positions.size(); ++i) EXPECT_EQ(a.curves.positions[i], b.curves.positions[i]);
-  ASSERT_EQ(a.curves.curves.size(), b.curves.curves.size());
-  for (std::size_t i = 0; i < a.curves.curves.size(); ++i) EXPECT_EQ(a.curves.curves[i].vertices, b.curves.curves[i].vertices);
+  expect_same_curves(a.curves, b.curves);
   ASSERT_EQ(b.step1.clustering.label.size(), shuffled.size());
   std::size_t differ = 0;
   for (std::size_t j = 0; j < from.size(); ++j)
