@@ -1,5 +1,6 @@
 // `sharplines detect`: the whole method, from a point file to closed feature lines.
 #include "commands.hpp"
+#include "progress_line.hpp"
 #include "graph_options.hpp"
 #include "labels.hpp"
 #include "output_paths.hpp"
@@ -86,7 +87,11 @@ void run(const DetectOptions& o) {
   check_enough_points(o.input, cloud);
   check_memory(o.input, cloud.size(), params);
 
-  const PipelineResult result = run_pipeline(cloud, params, report);
+  PipelineResult result;
+  {
+    ProgressLine line(o.quiet);  // cleared before anything else is printed
+    result = run_pipeline(cloud, params, report, line.callback());
+  }
 
   t = std::chrono::steady_clock::now();
   if (!o.stages_dir.empty()) write_stage_graphs(o.stages_dir, result, report, o.output);

@@ -3,6 +3,7 @@
 #include "commands.hpp"
 #include "labels.hpp"
 #include "output_paths.hpp"
+#include "progress_line.hpp"
 #include "step1_options.hpp"
 
 #include "sharplines/io.hpp"
@@ -47,8 +48,12 @@ void run_segment(const SegmentArgs& a) {
   check_memory(a.input, cloud.size(), a.params);
 
   const WorkingPoints points = WorkingPoints::from(cloud);
-  Step1Result step1 = run_step1(points, a.params, report);
-  adapt_step1_to_noise(points, step1, measure_cloud(points, step1.adjacency), a.params, report);
+  Step1Result step1;
+  {
+    ProgressLine line(false);  // cleared before anything else is printed
+    step1 = run_step1(points, a.params, report, line.callback());
+    adapt_step1_to_noise(points, step1, measure_cloud(points, step1.adjacency), a.params, report);
+  }
 
   t = std::chrono::steady_clock::now();
   write_points_ply(a.output, cloud, segmentation_attributes(step1));

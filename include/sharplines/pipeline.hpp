@@ -3,6 +3,7 @@
 
 #include "sharplines/graph.hpp"
 #include "sharplines/params.hpp"
+#include "sharplines/progress.hpp"
 #include "sharplines/report.hpp"
 #include "sharplines/types.hpp"
 
@@ -30,7 +31,9 @@ struct Step1Result {
 
 // Step 1: neighbours, rings, normals, region growing. Fills report.segmentation and the
 // step-1 timings (neighbours, rings, normals, region_growing).
-Step1Result run_step1(const WorkingPoints& points, const Params& params, Report& report);
+// `progress` (optional) hears "step 1" as the fused pass goes and "region growing".
+Step1Result run_step1(const WorkingPoints& points, const Params& params, Report& report,
+                      const Progress& progress = {});
 
 struct PipelineResult {
   // Per input point (normals, variation, clustering, border, first_copy, outlier). The
@@ -43,6 +46,8 @@ struct PipelineResult {
 };
 
 // Steps 1-7. Fills report (stages, timings.graph, lines, resolved parameters).
-PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Report& report);
+// `progress` (optional): see progress.hpp.
+PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Report& report,
+                            const Progress& progress = {});
 
 }  // namespace sharplines

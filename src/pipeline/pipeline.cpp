@@ -110,7 +110,8 @@ void publish_subset(const Step1Subset& subset, Step1Result& full, bool border, b
 
 }  // namespace
 
-PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Report& report) {
+PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Report& report,
+                            const Progress& progress) {
   params.validate();
   const detail::ThreadCount thread_count(params.threads);  // every stage, not only step 1
   const auto t_total = Clock::now();
@@ -121,7 +122,12 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   // Every stage runs on the points in Morton order (spatial_order.hpp): each per-point pass
   // then walks memory locally, and the lines do not depend on the order of the file. Only
   // the per-point results are carried back to input order, at the end.
+  const auto step = [&](std::string_view stage, std::size_t done, std::size_t total) {
+    if (progress) progress(stage, done, total);
+  };
+  const std::size_t n = cloud.size();
   const auto t_order = Clock::now();
+  step("order", 0, n);
   std::vector<std::uint32_t> order;
   WorkingPoints points;
   {
@@ -131,12 +137,14 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
     points.p = detail::gather(input.p, order);
   }
   report.timings.order = seconds_since(t_order);
+  step("order", n, n);
   result.origin = points.origin;
-  result.step1 = run_step1(points, params, report);
+  result.step1 = run_step1(points, params, report, progress);
 
   // Steps 2-7 see each position once and no outlier: on a cloud with neither (the usual
   // case) they see step 1's products themselves; otherwise a restriction of them.
   const auto t_clean = Clock::now();
+  step("outliers", 0, n);
   OutlierParams outlier_params;
   outlier_params.min_part = static_cast<std::size_t>(params.min_part);
   // One measurement serves the outlier test and the noise stage (the medians it takes
@@ -162,13 +170,17 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   const WorkingPoints& surface = restricted ? subset.points : points;
   Step1Result& step1 = restricted ? subset.step1 : result.step1;
   report.timings.outliers = seconds_since(t_clean);
+  step("outliers", n, n);
 
   // Noisy clouds: wider, filtered normals and a regrown segmentation (noise.hpp).
+  step("noise", 0, surface.size());
   adapt_step1_to_noise(surface, step1, measured, params, report);
+  step("noise", surface.size(), surface.size());
 
   const auto t_graph = Clock::now();
   report.stages.clear();
   auto timed = [&](const char* name, auto&& make) {
+    step("graph", result.stages.size(), 6);
     const auto t = Clock::now();
     result.stages.push_back(make());
     const ClusterGraph& g = result.stages.back();
@@ -199,7 +211,9 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   if (params.border) {
     BorderParams border;
     border.angle_deg = params.border_angle_deg;
+    step("border", 0, surface.size());
     step1.border = detect_border(surface, step1.rings, step1.adjacency, step1.normals, step1.clustering, border);
+    step("border", surface.size(), surface.size());
     if (std::find(step1.border.begin(), step1.border.end(), std::uint8_t{1}) != step1.border.end()) {
       BorderLineParams bp;
       bp.d_max = params.d_max;
@@ -237,6 +251,7 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
     return smooth_taubin(*closed, params.taubin_lambda, params.taubin_mu, params.smooth_iterations);
   });
   report.timings.graph = seconds_since(t_graph);
+  step("graph", 6, 6);
   if (restricted)
     publish_subset(subset, result.step1, params.border, report.outliers > 0 || report.measure.filtered,
                    report.measure.filtered);

@@ -15,6 +15,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <memory>
 #include <cmath>
@@ -28,8 +29,8 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // The points without exact duplicates, in Morton (Z-order) order (spatial_order.hpp), so
-// that the tree, the per-point pass and the region growing touch memory in a local order
-// whatever the input order. run_pipeline hands step 1 points already in that order; then
+// that the neighbour search, the per-point pass and the region growing touch memory in a
+// local order whatever the input order. run_pipeline hands step 1 points already in that order; then
 // the order is the identity and every mapping below is a sequential copy.
 struct MortonOrder {
   std::span<const Eigen::Vector3f> view;     // unique points, Morton order: `points`, or the input
@@ -144,7 +145,7 @@ Adjacency adjacency_to_input_order(const Adjacency& adj, const MortonOrder& m) {
 
 }  // namespace
 
-Step1Result run_step1(const WorkingPoints& points, const Params& params, Report& report) {
+Step1Result run_step1(const WorkingPoints& points, const Params& params, Report& report, const Progress& progress) {
   params.validate();
   const std::size_t n = points.size();
   for (std::size_t i = 0; i < n; ++i)
@@ -155,7 +156,7 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
   Step1Result r;
   if (n == 0) return r;
 
-  // Neighbours: order, duplicates, tree.
+  // Neighbours: order, duplicates, the cells of the search.
   auto t = Clock::now();
   MortonOrder m = morton_order(points.p);
   const std::size_t u_count = m.view.size();
@@ -195,6 +196,8 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
     b.ring.reserve(static_cast<std::size_t>(k));
   }
   detail::ParallelError error;
+  std::atomic<std::size_t> points_done{0};
+  if (progress) progress("step 1", 0, u_count);
 #pragma omp parallel reduction(+ : part_knn, part_ring, part_normal)
   {
     Buffers& buf = buffers[static_cast<std::size_t>(omp_get_thread_num())];
@@ -231,9 +234,12 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
           part_normal += std::chrono::duration<double>(t3 - t2).count();
         }
       }
+      const std::size_t done = points_done.fetch_add(hi - lo, std::memory_order_relaxed) + (hi - lo);
+      if (progress && omp_get_thread_num() == 0) progress("step 1", done, u_count);  // one thread only
     });
   }
   error.rethrow();
+  if (progress) progress("step 1", u_count, u_count);
   search.reset();  // only the mapping to input order is needed from here on
   std::vector<Eigen::Vector3f>().swap(m.points);
   m.view = {};
@@ -256,7 +262,9 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
 
   // Region growing over the unique points (sequential: linear and memory-local).
   t = Clock::now();
+  if (progress) progress("region growing", 0, u_count);
   Clustering clusters_m = grow_regions(adjacency_m, normals_m, variation_m, params.alpha_max_deg);
+  if (progress) progress("region growing", u_count, u_count);
   if (m.identity) {
     r.clustering = std::move(clusters_m);
   } else {

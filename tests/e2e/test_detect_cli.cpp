@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -90,6 +91,31 @@ TEST(DetectCli, SnapIsTheDefaultSmoothingAndHasItsOwnFlag) {
   EXPECT_EQ(slurp(dir / "a.obj"), slurp(dir / "b.obj"));
   EXPECT_NE(slurp(dir / "a.obj"), slurp(dir / "t.obj"));
   EXPECT_EQ(run_cli("detect c.ply -o x.obj --snap --smooth taubin", dir).exit_code, 2);
+}
+
+// `script` (util-linux, Essential on Debian) gives the tool a terminal for stderr.
+std::string run_on_a_terminal(const std::string& args, const TempDir& dir) {
+  const std::string cmd = "cd '" + dir.path().string() + "' && SHARPLINES_PROGRESS_AFTER=0 script -qec \"'" SHARPLINES_CLI
+                          "' " + args + "\" /dev/null > tty.txt 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  return slurp(dir / "tty.txt");
+}
+
+TEST(DetectCli, ProgressLineOnlyOnATerminalAndNotWhenQuiet) {
+  ASSERT_TRUE(std::filesystem::exists("/usr/bin/script"));
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate opencube -o c.ply --points 6000", dir).exit_code, 0);
+  const std::string tty = run_on_a_terminal("detect c.ply -o a.obj", dir);
+  for (const char* stage : {"order", "step 1", "region growing", "outliers", "noise", "border", "graph"})
+    EXPECT_NE(tty.find(std::string("sharplines: ") + stage), std::string::npos) << stage << " not in\n" << tty;
+  EXPECT_NE(tty.find("6000 / 6000 points"), std::string::npos) << tty;
+  EXPECT_NE(tty.find("\r\033[Kc.ply: 6000 points ->"), std::string::npos) << "the line is cleared before the summary";
+  EXPECT_EQ(run_on_a_terminal("detect c.ply -o b.obj --quiet", dir).find("sharplines: "), std::string::npos);
+  const CliResult piped = run_cli("detect c.ply -o d.obj", dir);  // stderr to a file
+  ASSERT_EQ(piped.exit_code, 0);
+  EXPECT_TRUE(piped.err.empty()) << piped.err;
+  EXPECT_EQ(slurp(dir / "a.obj"), slurp(dir / "d.obj"));  // drawing it changes nothing
+  EXPECT_NE(run_on_a_terminal("segment c.ply -o l.ply", dir).find("sharplines: step 1"), std::string::npos);
 }
 
 }  // namespace
