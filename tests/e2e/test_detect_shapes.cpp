@@ -71,6 +71,20 @@ TEST(DetectShapes, ConeFindsEveryCircle) {
   }
 }
 
+TEST(DetectShapes, EqualRadiiCylindersLoseTheCreaseWhereItFades) {
+  // ALGORITHM.md, step 6: where the crease between the two lateral faces fades to zero the
+  // region growing joins them and no line is found there. Measured, not fixed: the share of
+  // the true length lost is printed, and the cap circles must still be found and closed.
+  SynthOptions options;
+  options.equal_radii = true;
+  const DetectRun r = detect("cylinders", options);
+  std::printf("equal-radii cylinders: %.1f%% of the true sharp length lost (recall %.3f)\n", 100 * (1 - r.sharp.recall),
+              r.sharp.recall);
+  EXPECT_EQ(r.report.lines.endpoints, 0u);
+  EXPECT_GE(r.sharp.precision, 0.95);
+  EXPECT_GE(r.sharp.recall, 0.55);
+}
+
 TEST(DetectShapes, FeaturelessPartsGiveNoSharpLines) {
   for (const char* name : {"plane", "sphere"}) {
     const DetectRun r = detect(name);

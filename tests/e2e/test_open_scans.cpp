@@ -27,10 +27,12 @@ std::size_t curves_of_kind(const Curves& c, CurveKind kind) {
   return n;
 }
 
-OpenRun detect(const std::string& name, Sampling sampling = Sampling::uniform, const Params& params = {}) {
+OpenRun detect(const std::string& name, Sampling sampling = Sampling::uniform, const Params& params = {},
+               double noise = 0.0) {
   OpenRun r;
   SynthOptions options;
   options.sampling = sampling;
+  options.noise = noise;
   r.shape = generate_shape(name, options);
   r.result = run_pipeline(r.shape.cloud, params, r.report);
   EvalOptions eval;
@@ -38,9 +40,9 @@ OpenRun detect(const std::string& name, Sampling sampling = Sampling::uniform, c
   r.sharp = evaluate_curves(r.result.curves, r.shape.ground_truth, eval);
   eval.which = CurveKind::border;
   r.border = evaluate_curves(r.result.curves, r.shape.ground_truth, eval);
-  std::printf("%-9s %-7s sharp P %.3f R %.3f F1 %.3f | border P %.3f R %.3f F1 %.3f | curves %zu (border %zu) "
+  std::printf("%-9s %-7s noise %.1f sharp P %.3f R %.3f F1 %.3f | border P %.3f R %.3f F1 %.3f | curves %zu (border %zu) "
               "endpoints %zu\n",
-              name.c_str(), sampling == Sampling::scanner ? "scanner" : "uniform", r.sharp.precision,
+              name.c_str(), sampling == Sampling::scanner ? "scanner" : "uniform", noise, r.sharp.precision,
               r.sharp.recall, r.sharp.f1, r.border.precision, r.border.recall, r.border.f1, r.report.lines.curves,
               r.report.lines.border_curves, r.report.lines.endpoints);
   return r;
@@ -89,6 +91,25 @@ TEST(OpenScans, BrickFindsEveryRimFootAndBorder) {
     const EvalResult e = evaluate_curves(r.result.curves, one, eval);
     EXPECT_GE(e.recall, 0.9) << to_string(gt.curves[i].kind) << " curve " << i << " not found";
   }
+}
+
+TEST(OpenScans, NoisyOpenScansStayClosedAndKeepTheirBorder) {
+  // At 0.3 spacings of noise. The floors are the levels measured when this test was written
+  // (docs/QUALITY.md), a guard against losing ground, not a goal: the brick's faces fragment
+  // under noise and its lines are far from the noise-free 0.99.
+  for (const Sampling sampling : {Sampling::uniform, Sampling::scanner}) {
+    const OpenRun cube = detect("opencube", sampling, {}, 0.3);
+    EXPECT_EQ(cube.report.lines.endpoints, 0u);
+    EXPECT_GE(cube.sharp.f1, 0.95);
+    EXPECT_GE(cube.border.f1, 0.95);
+    const OpenRun plane = detect("plane", sampling, {}, 0.3);
+    EXPECT_EQ(plane.report.lines.endpoints, 0u);
+    EXPECT_GE(plane.border.f1, 0.95);
+  }
+  const OpenRun brick = detect("brick", Sampling::uniform, {}, 0.3);
+  EXPECT_EQ(brick.report.lines.endpoints, 0u);
+  EXPECT_GE(brick.sharp.f1, 0.6);
+  EXPECT_GE(brick.border.f1, 0.7);
 }
 
 TEST(OpenScans, ClosedSolidsHaveNoBorderAndUnchangedLines) {
