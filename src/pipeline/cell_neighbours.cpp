@@ -11,10 +11,6 @@ namespace {
 
 constexpr std::uint32_t grid_max = 2097151;  // the last cell of a level-0 axis
 
-std::uint64_t interleave(const std::uint32_t c[3]) {
-  return spread_bits(c[0]) | spread_bits(c[1]) << 1 | spread_bits(c[2]) << 2;
-}
-
 // squared distance as nanoflann's L2_Simple_Adaptor sums it (query minus point, in float)
 float nanoflann_d2(const Eigen::Vector3f& q, const Eigen::Vector3f& x) {
   float d2 = 0.0f;
@@ -115,7 +111,7 @@ void CellNeighbours::gather(std::uint64_t cell, const std::uint32_t c[3], int re
           d[a] = static_cast<std::uint32_t>(v);
         }
         if (!inside) continue;
-        const std::uint64_t key = interleave(d);
+        const std::uint64_t key = interleave(d[0], d[1], d[2]);
         const std::size_t j = cell_start(key);
         if (j == cell_key_.size() || cell_key_[j] != key) continue;
         for (std::uint32_t i = cell_begin_[j]; i < cell_begin_[j + 1]; ++i) {
@@ -176,7 +172,7 @@ int CellNeighbours::query(std::uint32_t i, std::uint32_t* index, float* dist2, S
   if (level_ >= 0) {
     std::uint32_t c[3];
     for (int a = 0; a < 3; ++a) c[a] = grid_.cell(p_[i][a], a) >> level_;
-    const std::uint64_t cell = interleave(c);
+    const std::uint64_t cell = interleave(c[0], c[1], c[2]);
     if (cell != s.cell) gather(cell, c, 1, s);
     const int found = select(i, want, index, dist2, s);
     if (found >= 0) return found;

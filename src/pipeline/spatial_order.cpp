@@ -6,6 +6,8 @@
 
 namespace sharplines::detail {
 
+namespace {
+
 std::uint64_t spread_bits(std::uint64_t x) {  // 21 bits -> every third bit of 63
   x &= 0x1fffff;
   x = (x | x << 32) & 0x1f00000000ffffULL;
@@ -14,6 +16,12 @@ std::uint64_t spread_bits(std::uint64_t x) {  // 21 bits -> every third bit of 6
   x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
   x = (x | x << 2) & 0x1249249249249249ULL;
   return x;
+}
+
+}  // namespace
+
+std::uint64_t interleave(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+  return spread_bits(x) | spread_bits(y) << 1 | spread_bits(z) << 2;
 }
 
 MortonGrid MortonGrid::of(std::span<const Eigen::Vector3f> p) {
@@ -34,7 +42,7 @@ std::uint32_t MortonGrid::cell(float x, int axis) const {
 }
 
 std::uint64_t MortonGrid::code(const Eigen::Vector3f& x) const {
-  return spread_bits(cell(x[0], 0)) | spread_bits(cell(x[1], 1)) << 1 | spread_bits(cell(x[2], 2)) << 2;
+  return interleave(cell(x[0], 0), cell(x[1], 1), cell(x[2], 2));
 }
 
 MortonRanges::MortonRanges(std::span<const Eigen::Vector3f> p) : p_(p), grid_(MortonGrid::of(p)) {

@@ -59,7 +59,9 @@ std::vector<Eigen::Vector3f> gather(const std::vector<Eigen::Vector3f>& p, const
 // moved to order[s]); the rings and adjacency are dropped (see PipelineResult).
 Step1Result per_point_to_input_order(Step1Result sorted, const std::vector<std::uint32_t>& order);
 
-std::uint64_t spread_bits(std::uint64_t x);  // 21 bits -> every third bit of 63
+// The Morton code of cell coordinates (x in bit 0, y in 1, z in 2 of each triple). At level
+// L, the code of (c >> L) is the full code >> 3L: cells of every level are code prefixes.
+std::uint64_t interleave(std::uint32_t x, std::uint32_t y, std::uint32_t z);
 
 template <class F>
 void MortonRanges::for_each_in_box(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, F&& f) const {
@@ -77,7 +79,7 @@ void MortonRanges::for_each_in_box(const Eigen::Vector3f& lo, const Eigen::Vecto
   for (std::uint32_t z = a[2] >> level; z <= b[2] >> level; ++z)
     for (std::uint32_t y = a[1] >> level; y <= b[1] >> level; ++y)
       for (std::uint32_t x = a[0] >> level; x <= b[0] >> level; ++x) {
-        const std::uint64_t prefix = spread_bits(x) | spread_bits(y) << 1 | spread_bits(z) << 2;
+        const std::uint64_t prefix = interleave(x, y, z);
         const std::size_t begin = lower_bound(prefix << shift), end = lower_bound((prefix + 1) << shift);
         for (std::size_t i = begin; i < end; ++i) f(i);
       }
