@@ -89,7 +89,8 @@ report_fields() {
       n = split("G_all G_extended G_pruned_mst G_pruned_branches G_closed G_smooth", keys, " ")
       for (i = 1; i <= n; i++) printf "%s ", (keys[i] in st) ? st[keys[i]] : "nan"
       printf "%s ", ("noise" in v) ? v["noise"] : "nan"  # last: added after the columns above
-      printf "%s", ("order" in v) ? v["order"] : "nan"
+      printf "%s ", ("order" in v) ? v["order"] : "nan"
+      printf "%s", ("border" in v) ? v["border"] : "nan"
       printf "\n"
     }' "$1"
 }
@@ -176,7 +177,9 @@ cmdline="bash scripts/performance.sh"
   echo "**How to read this.** Each row is one generated cloud (binary PLY, x y z as double, points in"
   echo "random order) run through the whole \`sharplines detect IN -o OUT.obj --report R.json\`, on all"
   echo "cores. Stage columns are the report's \`timings\` in seconds (graph = steps 2-7: the six graph"
-  echo "stages and the border detection between them; order = sorting the points along a Morton"
+  echo "stages, and the chaining and joining of border lines between them; border = the per-point"
+  echo "border test of open scans, run on every cloud between steps 5 and 6 (until 2026-12-16 it was"
+  echo "counted in graph); order = sorting the points along a Morton"
   echo "curve before step 1 and carrying the per-point results back to file order after step 7);"
   echo "*wall* is the whole command, from starting"
   echo "the process to the lines file written;"
@@ -207,31 +210,32 @@ cmdline="bash scripts/performance.sh"
   echo
   echo "## sharplines detect, per stage (seconds)"
   echo
-  echo "| shape | points | runs | load | read | order | neighbours | rings | normals | region growing | outliers | noise | graph | write | total | wall | points/s | peak B/pt | B/pt over file | graph % |"
-  echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+  echo "| shape | points | runs | load | read | order | neighbours | rings | normals | region growing | outliers | noise | border | graph | write | total | wall | points/s | peak B/pt | B/pt over file | graph % | graph + border % |"
+  echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
   for shape in "${shapes[@]}"; do
     for n in "${sizes[@]}"; do
-      read -r _ _ _ wall rss bytes ld rd nb rg nm grow outl graph wr total _ _ _ _ _ _ noi ord <<< "$(median_ours "$shape" "$n")"
+      read -r _ _ _ wall rss bytes ld rd nb rg nm grow outl graph wr total _ _ _ _ _ _ noi ord bord <<< "$(median_ours "$shape" "$n")"
       runs=$(awk -v s="$shape" -v n="$n" '$1 == s && $2 == n' "$ours_tsv" | wc -l)
       mem=$(awk -v r="$rss" -v n="$n" -v b="$bytes" 'BEGIN { if (r == "nan") print "n/a | n/a"; else printf "%.0f | %.0f", r * 1024 / n, (r * 1024 - b) / n }')
-      echo "| $shape | $(pretty_n "$n") | $runs | $ld | $(fmt "$rd") | $(fmt "$ord") | $(fmt "$nb") | $(fmt "$rg") | $(fmt "$nm") | $(fmt "$grow") | $(fmt "$outl") | $(fmt "$noi") | $(fmt "$graph") | $(fmt "$wr") | $(fmt "$total") | $(fmt "$wall") | $(awk -v n="$n" -v w="$wall" 'BEGIN { printf "%.0f", n / w }') | $mem | $(awk -v g="$graph" -v t="$total" 'BEGIN { printf "%.1f", 100 * g / t }') |"
+      echo "| $shape | $(pretty_n "$n") | $runs | $ld | $(fmt "$rd") | $(fmt "$ord") | $(fmt "$nb") | $(fmt "$rg") | $(fmt "$nm") | $(fmt "$grow") | $(fmt "$outl") | $(fmt "$noi") | $(fmt "$bord") | $(fmt "$graph") | $(fmt "$wr") | $(fmt "$total") | $(fmt "$wall") | $(awk -v n="$n" -v w="$wall" 'BEGIN { printf "%.0f", n / w }') | $mem | $(awk -v g="$graph" -v t="$total" 'BEGIN { printf "%.1f", 100 * g / t }') | $(awk -v g="$graph" -v b="$bord" -v t="$total" 'BEGIN { printf "%.1f", 100 * (g + b) / t }') |"
     done
   done
   echo
   echo "## Graph stages (seconds, the report's \`stages[]\`)"
   echo
   echo "The six graph stages of the paper; *graph* is the report's \`timings.graph\`; *other* = graph"
-  echo "minus the six stages: what runs between them, i.e. the border detection of open scans"
-  echo "(\`detect_border\`, run on every cloud before G_closed) and the automatic n and d."
+  echo "minus the six stages: what runs between them, i.e. the border lines (chained and joined when"
+  echo "an open scan has border points) and the automatic n and d; *border* is the per-point border"
+  echo "test (\`detect_border\`, run on every cloud before G_closed), not part of graph."
   echo
-  echo "| shape | points | G_all | G_extended | G_pruned_mst | G_pruned_branches | G_closed | G_smooth | sum | other | graph |"
-  echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+  echo "| shape | points | G_all | G_extended | G_pruned_mst | G_pruned_branches | G_closed | G_smooth | sum | other | graph | border |"
+  echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
   for shape in "${shapes[@]}"; do
     for n in "${sizes[@]}"; do
       read -r -a f <<< "$(median_ours "$shape" "$n")"
       sum=$(awk -v a="${f[16]}" -v b="${f[17]}" -v c="${f[18]}" -v d="${f[19]}" -v e="${f[20]}" -v g="${f[21]}" 'BEGIN { print a + b + c + d + e + g }')
       other=$(awk -v g="${f[13]}" -v s="$sum" 'BEGIN { print g - s }')
-      echo "| $shape | $(pretty_n "$n") | $(fmt "${f[16]}") | $(fmt "${f[17]}") | $(fmt "${f[18]}") | $(fmt "${f[19]}") | $(fmt "${f[20]}") | $(fmt "${f[21]}") | $(fmt "$sum") | $(fmt "$other") | $(fmt "${f[13]}") |"
+      echo "| $shape | $(pretty_n "$n") | $(fmt "${f[16]}") | $(fmt "${f[17]}") | $(fmt "${f[18]}") | $(fmt "${f[19]}") | $(fmt "${f[20]}") | $(fmt "${f[21]}") | $(fmt "$sum") | $(fmt "$other") | $(fmt "${f[13]}") | $(fmt "${f[24]:-nan}") |"
     done
   done
   echo
@@ -290,12 +294,14 @@ cmdline="bash scripts/performance.sh"
     fi
   done
   for shape in "${shapes[@]}"; do
-    worst="" worst_n=""
+    worst="" worst_n="" worst_b=""
     for n in "${sizes[@]}"; do
       p=$(median_ours "$shape" "$n" | awk '{ printf "%.1f", 100 * $14 / $16 }')
+      b=$(median_ours "$shape" "$n" | awk '{ printf "%.1f", 100 * ($14 + $25) / $16 }')
       if [ -z "$worst" ] || awk -v a="$p" -v b="$worst" 'BEGIN { exit !(a > b) }'; then worst=$p; worst_n=$n; fi
+      if [ -z "$worst_b" ] || awk -v a="$b" -v b="$worst_b" 'BEGIN { exit !(a > b) }'; then worst_b=$b; fi
     done
-    awk -v w="$worst" -v sh="$shape" -v at="$(pretty_n "$worst_n")" -v all="${#sizes[@]}" 'BEGIN { printf "| graph < 10%% of total at every size | %s | at most %s%% (at %s; %d size(s)) | %s |\n", sh, w, at, all, w < 10 ? "met" : "not met" }'
+    awk -v w="$worst" -v wb="$worst_b" -v sh="$shape" -v at="$(pretty_n "$worst_n")" -v all="${#sizes[@]}" 'BEGIN { printf "| graph (steps 2-7) < 10%% of total at every size | %s | at most %s%% (at %s; %d size(s)); with the per-point border test at most %s%% | %s |\n", sh, w, at, all, wb, w < 10 ? "met" : "not met" }'
   done
 } > "$work/doc.md"
 mkdir -p "$(dirname "$out")"

@@ -49,9 +49,12 @@ struct Report {
 
   struct Timings {              // seconds
     // order: sorting the points along a Morton curve before step 1 and carrying the
-    // per-point results back to input order after step 7 (run_pipeline).
+    // per-point results back to input order after step 7 (run_pipeline). border: the
+    // per-point border test of open scans (detect_border, run on every cloud between steps
+    // 5 and 6); graph: steps 2-7, the border lines' chaining and joining included, the
+    // per-point test not.
     double read = 0, order = 0, neighbours = 0, rings = 0, normals = 0, region_growing = 0, outliers = 0, noise = 0;
-    double graph = 0, write = 0, total = 0;
+    double border = 0, graph = 0, write = 0, total = 0;
   } timings;
 
   struct Lines {

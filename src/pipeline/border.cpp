@@ -133,6 +133,60 @@ bool ring_gap_exceeds(const Eigen::Vector3f& p, const Eigen::Vector3f& normal,
 
 namespace {
 
+// Whether the rings of the two points bounding each gap of p's 1-ring above the threshold
+// split every such gap into pieces at or below it. `near` holds the positions of p's ring,
+// `own` their ids. Sound, like gap_sides_close: adding points only splits gaps, so each
+// gap's pieces over the directions found inside it are at least those of any larger
+// neighbourhood, and a true answer is that of the full ring_depth-ring test (depth >= 2).
+// Cheaper than gap_sides_close: only the few directions inside a gap are sorted, and no
+// set of ids is kept (a point met twice gives the same direction twice: harmless).
+// False for anything unusual (one direction, wrapping ties): the caller then goes on.
+bool ring_gaps_close_through_sides(const WorkingPoints& points, const Adjacency& rings, std::uint32_t p,
+                                   const Eigen::Vector3d& u, const Eigen::Vector3d& v, double threshold,
+                                   std::span<const std::uint32_t> own, std::span<const Eigen::Vector3f> near,
+                                   std::span<const Direction> dirs, std::vector<Direction>& inside) {
+  if (!(threshold < std::numbers::pi)) return false;  // the common case only (90 deg)
+  const Eigen::Vector3f& o = points.p[p];
+  const auto direction = [&](const Eigen::Vector3f& q, int index) {
+    const Eigen::Vector3d d = (q - o).cast<double>();
+    const double x = d.dot(u), y = d.dot(v);
+    const double r = y / (std::abs(x) + std::abs(y));
+    return Direction{x >= 0 ? (y >= 0 ? r : 4.0 + r) : 2.0 - r, x, y, index};
+  };
+  double far2 = 0.0;
+  for (const Eigen::Vector3f& q : near) far2 = std::max(far2, (q - o).cast<double>().squaredNorm());
+  if (dirs.size() < 2 || dirs.front().key == dirs.back().key) return false;
+  const double c = std::cos(threshold);
+  // Whether the counter-clockwise angle from a to b exceeds the threshold (< pi), as gap_above.
+  const auto above = [c](const Direction& a, const Direction& b) {
+    const double cross = a.x * b.y - a.y * b.x, dot = a.x * b.x + a.y * b.y;
+    const double norms = std::sqrt((a.x * a.x + a.y * a.y) * (b.x * b.x + b.y * b.y));
+    return cross < 0 || (cross == 0 && dot < 0) || dot < c * norms;
+  };
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    const Direction a = dirs[i], b = dirs[(i + 1) % dirs.size()];
+    if (!above(a, b)) continue;
+    // The directions strictly inside the gap, as pseudo-angles measured from a.
+    const double span = b.key > a.key ? b.key - a.key : b.key + 4.0 - a.key;
+    inside.clear();
+    for (const std::uint32_t side : {own[static_cast<std::size_t>(a.index)], own[static_cast<std::size_t>(b.index)]})
+      for (std::uint32_t r : rings[side]) {
+        Direction d = direction(points.p[r], 0);
+        if (!(d.x * d.x + d.y * d.y > 1e-12 * far2)) continue;
+        const double from_a = d.key >= a.key ? d.key - a.key : d.key + 4.0 - a.key;
+        if (from_a <= 0.0 || from_a >= span) continue;
+        d.key = from_a;
+        inside.push_back(d);
+      }
+    if (inside.empty()) return false;
+    std::sort(inside.begin(), inside.end(), [](const Direction& x, const Direction& y) { return x.key < y.key; });
+    if (above(a, inside.front()) || above(inside.back(), b)) return false;
+    for (std::size_t t = 1; t < inside.size(); ++t)
+      if (above(inside[t - 1], inside[t])) return false;
+  }
+  return true;
+}
+
 // Whether adding, round by round, the rings of the two points bounding a gap still above
 // the threshold closes every such gap. `near` holds the positions of p's ring on entry, and
 // (first, last) its gap. Round r draws on points of the (r + 1)-ring, so `rounds` up to
@@ -177,7 +231,7 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
   {
     std::vector<Eigen::Vector3f> near;
     std::vector<std::uint32_t> ids, members;
-    std::vector<Direction> dirs;
+    std::vector<Direction> dirs, inside;
     detail::RingWalk walk;
 #pragma omp for schedule(dynamic, 4096)
     for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) error.run([&] {
@@ -196,6 +250,9 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
       tangent_basis(normals[p], u, v);
       const int start = gap_above(points.p[p], u, v, near, threshold, &end, dirs);
       if (start == no_gap) return;
+      if (start >= 0 && params.ring_depth >= 2 &&
+          ring_gaps_close_through_sides(points, rings, p, u, v, threshold, own, near, dirs, inside))
+        return;
       if (start >= 0 && gap_sides_close(points, rings, p, u, v, threshold, params.ring_depth - 1, start, end, ids,
                                         members, near, dirs))
         return;

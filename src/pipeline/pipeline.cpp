@@ -212,7 +212,9 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
     BorderParams border;
     border.angle_deg = params.border_angle_deg;
     step("border", 0, surface.size());
+    const auto t_border = Clock::now();
     step1.border = detect_border(surface, step1.rings, step1.adjacency, step1.normals, step1.clustering, border);
+    report.timings.border = seconds_since(t_border);
     step("border", surface.size(), surface.size());
     if (std::find(step1.border.begin(), step1.border.end(), std::uint8_t{1}) != step1.border.end()) {
       BorderLineParams bp;
@@ -250,7 +252,7 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
     }
     return smooth_taubin(*closed, params.taubin_lambda, params.taubin_mu, params.smooth_iterations);
   });
-  report.timings.graph = seconds_since(t_graph);
+  report.timings.graph = seconds_since(t_graph) - report.timings.border;
   step("graph", 6, 6);
   if (restricted)
     publish_subset(subset, result.step1, params.border, report.outliers > 0 || report.measure.filtered,

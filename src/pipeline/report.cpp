@@ -65,6 +65,7 @@ std::string Report::to_json(int indent) const {
                   {"region_growing", timings.region_growing},
                   {"outliers", timings.outliers},
                   {"noise", timings.noise},
+                  {"border", timings.border},
                   {"graph", timings.graph},
                   {"write", timings.write},
                   {"total", timings.total}};

@@ -56,7 +56,7 @@ TEST(DetectCli, ReportHasEveryKeyStatsPrintsTheStagesAndStagesWritesTheSixGraphs
   for (const char* key : {"clusters_small", "clusters_large", "small_avg_size"})
     EXPECT_TRUE(j["segmentation"].contains(key)) << key;
   EXPECT_EQ(j["segmentation"]["clusters_large"], 6);
-  for (const char* key : {"read", "order", "neighbours", "rings", "normals", "region_growing", "graph", "write", "total"})
+  for (const char* key : {"read", "order", "neighbours", "rings", "normals", "region_growing", "border", "graph", "write", "total"})
     EXPECT_TRUE(j["timings"].contains(key)) << key;
   for (const char* key : {"curves", "closed_loops", "endpoints", "junctions", "cycles", "length"})
     EXPECT_TRUE(j["lines"].contains(key)) << key;

@@ -1,5 +1,6 @@
 #include "sharplines/border.hpp"
 
+#include "pipeline/ring_walk.hpp"
 #include "pipeline/step1_fixture.hpp"
 
 #include "sharplines/pipeline.hpp"
@@ -184,6 +185,48 @@ TEST(DetectBorder, ClosedCubeHasNoBorder) {
     const Scan s = step1_of(generate_shape("cube", options).cloud);
     EXPECT_EQ(count(border_of(s)), 0u);
   }
+}
+
+// detect_border's shortcuts (the 1-ring, the rings of a gap's two sides, round by round)
+// only decide what the definition decides: the ring_depth-ring of every point of a large
+// cluster, its largest gap against the threshold. Compared point by point, small sets kept.
+TEST(DetectBorder, ShortcutsDecideAsTheFullRingDepthTest) {
+  struct Case {
+    const char* shape;
+    Sampling sampling;
+    double noise;
+  };
+  std::size_t compared = 0, flagged = 0;
+  for (const Case& c : {Case{"opencube", Sampling::uniform, 0.0}, Case{"opencube", Sampling::uniform, 0.3},
+                        Case{"plane", Sampling::scanner, 0.3}, Case{"brick", Sampling::scanner, 0.0},
+                        Case{"cube", Sampling::uniform, 1.0}}) {
+    SCOPED_TRACE(c.shape);
+    SynthOptions options;
+    options.points = 6000;
+    options.sampling = c.sampling;
+    options.noise = c.noise;
+    const Scan s = step1_of(generate_shape(c.shape, options).cloud);
+    BorderParams params;
+    params.min_points = 0;
+    const auto border = border_of(s, params);
+    const double mean = static_cast<double>(s.points.size()) / static_cast<double>(s.step1.clustering.count());
+    detail::RingWalk walk;
+    for (std::uint32_t p = 0; p < s.points.size(); ++p) {
+      bool expected = false;
+      if (static_cast<double>(s.step1.clustering.size[static_cast<std::size_t>(s.step1.clustering.label[p])]) >= mean) {
+        walk.reach(p, s.step1.rings, params.ring_depth);
+        std::vector<Eigen::Vector3f> near;
+        for (std::uint32_t q : walk.members())
+          if (q != p) near.push_back(s.points.p[q]);
+        expected = largest_ring_gap(s.points.p[p], s.step1.normals[p], near) > params.angle_deg * kPi / 180.0;
+        ++compared;
+      }
+      flagged += expected;
+      ASSERT_EQ(border[p] != 0, expected) << "point " << p;
+    }
+  }
+  EXPECT_GT(compared, 15000u);
+  EXPECT_GT(flagged, 500u);  // the open shapes have a border to find
 }
 
 TEST(DetectBorder, SizesMustMatch) {
