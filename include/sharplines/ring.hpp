@@ -27,8 +27,13 @@ namespace sharplines {
 struct RingScratch {
   std::vector<Eigen::Vector2d> q, w;
   std::vector<double> tol;
-  std::vector<std::uint32_t> order, sorted, hull;
+  std::vector<std::uint32_t> order, sorted, hull, candidates;
   std::vector<std::uint8_t> state;
+  struct ByX {
+    double x;
+    std::uint32_t index;
+  };
+  std::vector<ByX> by_x;
 };
 
 // Inputs:  q          2D points around the origin (the origin itself not among them)

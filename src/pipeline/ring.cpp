@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace sharplines {
 
@@ -53,12 +54,28 @@ void delaunay_ring_of_origin(std::span<const Eigen::Vector2d> q, double toleranc
   const std::uint32_t n = images + 1;
 
   // Strict convex hull (Andrew's monotone chain), near-collinear middle points dropped.
+  // Sorted by (x, y, index): by x alone first, on (x, index) pairs held by value (an insertion
+  // sort: a few dozen images), then each run of equal x (rare) by (y, index).
   std::vector<std::uint32_t>& idx = s.sorted;
+  std::vector<RingScratch::ByX>& by_x = s.by_x;
+  by_x.resize(n);
+  for (std::uint32_t j = 0; j < n; ++j) {
+    const RingScratch::ByX e{s.w[j].x(), j};
+    std::uint32_t t = j;
+    for (; t > 0 && by_x[t - 1].x > e.x; --t) by_x[t] = by_x[t - 1];
+    by_x[t] = e;
+  }
   idx.resize(n);
-  for (std::uint32_t j = 0; j < n; ++j) idx[j] = j;
-  std::sort(idx.begin(), idx.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return s.w[a].x() < s.w[b].x() || (s.w[a].x() == s.w[b].x() && (s.w[a].y() < s.w[b].y() || (s.w[a].y() == s.w[b].y() && a < b)));
-  });
+  for (std::uint32_t j = 0; j < n; ++j) idx[j] = by_x[j].index;
+  for (std::uint32_t a = 0; a < n;) {
+    std::uint32_t b = a + 1;
+    while (b < n && by_x[b].x == by_x[a].x) ++b;
+    if (b - a > 1)
+      std::sort(idx.begin() + a, idx.begin() + b, [&](std::uint32_t u, std::uint32_t v) {
+        return s.w[u].y() < s.w[v].y() || (s.w[u].y() == s.w[v].y() && u < v);
+      });
+    a = b;
+  }
   s.state.assign(n, interior);
   std::vector<std::uint32_t>& chain = s.hull;
   chain.clear();
@@ -84,7 +101,23 @@ void delaunay_ring_of_origin(std::span<const Eigen::Vector2d> q, double toleranc
 
   // Other images on a hull edge are co-circular with p: members, unless that edge passes
   // through the origin (they then hide behind the edge's far vertex, on a ray from p).
-  for (std::size_t e = 0; e < h && h >= 2; ++e) {
+  // A member lies within 2 max tol of an edge's line, so, the origin inside, at least
+  // `inner` - 2 max tol from the origin, `inner` the distance to the nearest edge line: the
+  // images nearer (those of the far neighbours, most of them) need no test.
+  double inner = h >= 3 ? std::numeric_limits<double>::infinity() : 0.0, max_tol = 0.0;
+  for (std::size_t e = 0; e < h && inner > 0.0; ++e) {
+    const std::uint32_t a = chain[e], b = chain[(e + 1) % h];
+    const Eigen::Vector2d ab = s.w[b] - s.w[a];
+    const double len = ab.norm();
+    inner = a == origin || b == origin || !(len > 0.0) ? 0.0 : std::min(inner, cross(ab, -s.w[a]) / len);
+  }
+  for (std::uint32_t j = 0; j < images; ++j) max_tol = std::max(max_tol, s.tol[j]);
+  const double reach = inner - 4.0 * max_tol;
+  std::vector<std::uint32_t>& near_hull = s.candidates;
+  near_hull.clear();
+  for (std::uint32_t j = 0; j < images; ++j)
+    if (s.state[j] == interior && !(reach > 0.0 && s.w[j].squaredNorm() < reach * reach)) near_hull.push_back(j);
+  for (std::size_t e = 0; e < h && h >= 2 && !near_hull.empty(); ++e) {
     const std::uint32_t a = chain[e], b = chain[(e + 1) % h];
     const Eigen::Vector2d ab = s.w[b] - s.w[a];
     const double len = ab.norm();
@@ -97,7 +130,7 @@ void delaunay_ring_of_origin(std::span<const Eigen::Vector2d> q, double toleranc
       through_origin = std::abs(cross(ab, ao)) <= edge_tol * len && along >= 0.0 && along <= len * len;
     }
     if (through_origin) continue;
-    for (std::uint32_t j = 0; j < images; ++j) {
+    for (std::uint32_t j : near_hull) {
       if (s.state[j] != interior) continue;
       if (std::abs(cross(ab, s.w[j] - s.w[a])) <= (s.tol[j] + edge_tol) * len) s.state[j] = member;
     }
