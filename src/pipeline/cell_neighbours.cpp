@@ -124,8 +124,11 @@ void CellNeighbours::gather(std::uint64_t cell, const std::uint32_t c[3], int re
 }
 
 // The k smallest (d2, index) pairs among s's candidates, i excluded (TieBreakingResultSet),
-// if they are provably the k nearest of all points; else -1.
-int CellNeighbours::select(std::uint32_t i, int want, std::uint32_t* index, float* dist2, Scratch& s) const {
+// if they are provably the k nearest of all points; else -1. bound2: a d2 the k-th nearest
+// is known not to exceed (candidates beyond it are skipped unsorted); -2 when fewer than k
+// candidates are within it.
+int CellNeighbours::select(std::uint32_t i, int want, float bound2, std::uint32_t* index, float* dist2,
+                           Scratch& s) const {
   const Eigen::Vector3f& q = p_[i];
   const std::size_t m = s.index.size();
   s.d2.resize(m);
@@ -142,7 +145,8 @@ int CellNeighbours::select(std::uint32_t i, int want, std::uint32_t* index, floa
   // float order as its value, so (d2, index) order is integer order (TieBreakingResultSet's).
   std::uint64_t* top = s.top.data();
   int count = 0;
-  std::uint64_t worst = ~std::uint64_t{0};
+  // Keys above (bound2, any index) never enter: most candidates, without a shift.
+  std::uint64_t worst = std::uint64_t{std::bit_cast<std::uint32_t>(bound2)} << 32 | 0xffffffffu;
   for (std::size_t t = 0; t < m; ++t) {
     const std::uint64_t key = std::uint64_t{std::bit_cast<std::uint32_t>(s.d2[t])} << 32 | s.index[t];
     if (key >= worst || s.index[t] == i) continue;
@@ -151,7 +155,7 @@ int CellNeighbours::select(std::uint32_t i, int want, std::uint32_t* index, floa
     top[at] = key;
     if (count == want) worst = top[want - 1];
   }
-  if (count < want) return -1;
+  if (count < want) return bound2 == std::numeric_limits<float>::infinity() ? -1 : -2;
   for (int j = 0; j < count; ++j) {
     dist2[j] = std::bit_cast<float>(static_cast<std::uint32_t>(top[j] >> 32));
     index[j] = static_cast<std::uint32_t>(top[j]);
@@ -174,13 +178,29 @@ int CellNeighbours::query(std::uint32_t i, std::uint32_t* index, float* dist2, S
     for (int a = 0; a < 3; ++a) c[a] = grid_.cell(p_[i][a], a) >> level_;
     const std::uint64_t cell = interleave(c[0], c[1], c[2]);
     if (cell != s.cell) gather(cell, c, 1, s);
-    const int found = select(i, want, index, dist2, s);
-    if (found >= 0) return found;
+    // The k nearest of the last point queried lie within its k-th distance of it, so this
+    // point's k nearest lie within that plus the step between them (rounding covered by 1e-5).
+    float bound2 = std::numeric_limits<float>::infinity(), guess2 = bound2;
+    if (s.last < n) {
+      const double step = (p_[s.last] - p_[i]).cast<double>().norm();
+      const double r = (s.last_kth + step) * (1.0 + 1e-5), g = s.last_kth * 1.05 + 0.1 * step;
+      bound2 = static_cast<float>(r * r);
+      guess2 = static_cast<float>(std::min(g, r) * std::min(g, r));
+    }
+    int found = select(i, want, guess2, index, dist2, s);
+    if (found == -2 && guess2 != bound2) found = select(i, want, bound2, index, dist2, s);
+    if (found == -2)
+      found = select(i, want, std::numeric_limits<float>::infinity(), index, dist2, s);
+    if (found >= 0) {
+      s.last = i;
+      s.last_kth = std::sqrt(static_cast<double>(dist2[want - 1]));
+      return found;
+    }
     // A sparse spot: the 5 x 5 x 5 cells around (in a scratch of its own: the 27 stay).
     thread_local Scratch wide;
     gather(cell, c, 2, wide);
     wide.cell = ~std::uint64_t{0};
-    const int wide_found = select(i, want, index, dist2, wide);
+    const int wide_found = select(i, want, std::numeric_limits<float>::infinity(), index, dist2, wide);
     if (wide_found >= 0) return wide_found;
   }
   tree_queries_.fetch_add(1, std::memory_order_relaxed);

@@ -35,6 +35,10 @@ class CellNeighbours {
     std::vector<float> x, y, z, d2;  // candidates' coordinates (apart: the distances vectorise)
     std::vector<std::uint32_t> index;
     std::vector<std::uint64_t> top;  // the k best so far, as (d2 bits, index) keys
+    // The last query answered with this scratch and its k-th distance: by the triangle
+    // inequality, the next query's k nearest lie within that distance plus the step.
+    std::uint32_t last = ~std::uint32_t{0};
+    double last_kth = 0.0;
   };
 
   // points: in Morton order of their own grid (MortonRanges(points).valid()); else every
@@ -53,7 +57,7 @@ class CellNeighbours {
 
  private:
   void gather(std::uint64_t cell, const std::uint32_t c[3], int reach, Scratch& s) const;
-  int select(std::uint32_t i, int want, std::uint32_t* index, float* dist2, Scratch& s) const;
+  int select(std::uint32_t i, int want, float bound2, std::uint32_t* index, float* dist2, Scratch& s) const;
   std::size_t cell_start(std::uint64_t key) const;
   const NeighbourSearch& tree() const;
 
