@@ -1,6 +1,7 @@
 // sharplines: closed sharp feature lines from point clouds.
 // Exit codes: 0 done, 2 bad input or usage, 1 internal failure, 130 interrupted (README).
 #include "commands.hpp"
+#include "huge_pages.hpp"
 
 #include "sharplines/atomic_file.hpp"
 #include "sharplines/error.hpp"
@@ -35,6 +36,7 @@ void exit_cleanly_on_interrupt() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  sharplines::app::restart_with_huge_pages(argv);
   CLI::App app{"sharplines: closed sharp feature lines from point clouds (Demarsin et al. 2007)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "sharplines 0.1.0");

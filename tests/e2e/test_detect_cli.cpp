@@ -118,5 +118,34 @@ TEST(DetectCli, ProgressLineOnlyOnATerminalAndNotWhenQuiet) {
   EXPECT_NE(run_on_a_terminal("segment c.ply -o l.ply", dir).find("sharplines: step 1"), std::string::npos);
 }
 
+// The tool restarts itself once with glibc's huge-page malloc (app/huge_pages.hpp) where the
+// kernel offers huge pages on request; with the restart switched off, or already asked for,
+// it runs as it is. Every way gives the same lines, report counts and exit code.
+TEST(DetectCli, HugePageRestartChangesNothingButSpeed) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate opencube --points 4000 -o c.ply", dir).exit_code, 0);
+  std::string lines0, report0;
+  for (const char* env : {"", "SHARPLINES_HUGE_PAGES=0", "GLIBC_TUNABLES=glibc.malloc.hugetlb=0"}) {
+    SCOPED_TRACE(env);
+    const std::string prefix = std::string(*env ? "env " : "") + env + (*env ? " " : "");
+    TempDir run;
+    const std::string cloud = (dir / "c.ply").string();
+    // run_cli prefixes the tool's path: go through `env` by hand for the variable.
+    const std::string cmd = "cd '" + run.path().string() + "' && " + prefix + "'" SHARPLINES_CLI "' detect '" + cloud +
+                            "' -o l.obj --report r.json > out.txt 2> err.txt";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(run / "err.txt");
+    const nlohmann::json j = nlohmann::json::parse(slurp(run / "r.json"));
+    const std::string counts = j["lines"].dump() + j["segmentation"].dump();
+    if (lines0.empty()) {
+      lines0 = slurp(run / "l.obj");
+      report0 = counts;
+      EXPECT_GT(j["lines"]["border_curves"].get<int>(), 0);
+    } else {
+      EXPECT_EQ(slurp(run / "l.obj"), lines0);
+      EXPECT_EQ(counts, report0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sharplines
