@@ -59,6 +59,14 @@ tool="$dir/sharplines"
 # Peers: a peer is a command that prints "seconds S ..." for a cloud, or absent.
 declare -A peer_cmd=()
 peers=(pcl open3d floor)
+# The peers run with the huge-page malloc sharplines gives itself (app/huge_pages.hpp), so
+# that both sides have the same memory; "env X=1" is a no-op stand-in otherwise.
+peer_env="SHARPLINES_PEER=1"
+huge_pages="no (the kernel's transparent huge pages are not in madvise mode, or GLIBC_TUNABLES is set)"
+if grep -q '\[madvise\]' /sys/kernel/mm/transparent_hugepage/enabled 2> /dev/null && [ -z "${GLIBC_TUNABLES:-}" ]; then
+  peer_env="GLIBC_TUNABLES=glibc.malloc.hugetlb=1"
+  huge_pages="yes: sharplines restarts itself with GLIBC_TUNABLES=glibc.malloc.hugetlb=1, and the peers run with it too"
+fi
 if [ $quick -eq 0 ]; then
   [ -x "$dir/bench/pcl_normals" ] && peer_cmd[pcl]="$dir/bench/pcl_normals"
   /usr/bin/python3 -c "import open3d" > /dev/null 2>&1 && peer_cmd[open3d]="/usr/bin/python3 bench/peers/open3d_normals.py"
@@ -131,7 +139,8 @@ for shape in "${shapes[@]}"; do
         [ -n "${peer_cmd[$p]:-}" ] || continue
         s=failed
         # shellcheck disable=SC2086  # the command is a program and its fixed arguments
-        if line=$(${peer_cmd[$p]} "$cloud" 2> "$work/peer.err"); then
+        # The peers get the huge-page malloc sharplines gives itself (app/huge_pages.hpp).
+        if line=$(env ${peer_env} ${peer_cmd[$p]} "$cloud" 2> "$work/peer.err"); then
           s=$(awk '$1 == "seconds" { print $2 }' <<< "$line")
           [ -n "$s" ] || s=failed
         else
@@ -201,6 +210,7 @@ cmdline="bash scripts/performance.sh"
   echo "| RAM | $ram |"
   echo "| date | $(date -u '+%Y-%m-%d %H:%M UTC') |"
   echo "| compiler | $compiler |"
+  echo "| huge pages | $huge_pages |"
   echo "| commit | $commit |"
   echo "| load at start | \`$load_start\` |"
   echo "| load at end | \`$load_end\` |"
