@@ -1,5 +1,6 @@
 // The Morton order every stage runs in, its box queries, and the way back to input order.
 #include "pipeline/spatial_order.hpp"
+#include "pipeline/thread_count.hpp"
 
 #include <gtest/gtest.h>
 
@@ -56,6 +57,21 @@ TEST(SpatialOrder, IsAPermutationFixedByTheCoordinatesAlone) {
   for (std::size_t s = 0; s < order.size(); ++s) EXPECT_EQ(q[order_q[s]], p[order[s]]);
   EXPECT_FALSE(is_identity(order));
   EXPECT_TRUE(is_identity(morton_order(gather(p, order))));
+}
+
+// The radix sort splits its passes among the threads: any count gives the one order.
+TEST(SpatialOrder, SameOrderWhateverTheThreadCount) {
+  std::vector<Eigen::Vector3f> p = random_points(20000, 5);
+  for (std::size_t i = 0; i < 100; ++i) p.push_back(p[i * 7]);  // copies
+  std::vector<std::uint32_t> one;
+  {
+    const ThreadCount threads(1);
+    one = morton_order(p);
+  }
+  for (int t : {2, 3, 5}) {
+    const ThreadCount threads(t);
+    EXPECT_EQ(morton_order(p), one) << t << " threads";
+  }
 }
 
 TEST(SpatialOrder, BoxQueriesFindExactlyThePointsInTheBox) {
