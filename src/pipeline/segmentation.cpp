@@ -1,5 +1,7 @@
 #include "sharplines/segmentation.hpp"
 
+#include "pipeline/radix_sort.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <bit>
@@ -67,10 +69,13 @@ std::uint32_t sortable_bits(float x) {
 Clustering grow_regions(const Adjacency& adjacency, std::span<const Eigen::Vector3f> normals,
                         std::span<const float> variation, double alpha_max_deg) {
   const std::size_t n = adjacency.size();
-  // Seeds by (variation, index) in one sort of 64-bit keys.
+  // Seeds by (variation, index): keys made in index order, sorted stably by variation.
   std::vector<std::uint64_t> seeds(n);
-  for (std::size_t i = 0; i < n; ++i) seeds[i] = (std::uint64_t{sortable_bits(variation[i])} << 32) | i;
-  std::sort(seeds.begin(), seeds.end());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i)
+    seeds[static_cast<std::size_t>(i)] = (std::uint64_t{sortable_bits(variation[static_cast<std::size_t>(i)])} << 32) |
+                                         static_cast<std::uint64_t>(i);
+  detail::stable_radix_sort(seeds, 32, [](std::uint64_t key) { return key >> 32; });
 
   // angle <= alpha  <=>  |cos angle| >= cos alpha (acos is decreasing on [0, 1]).
   const double min_cos = std::cos(alpha_max_deg * (3.14159265358979323846 / 180.0));

@@ -1,10 +1,10 @@
 #include "pipeline/spatial_order.hpp"
 
+#include "pipeline/radix_sort.hpp"
+
 #include <algorithm>
 #include <cstddef>
 #include <utility>
-
-#include <omp.h>
 
 namespace sharplines::detail {
 
@@ -100,49 +100,9 @@ std::vector<std::uint32_t> morton_order(const std::vector<Eigen::Vector3f>& p) {
     return a.index < b.index;
   };
   if (!std::is_sorted(keys.begin(), keys.end(), before)) {
-    // By code: a stable LSD radix sort, 11 bits a pass (6 passes cover the 63 bits; a pass
-    // whose digit is the same for all is skipped). Then the rare runs of equal codes (points
-    // within one finest cell) by coordinates and index, as `before` orders them. Each thread
-    // counts and scatters its own slice; slice t's keys of a digit go after those of slices
-    // before t, so the result is the sequential sort's, whatever the thread count.
-    constexpr int bits = 11;
-    constexpr std::size_t bins = std::size_t{1} << bits;
-    std::vector<Key> other(n);
-    Key* from = keys.data();
-    Key* to = other.data();
-    std::vector<std::vector<std::size_t>> count;
-    bool skip = false;
-#pragma omp parallel
-    {
-#pragma omp single
-      count.assign(static_cast<std::size_t>(omp_get_num_threads()), std::vector<std::size_t>(bins));
-      const std::size_t threads = count.size(), t = static_cast<std::size_t>(omp_get_thread_num());
-      const std::size_t lo = n * t / threads, hi = n * (t + 1) / threads;
-      std::vector<std::size_t>& mine = count[t];
-      for (int shift = 0; shift < 63; shift += bits) {
-        std::fill(mine.begin(), mine.end(), 0);
-        for (std::size_t i = lo; i < hi; ++i) ++mine[(from[i].code >> shift) & (bins - 1)];
-#pragma omp barrier
-#pragma omp single
-        {
-          std::size_t sum = 0;
-          skip = false;
-          for (std::size_t b = 0; b < bins && !skip; ++b) {
-            std::size_t in_bin = 0;
-            for (std::size_t u = 0; u < threads; ++u) in_bin += count[u][b];
-            skip = in_bin == n;
-          }
-          for (std::size_t b = 0; b < bins && !skip; ++b)
-            for (std::size_t u = 0; u < threads; ++u) sum += std::exchange(count[u][b], sum);
-        }
-        if (skip) continue;  // every thread sees the same `skip` (the single's barrier)
-        for (std::size_t i = lo; i < hi; ++i) to[mine[(from[i].code >> shift) & (bins - 1)]++] = from[i];
-#pragma omp barrier
-#pragma omp single
-        std::swap(from, to);
-      }
-    }
-    if (from != keys.data()) keys.swap(other);
+    // By code (stable_radix_sort), then the rare runs of equal codes (points within one
+    // finest cell) by coordinates and index, as `before` orders them.
+    stable_radix_sort(keys, 63, [](const Key& k) { return k.code; });
     for (std::size_t a = 0; a < n;) {
       std::size_t b = a + 1;
       while (b < n && keys[b].code == keys[a].code) ++b;
