@@ -58,6 +58,14 @@ std::vector<std::uint8_t> find_outliers(const WorkingPoints& points, const Adjac
     for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
       const auto nb = adjacency[static_cast<std::size_t>(i)];
       if (nb.size() < 3) continue;
+      // The plane passes through the neighbours' centre, so p is no farther from it than from
+      // that centre: within the limit there (all but a few points), no plane is needed. The
+      // 1e-9 keeps rounding of the two centres from deciding.
+      const Eigen::Vector3d anchor = points.p[nb[0]].cast<double>();
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (std::uint32_t j : nb) sum += points.p[j].cast<double>() - anchor;
+      const Eigen::Vector3d centre = anchor + sum / static_cast<double>(nb.size());
+      if ((points.p[static_cast<std::size_t>(i)].cast<double>() - centre).norm() <= limit * (1.0 - 1e-9)) continue;
       // The plane through the neighbours alone: nb[0] anchors the fit, the rest join it.
       const LocalPlane plane = fit_local_plane(points.p[nb[0]], points.p, nb.subspan(1));
       const double d = std::abs(plane.normal.dot(points.p[static_cast<std::size_t>(i)].cast<double>() - plane.centre));
