@@ -38,8 +38,11 @@ double typical_kth_distance(std::span<const Eigen::Vector3f> p, int k) {
     radius.push_back(std::sqrt(static_cast<double>(d2[static_cast<std::size_t>(k - 1)])));
   }
   if (radius.empty()) return 0.0;
-  std::nth_element(radius.begin(), radius.begin() + static_cast<std::ptrdiff_t>(radius.size() / 4), radius.end());
-  return radius[radius.size() / 4];  // the lower quartile: windows overestimate
+  std::nth_element(radius.begin(), radius.begin() + static_cast<std::ptrdiff_t>(radius.size() / 2), radius.end());
+  // The median: windows overestimate, but cells below the k-th distance send points to the
+  // 125. 1M cylinders: the lower quartile sent 11.5% there (70 candidates a point), the
+  // median none (280 candidates, one level up), and ran 25% faster; the cube is unchanged.
+  return radius[radius.size() / 2];
 }
 
 }  // namespace
@@ -196,10 +199,11 @@ int CellNeighbours::query(std::uint32_t i, std::uint32_t* index, float* dist2, S
       s.last_kth = std::sqrt(static_cast<double>(dist2[want - 1]));
       return found;
     }
-    // A sparse spot: the 5 x 5 x 5 cells around (in a scratch of its own: the 27 stay).
-    thread_local Scratch wide;
-    gather(cell, c, 2, wide);
-    wide.cell = ~std::uint64_t{0};
+    // A sparse spot: the 5 x 5 x 5 cells around, gathered once for all the points of this
+    // cell that need them.
+    if (!s.wide) s.wide = std::make_unique<Scratch>();
+    Scratch& wide = *s.wide;
+    if (cell != wide.cell) gather(cell, c, 2, wide);
     const int wide_found = select(i, want, std::numeric_limits<float>::infinity(), index, dist2, wide);
     if (wide_found >= 0) return wide_found;
   }

@@ -39,6 +39,9 @@ class CellNeighbours {
     // inequality, the next query's k nearest lie within that distance plus the step.
     std::uint32_t last = ~std::uint32_t{0};
     double last_kth = 0.0;
+    // The 5 x 5 x 5 cells around, for the points the 27 cannot settle (kept apart: the 27
+    // stay), made when first needed.
+    std::unique_ptr<Scratch> wide;
   };
 
   // points: in Morton order of their own grid (MortonRanges(points).valid()); else every
