@@ -29,11 +29,7 @@ struct RingScratch {
   std::vector<double> tol;
   std::vector<std::uint32_t> order, sorted, hull, candidates;
   std::vector<std::uint8_t> state;
-  struct ByX {
-    double x;
-    std::uint32_t index;
-  };
-  std::vector<ByX> by_x;
+  std::vector<double> xs;
 };
 
 // Inputs:  q          2D points around the origin (the origin itself not among them)

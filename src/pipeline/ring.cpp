@@ -54,22 +54,23 @@ void delaunay_ring_of_origin(std::span<const Eigen::Vector2d> q, double toleranc
   const std::uint32_t n = images + 1;
 
   // Strict convex hull (Andrew's monotone chain), near-collinear middle points dropped.
-  // Sorted by (x, y, index): by x alone first, on (x, index) pairs held by value (an insertion
-  // sort: a few dozen images), then each run of equal x (rare) by (y, index).
+  // Sorted by (x, y, index): by (x, index) first, each image placed at its rank, counted
+  // without a branch (a few dozen images: n^2 compares cost less than the mispredicted
+  // shifts of an insertion sort), then each run of equal x (rare) by (y, index).
   std::vector<std::uint32_t>& idx = s.sorted;
-  std::vector<RingScratch::ByX>& by_x = s.by_x;
-  by_x.resize(n);
-  for (std::uint32_t j = 0; j < n; ++j) {
-    const RingScratch::ByX e{s.w[j].x(), j};
-    std::uint32_t t = j;
-    for (; t > 0 && by_x[t - 1].x > e.x; --t) by_x[t] = by_x[t - 1];
-    by_x[t] = e;
-  }
+  std::vector<double>& xs = s.xs;
+  xs.resize(n);
+  for (std::uint32_t j = 0; j < n; ++j) xs[j] = s.w[j].x();
   idx.resize(n);
-  for (std::uint32_t j = 0; j < n; ++j) idx[j] = by_x[j].index;
+  for (std::uint32_t j = 0; j < n; ++j) {
+    const double x = xs[j];
+    std::uint32_t rank = 0;
+    for (std::uint32_t i = 0; i < n; ++i) rank += (xs[i] < x) | ((xs[i] == x) & (i < j));
+    idx[rank] = j;
+  }
   for (std::uint32_t a = 0; a < n;) {
     std::uint32_t b = a + 1;
-    while (b < n && by_x[b].x == by_x[a].x) ++b;
+    while (b < n && xs[idx[b]] == xs[idx[a]]) ++b;
     if (b - a > 1)
       std::sort(idx.begin() + a, idx.begin() + b, [&](std::uint32_t u, std::uint32_t v) {
         return s.w[u].y() < s.w[v].y() || (s.w[u].y() == s.w[v].y() && u < v);
@@ -85,13 +86,29 @@ void delaunay_ring_of_origin(std::span<const Eigen::Vector2d> q, double toleranc
     const double c = cross(s.w[a] - s.w[o], ob), t = s.tol[a] + std::max(s.tol[o], s.tol[b]);
     return c > 0.0 && c * c > t * t * ob.squaredNorm();
   };
-  for (std::uint32_t j : idx) {
+  // Each chain sees only the points on its side of the line from the first to the last:
+  // the others (on or beyond the line) cannot turn strictly left on it, and half the tests
+  // go (the chains make most of the function's unpredictable branches).
+  const std::uint32_t first = idx.front(), last = idx.back();
+  const Eigen::Vector2d span = s.w[last] - s.w[first];
+  std::vector<std::uint32_t>& above = s.candidates;
+  above.clear();
+  chain.push_back(first);
+  for (std::uint32_t t = 1; t + 1 < n; ++t) {
+    const std::uint32_t j = idx[t];
+    const double side = cross(span, s.w[j] - s.w[first]);
+    if (side > 0.0) above.push_back(j);
+    if (!(side < 0.0)) continue;
     while (chain.size() >= 2 && !turns_left(chain[chain.size() - 2], chain.back(), j)) chain.pop_back();
     chain.push_back(j);
   }
+  if (n > 1) {
+    while (chain.size() >= 2 && !turns_left(chain[chain.size() - 2], chain.back(), last)) chain.pop_back();
+    chain.push_back(last);
+  }
   const std::size_t lower = chain.size() + 1;
-  for (std::size_t t = n - 1; t-- > 0;) {
-    const std::uint32_t j = idx[t];
+  for (std::size_t t = above.size() + 1; t-- > 0;) {
+    const std::uint32_t j = t > 0 ? above[t - 1] : first;
     while (chain.size() >= lower && !turns_left(chain[chain.size() - 2], chain.back(), j)) chain.pop_back();
     chain.push_back(j);
   }

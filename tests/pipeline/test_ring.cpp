@@ -126,6 +126,27 @@ TEST(DelaunayRing, DuplicatesOfTheOriginAreMembersAndChangeNothingElse) {
   }
 }
 
+// From a 300k-point generated opencube: neighbour 0 nearly duplicates the point (|q| about
+// 1/150 of a spacing), so its image is far out and uncertain (tolerance 111 where the others
+// have 0.01). The hull's lower chain once met it between 7 and 4 and dropped the robust
+// vertex 7 as "within tolerance" of the line from 5 to it, a decision 0 (not on the lower
+// hull at all) should not have taken part in. Each chain now sees only its side's points.
+TEST(DelaunayRing, AFarUncertainImageDoesNotHideAVertexOnTheOtherSide) {
+  const std::vector<V2> q = {
+      {1.05136843e-07, 3.27582711e-05}, {-0.00252841022, -0.000619352868}, {0.00338621215, 0.00081880494},
+      {0.00389145611, 0.00136244236},   {0.00345000501, 0.0047482976},     {-0.00318473686, -0.00581909378},
+      {-0.005768437, -0.00372412489},   {0.00122719202, -0.00724802376},   {-0.00228518785, -0.00750148308},
+      {0.00258786015, 0.00786386146},   {-0.00218292684, -0.00821022056},  {-0.00437844594, -0.00732656021},
+      {-0.000811979536, -0.00864728942}, {-0.00664777042, 0.00632147054},  {-0.00725357995, 0.00593077319},
+      {-0.00680931657, 0.00670554041},  {-0.0068704447, 0.00679805943},    {-0.0100379466, -0.00141171671},
+      {-0.00051916713, -0.0105413358},  {0.00253187186, 0.0104018259}};
+  // Every exact neighbour is kept (3 may join them: within 0's tolerance of co-circular).
+  const std::vector<std::uint32_t> exact = brute_force_ring(q);
+  ASSERT_TRUE(std::find(exact.begin(), exact.end(), 7u) != exact.end());
+  const std::vector<std::uint32_t> ring = delaunay_ring_of_origin(q, 1.19209e-07);
+  EXPECT_TRUE(std::includes(ring.begin(), ring.end(), exact.begin(), exact.end()));
+}
+
 TEST(DelaunayRing, EmptyAndSingleInput) {
   EXPECT_TRUE(delaunay_ring_of_origin(std::vector<V2>{}).empty());
   EXPECT_EQ(delaunay_ring_of_origin(std::vector<V2>{{0.5, 0.2}}), (std::vector<std::uint32_t>{0}));
