@@ -1,8 +1,9 @@
 #include "sharplines/segmentation.hpp"
 
-#include "pipeline/radix_sort.hpp"
 
 #include <algorithm>
+#include <functional>
+#include <parallel/algorithm>
 #include <atomic>
 #include <bit>
 #include <cmath>
@@ -13,20 +14,19 @@ namespace sharplines {
 Adjacency symmetrise(const Adjacency& rings) {
   const std::size_t n = rings.size();
   // Most ring relations are mutual; only the one-sided entries add a reverse entry. Their
-  // count is known up front, so the output is allocated once at its final size.
-  std::vector<std::uint8_t> one_sided(rings.indices.size());
+  // count is known up front, so the output is allocated once at its final size. Which
+  // entries they are is found again in the fill pass rather than kept (a byte per entry at
+  // the step's memory peak, for a pass of binary searches in lists of ~6).
+  const auto one_sided = [&](std::uint32_t v, std::uint32_t u) {
+    const auto ru = rings[u];
+    return !std::binary_search(ru.begin(), ru.end(), v);
+  };
   std::vector<std::uint32_t> extra(n, 0);
 #pragma omp parallel for schedule(dynamic, 1024)
-  for (std::int64_t v = 0; v < static_cast<std::int64_t>(n); ++v) {
-    for (std::uint64_t e = rings.offsets[v]; e < rings.offsets[v + 1]; ++e) {
-      const std::uint32_t u = rings.indices[e];
-      const auto ru = rings[u];
-      if (!std::binary_search(ru.begin(), ru.end(), static_cast<std::uint32_t>(v))) {
-        one_sided[e] = 1;
+  for (std::int64_t v = 0; v < static_cast<std::int64_t>(n); ++v)
+    for (std::uint32_t u : rings[static_cast<std::size_t>(v)])
+      if (one_sided(static_cast<std::uint32_t>(v), u))
         std::atomic_ref<std::uint32_t>(extra[u]).fetch_add(1, std::memory_order_relaxed);
-      }
-    }
-  }
   Adjacency adj;
   adj.offsets.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) adj.offsets[i + 1] = adj.offsets[i] + rings[i].size() + extra[i];
@@ -39,14 +39,12 @@ Adjacency symmetrise(const Adjacency& rings) {
     extra[i] = static_cast<std::uint32_t>(r.size());
   }
 #pragma omp parallel for schedule(dynamic, 1024)
-  for (std::int64_t v = 0; v < static_cast<std::int64_t>(n); ++v) {
-    for (std::uint64_t e = rings.offsets[v]; e < rings.offsets[v + 1]; ++e) {
-      if (!one_sided[e]) continue;
-      const std::uint32_t u = rings.indices[e];
+  for (std::int64_t v = 0; v < static_cast<std::int64_t>(n); ++v)
+    for (std::uint32_t u : rings[static_cast<std::size_t>(v)]) {
+      if (!one_sided(static_cast<std::uint32_t>(v), u)) continue;
       const std::uint32_t slot = std::atomic_ref<std::uint32_t>(extra[u]).fetch_add(1, std::memory_order_relaxed);
       adj.indices[adj.offsets[u] + slot] = static_cast<std::uint32_t>(v);
     }
-  }
   // The fill order above depends on the threads; sorting makes the result not.
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i)
@@ -69,13 +67,15 @@ std::uint32_t sortable_bits(float x) {
 Clustering grow_regions(const Adjacency& adjacency, std::span<const Eigen::Vector3f> normals,
                         std::span<const float> variation, double alpha_max_deg) {
   const std::size_t n = adjacency.size();
-  // Seeds by (variation, index): keys made in index order, sorted stably by variation.
+  // Seeds by (variation, index) in one sort of 64-bit keys, all different: any sort gives
+  // the one order. In place and on every thread (libstdc++'s parallel quicksort): region
+  // growing is step 1's memory peak, and a radix sort's second buffer sat on top of it.
   std::vector<std::uint64_t> seeds(n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i)
     seeds[static_cast<std::size_t>(i)] = (std::uint64_t{sortable_bits(variation[static_cast<std::size_t>(i)])} << 32) |
                                          static_cast<std::uint64_t>(i);
-  detail::stable_radix_sort(seeds, 32, [](std::uint64_t key) { return key >> 32; });
+  __gnu_parallel::sort(seeds.begin(), seeds.end(), std::less<std::uint64_t>(), __gnu_parallel::balanced_quicksort_tag());
 
   // angle <= alpha  <=>  |cos angle| >= cos alpha (acos is decreasing on [0, 1]).
   const double min_cos = std::cos(alpha_max_deg * (3.14159265358979323846 / 180.0));
