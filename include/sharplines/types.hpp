@@ -34,8 +34,12 @@ struct WorkingPoints {
 
 // Compressed per-point neighbour lists (CSR): the neighbours of point i are
 // indices[offsets[i] .. offsets[i+1]). Used for k nearest neighbours and for rings.
+// Offsets are 32-bit (4 bytes a point less at step 1's memory peak, for each of the rings
+// and the adjacency): at most 2^32 - 1 entries in all, which every builder checks
+// (adjacency_offset). Rings and adjacency hold ~6 and ~7 entries a point, so the limit is
+// far above --max-points; k nearest neighbours need n k below it.
 struct Adjacency {
-  std::vector<std::uint64_t> offsets{0};
+  std::vector<std::uint32_t> offsets{0};
   std::vector<std::uint32_t> indices;
 
   std::size_t size() const { return offsets.size() - 1; }
@@ -43,6 +47,9 @@ struct Adjacency {
     return {indices.data() + offsets[i], indices.data() + offsets[i + 1]};
   }
 };
+
+// `entries` as an Adjacency offset; throws std::length_error when it does not fit.
+std::uint32_t adjacency_offset(std::uint64_t entries);
 
 // What kind of feature a line follows: a sharp crease, or the border of an open scan.
 enum class CurveKind : std::uint8_t { sharp = 0, border = 1 };

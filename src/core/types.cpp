@@ -1,8 +1,18 @@
 #include "sharplines/types.hpp"
 
+#include <limits>
+#include <stdexcept>
+#include <string>
+
 namespace sharplines {
 
 const char* to_string(CurveKind kind) { return kind == CurveKind::border ? "border" : "sharp"; }
+
+std::uint32_t adjacency_offset(std::uint64_t entries) {
+  if (entries > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("neighbour lists: " + std::to_string(entries) + " entries, above the 2^32 - 1 an Adjacency holds");
+  return static_cast<std::uint32_t>(entries);
+}
 
 WorkingPoints WorkingPoints::from(const PointCloud& cloud) {
   WorkingPoints w;

@@ -115,7 +115,8 @@ Adjacency k_nearest_neighbours(std::span<const Eigen::Vector3f> points, int k) {
   const std::size_t n = points.size();
   const int kk = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(std::max(k, 0)), n ? n - 1 : 0));
   out.offsets.resize(n + 1);
-  for (std::size_t i = 0; i <= n; ++i) out.offsets[i] = i * static_cast<std::size_t>(kk);
+  adjacency_offset(std::uint64_t{n} * static_cast<std::uint64_t>(kk));  // throws when n k does not fit
+  for (std::size_t i = 0; i <= n; ++i) out.offsets[i] = static_cast<std::uint32_t>(i * static_cast<std::size_t>(kk));
   out.indices.resize(n * static_cast<std::size_t>(kk));
   if (kk == 0) return out;
   NeighbourSearch search(points);

@@ -206,7 +206,7 @@ Adjacency delaunay_rings(std::span<const Eigen::Vector3f> points, const Adjacenc
   }
   Adjacency adj;
   adj.offsets.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) adj.offsets[i + 1] = adj.offsets[i] + rings[i].size();
+  for (std::size_t i = 0; i < n; ++i) adj.offsets[i + 1] = adjacency_offset(std::uint64_t{adj.offsets[i]} + rings[i].size());
   adj.indices.reserve(adj.offsets[n]);
   for (auto& r : rings) adj.indices.insert(adj.indices.end(), r.begin(), r.end());
   return adj;

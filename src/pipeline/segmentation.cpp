@@ -29,7 +29,8 @@ Adjacency symmetrise(const Adjacency& rings) {
         std::atomic_ref<std::uint32_t>(extra[u]).fetch_add(1, std::memory_order_relaxed);
   Adjacency adj;
   adj.offsets.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) adj.offsets[i + 1] = adj.offsets[i] + rings[i].size() + extra[i];
+  for (std::size_t i = 0; i < n; ++i)
+    adj.offsets[i + 1] = adjacency_offset(std::uint64_t{adj.offsets[i]} + rings[i].size() + extra[i]);
   adj.indices.resize(adj.offsets[n]);
   // extra[] becomes the fill cursor of the reverse entries.
 #pragma omp parallel for schedule(static)

@@ -83,7 +83,7 @@ Adjacency to_input_order(const Adjacency& lists, const MortonOrder& m) {
   } else {
     for (std::size_t u = 0; u < u_count; ++u) out.offsets[m.first[u] + 1] = lists[u].size();
   }
-  for (std::size_t i = 0; i < n; ++i) out.offsets[i + 1] += out.offsets[i];
+  for (std::size_t i = 0; i < n; ++i) out.offsets[i + 1] = adjacency_offset(std::uint64_t{out.offsets[i + 1]} + out.offsets[i]);
   out.indices.resize(out.offsets[n]);
 #pragma omp parallel for schedule(static)
   for (std::int64_t u = 0; u < static_cast<std::int64_t>(u_count); ++u) {
@@ -125,7 +125,8 @@ Adjacency adjacency_to_input_order(const Adjacency& adj, const MortonOrder& m) {
   out.offsets.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t u = m.unique_of[i];
-    out.offsets[i + 1] = out.offsets[i] + (m.first[u] == i ? adj[u].size() + (copies[u + 1] - copies[u]) : 1);
+    out.offsets[i + 1] =
+        adjacency_offset(std::uint64_t{out.offsets[i]} + (m.first[u] == i ? adj[u].size() + (copies[u + 1] - copies[u]) : 1));
   }
   out.indices.resize(out.offsets[n]);
   for (std::size_t i = 0; i < n; ++i) {
@@ -250,7 +251,8 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
   t = Clock::now();
   Adjacency rings_m;
   rings_m.offsets.assign(u_count + 1, 0);
-  for (std::size_t u = 0; u < u_count; ++u) rings_m.offsets[u + 1] = rings_m.offsets[u] + ring_size[u];
+  for (std::size_t u = 0; u < u_count; ++u)
+    rings_m.offsets[u + 1] = adjacency_offset(std::uint64_t{rings_m.offsets[u]} + ring_size[u]);
   rings_m.indices.reserve(rings_m.offsets[u_count]);
   for (auto& br : block_rings) {
     rings_m.indices.insert(rings_m.indices.end(), br.begin(), br.end());

@@ -18,7 +18,7 @@ Adjacency restrict_lists(const Adjacency& lists, const std::vector<std::uint32_t
   for (std::size_t s = 0; s < original.size(); ++s) {
     std::uint64_t count = 0;
     for (std::uint32_t j : lists[original[s]]) count += new_index[j] != dropped;
-    out.offsets[s + 1] = out.offsets[s] + count;
+    out.offsets[s + 1] = adjacency_offset(std::uint64_t{out.offsets[s]} + count);
   }
   out.indices.reserve(out.offsets.back());
   // Renumbering keeps the order, so sorted lists stay sorted.
