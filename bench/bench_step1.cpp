@@ -1,14 +1,24 @@
-// Step 1 on a uniformly sampled cube (random order), 100k / 1M / 4M points, against the
-// plain floor: k = 20 nanoflann neighbours + a PCA normal per point, on points in file
-// order. Counters: points per second of the fused pass (neighbours + rings + normals) and
-// of the region growing; step 1's peak memory per point above what was allocated before
-// it (VmHWM, reset through /proc/self/clear_refs before each run).
+// Step 1 on a uniformly sampled cube, 100k / 1M / 4M points, against the plain floor: k = 20
+// nanoflann neighbours + a PCA normal per point, on points in file (random) order.
+//  - BM_Step1: run_step1 on the points in file order (the library's own path: it sorts a
+//    copy and maps every result back to file order);
+//  - BM_Step1Sorted: run_step1 on the points already in Morton order, as run_pipeline (and
+//    so `detect`) gives them: no copy, no maps.
+// Counters: points per second of step 1 as a whole (order + neighbours + rings + normals +
+// region growing), of the fused pass (neighbours + rings + normals) and of the region
+// growing; step 1's peak memory per point above what was allocated before it (VmHWM, reset
+// through /proc/self/clear_refs before each run). The memory figure holds for the first
+// benchmark of a process only (later ones reuse what the allocator kept): run one at a
+// time, e.g. --benchmark_filter='BM_Step1Sorted/1000000'.
 #include "sharplines/neighbours.hpp"
 #include "sharplines/normals.hpp"
 #include "sharplines/pipeline.hpp"
 
+#include "pipeline/spatial_order.hpp"
+
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <fstream>
 #include <random>
 #include <string>
@@ -56,29 +66,49 @@ double status_kb(const char* field) {
 
 void reset_peak() { std::ofstream("/proc/self/clear_refs") << "5"; }
 
-void BM_Step1(benchmark::State& state) {
-  const auto n = static_cast<std::size_t>(state.range(0));
-  const WorkingPoints& w = cached_cube(n);
+const WorkingPoints& cached_sorted_cube(std::size_t n) {
+  static std::size_t size = 0;
+  static WorkingPoints w;
+  if (size != n) {
+    w = WorkingPoints();
+    const WorkingPoints& input = cached_cube(n);
+    w.p = detail::gather(input.p, detail::morton_order(input.p));
+    size = n;
+  }
+  return w;
+}
+
+void run(benchmark::State& state, const WorkingPoints& w) {
+  const std::size_t n = w.size();
   Params params;
   Report report;
-  double pass = 0, growing = 0, peak = 0;
+  double whole = 0, pass = 0, growing = 0, peak = 0;
   for (auto _ : state) {
     reset_peak();
     const double before = status_kb("VmRSS:");
+    const auto t0 = std::chrono::steady_clock::now();
     {
       Step1Result r = run_step1(w, params, report);
       benchmark::DoNotOptimize(r.clustering.label.data());
     }
+    whole += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     peak = std::max(peak, (status_kb("VmHWM:") - before) * 1024.0);
     pass += report.timings.neighbours + report.timings.rings + report.timings.normals;
     growing += report.timings.region_growing;
   }
   const double it = static_cast<double>(state.iterations());
+  state.counters["step1_pts_per_s"] = static_cast<double>(n) * it / whole;
   state.counters["pass_pts_per_s"] = static_cast<double>(n) * it / pass;
   state.counters["grow_pts_per_s"] = static_cast<double>(n) * it / growing;
   state.counters["peak_B_per_pt"] = peak / static_cast<double>(n);
   state.counters["clusters_large"] = static_cast<double>(report.segmentation.clusters_large);
   state.counters["ring_avg"] = report.segmentation.ring_avg_size;
+}
+
+void BM_Step1(benchmark::State& state) { run(state, cached_cube(static_cast<std::size_t>(state.range(0)))); }
+
+void BM_Step1Sorted(benchmark::State& state) {
+  run(state, cached_sorted_cube(static_cast<std::size_t>(state.range(0))));
 }
 
 // The floor: the least any k-neighbourhood normal estimate does, in file (random) order.
@@ -114,6 +144,7 @@ void BM_Floor(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_Step1)->Arg(100'000)->Arg(1'000'000)->Arg(4'000'000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Step1Sorted)->Arg(100'000)->Arg(1'000'000)->Arg(4'000'000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_Floor)->Arg(100'000)->Arg(1'000'000)->Arg(4'000'000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 BENCHMARK_MAIN();

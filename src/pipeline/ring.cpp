@@ -88,7 +88,10 @@ void delaunay_ring_of_origin(std::span<const Eigen::Vector2d> q, double toleranc
   };
   // Each chain sees only the points on its side of the line from the first to the last:
   // the others (on or beyond the line) cannot turn strictly left on it, and half the tests
-  // go (the chains make most of the function's unpredictable branches).
+  // go (the chains make most of the function's unpredictable branches). It is also more
+  // right: a far image with a large tolerance (a near-copy of p) on the other side could
+  // pop a robust vertex as "within tolerance" of a line to itself, then be popped in turn
+  // (test AFarUncertainImageDoesNotHideAVertexOnTheOtherSide).
   const std::uint32_t first = idx.front(), last = idx.back();
   const Eigen::Vector2d span = s.w[last] - s.w[first];
   std::vector<std::uint32_t>& above = s.candidates;

@@ -1,13 +1,12 @@
 #include "sharplines/segmentation.hpp"
 
-
 #include <algorithm>
-#include <functional>
-#include <parallel/algorithm>
 #include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <functional>
+#include <parallel/algorithm>
 
 namespace sharplines {
 
