@@ -60,8 +60,8 @@ tool="$dir/sharplines"
 declare -A peer_cmd=()
 peers=(pcl open3d floor)
 # The peers run with the huge-page malloc sharplines gives itself (app/huge_pages.hpp), so
-# that both sides have the same memory; "env X=1" is a no-op stand-in otherwise.
-peer_env="SHARPLINES_PEER=1"
+# that both sides have the same memory (peer_env empty otherwise: `env CMD` runs CMD as it is).
+peer_env=""
 huge_pages="no (the kernel's transparent huge pages are not in madvise mode, or GLIBC_TUNABLES is set)"
 if grep -q '\[madvise\]' /sys/kernel/mm/transparent_hugepage/enabled 2> /dev/null && [ -z "${GLIBC_TUNABLES:-}" ]; then
   peer_env="GLIBC_TUNABLES=glibc.malloc.hugetlb=1"

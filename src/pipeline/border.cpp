@@ -75,6 +75,24 @@ struct Direction {
   int index;
 };
 
+// The direction of q seen from p in the tangent basis (u, v), with its pseudo-angle key.
+Direction direction_of(const Eigen::Vector3f& p, const Eigen::Vector3f& q, const Eigen::Vector3d& u,
+                       const Eigen::Vector3d& v, int index) {
+  const Eigen::Vector3d d = (q - p).cast<double>();
+  const double x = d.dot(u), y = d.dot(v);
+  const double r = y / (std::abs(x) + std::abs(y));  // diamond angle
+  return {x >= 0 ? (y >= 0 ? r : 4.0 + r) : 2.0 - r, x, y, index};
+}
+
+// Whether the counter-clockwise angle g from a to b, in [0, 2 pi), exceeds the threshold
+// (c: its cosine), compared by cosines on the half where cos is monotone.
+bool angle_above(const Direction& a, const Direction& b, double threshold, double c) {
+  const double cross = a.x * b.y - a.y * b.x, dot = a.x * b.x + a.y * b.y;
+  const double norms = std::sqrt((a.x * a.x + a.y * a.y) * (b.x * b.x + b.y * b.y));
+  const bool beyond_pi = cross < 0 || (cross == 0 && dot < 0);
+  return threshold < std::numbers::pi ? (beyond_pi || dot < c * norms) : (cross < 0 && dot > c * norms);
+}
+
 // ring_gap_exceeds, also naming a gap above the threshold: returns the position in
 // `neighbours` of the direction it starts from (counter-clockwise) and sets *end to the one
 // it ends at; no_gap or gap_without_sides otherwise. (u, v): the tangent basis of p's
@@ -86,11 +104,8 @@ int gap_above(const Eigen::Vector3f& p, const Eigen::Vector3d& u, const Eigen::V
   for (const Eigen::Vector3f& q : neighbours) far2 = std::max(far2, (q - p).cast<double>().squaredNorm());
   dirs.clear();
   for (std::size_t k = 0; k < neighbours.size(); ++k) {
-    const Eigen::Vector3d d = (neighbours[k] - p).cast<double>();
-    const double x = d.dot(u), y = d.dot(v);
-    if (x * x + y * y <= 1e-12 * far2) continue;  // as largest_ring_gap: within 1e-6 of the farthest
-    const double r = y / (std::abs(x) + std::abs(y));  // diamond angle
-    dirs.push_back({x >= 0 ? (y >= 0 ? r : 4.0 + r) : 2.0 - r, x, y, static_cast<int>(k)});
+    const Direction d = direction_of(p, neighbours[k], u, v, static_cast<int>(k));
+    if (d.x * d.x + d.y * d.y > 1e-12 * far2) dirs.push_back(d);  // as largest_ring_gap: within 1e-6 of the farthest
   }
   if (dirs.size() < 2) return gap_without_sides;
   // Insertion sort: a ring or two of neighbours, a few dozen at most. Equal keys may come in
@@ -106,13 +121,7 @@ int gap_above(const Eigen::Vector3f& p, const Eigen::Vector3d& u, const Eigen::V
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     const Direction& a = dirs[i];
     const Direction& b = dirs[(i + 1) % dirs.size()];
-    const double cross = a.x * b.y - a.y * b.x, dot = a.x * b.x + a.y * b.y;
-    const double norms = std::sqrt((a.x * a.x + a.y * a.y) * (b.x * b.x + b.y * b.y));
-    // The counter-clockwise angle g from a to b, in [0, 2 pi); g > threshold compared by cosines
-    // on the half where cos is monotone.
-    const bool beyond_pi = cross < 0 || (cross == 0 && dot < 0);
-    const bool above = threshold < std::numbers::pi ? (beyond_pi || dot < c * norms) : (cross < 0 && dot > c * norms);
-    if (above) {
+    if (angle_above(a, b, threshold, c)) {
       *end = b.index;
       return a.index;
     }
@@ -147,22 +156,11 @@ bool ring_gaps_close_through_sides(const WorkingPoints& points, const Adjacency&
                                    std::span<const Direction> dirs, std::vector<Direction>& inside) {
   if (!(threshold < std::numbers::pi)) return false;  // the common case only (90 deg)
   const Eigen::Vector3f& o = points.p[p];
-  const auto direction = [&](const Eigen::Vector3f& q, int index) {
-    const Eigen::Vector3d d = (q - o).cast<double>();
-    const double x = d.dot(u), y = d.dot(v);
-    const double r = y / (std::abs(x) + std::abs(y));
-    return Direction{x >= 0 ? (y >= 0 ? r : 4.0 + r) : 2.0 - r, x, y, index};
-  };
   double far2 = 0.0;
   for (const Eigen::Vector3f& q : near) far2 = std::max(far2, (q - o).cast<double>().squaredNorm());
   if (dirs.size() < 2 || dirs.front().key == dirs.back().key) return false;
   const double c = std::cos(threshold);
-  // Whether the counter-clockwise angle from a to b exceeds the threshold (< pi), as gap_above.
-  const auto above = [c](const Direction& a, const Direction& b) {
-    const double cross = a.x * b.y - a.y * b.x, dot = a.x * b.x + a.y * b.y;
-    const double norms = std::sqrt((a.x * a.x + a.y * a.y) * (b.x * b.x + b.y * b.y));
-    return cross < 0 || (cross == 0 && dot < 0) || dot < c * norms;
-  };
+  const auto above = [&](const Direction& a, const Direction& b) { return angle_above(a, b, threshold, c); };
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     const Direction a = dirs[i], b = dirs[(i + 1) % dirs.size()];
     if (!above(a, b)) continue;
@@ -171,7 +169,7 @@ bool ring_gaps_close_through_sides(const WorkingPoints& points, const Adjacency&
     inside.clear();
     for (const std::uint32_t side : {own[static_cast<std::size_t>(a.index)], own[static_cast<std::size_t>(b.index)]})
       for (std::uint32_t r : rings[side]) {
-        Direction d = direction(points.p[r], 0);
+        Direction d = direction_of(o, points.p[r], u, v, 0);
         if (!(d.x * d.x + d.y * d.y > 1e-12 * far2)) continue;
         const double from_a = d.key >= a.key ? d.key - a.key : d.key + 4.0 - a.key;
         if (from_a <= 0.0 || from_a >= span) continue;
