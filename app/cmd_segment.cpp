@@ -7,7 +7,6 @@
 #include "step1_options.hpp"
 
 #include "sharplines/io.hpp"
-#include "sharplines/noise.hpp"
 #include "sharplines/pipeline.hpp"
 #include "sharplines/resources.hpp"
 
@@ -47,12 +46,10 @@ void run_segment(const SegmentArgs& a) {
   check_enough_points(a.input, cloud);
   check_memory(a.input, cloud.size(), a.params);
 
-  const WorkingPoints points = WorkingPoints::from(cloud);
   Step1Result step1;
   {
     ProgressLine line(false);  // cleared before anything else is printed
-    step1 = run_step1(points, a.params, report, line.callback());
-    adapt_step1_to_noise(points, step1, measure_cloud(points, step1.adjacency), a.params, report);
+    step1 = run_segmentation(cloud, a.params, report, line.callback());
   }
 
   t = std::chrono::steady_clock::now();

@@ -35,6 +35,13 @@ struct Step1Result {
 Step1Result run_step1(const WorkingPoints& points, const Params& params, Report& report,
                       const Progress& progress = {});
 
+// Step 1 and its adaptation to noise (noise.hpp), as `sharplines segment` runs them: on the
+// points in Morton order, like run_pipeline (so the clusters are the ones detect grows).
+// The per-point results come back in input order; rings and adjacency are empty (see
+// PipelineResult), report.segmentation holds the counts and ring size.
+Step1Result run_segmentation(const PointCloud& cloud, const Params& params, Report& report,
+                             const Progress& progress = {});
+
 struct PipelineResult {
   // Per input point (normals, variation, clustering, border, first_copy, outlier). The
   // pipeline runs on the points in its own (Morton) order; its rings and adjacency stay in

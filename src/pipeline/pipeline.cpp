@@ -108,7 +108,41 @@ void publish_subset(const Step1Subset& subset, Step1Result& full, bool border, b
   full.clustering = std::move(c);
 }
 
+// The cloud's working points in Morton order (spatial_order.hpp); order[s] is the input
+// index of sorted point s. Timed as timings.order.
+WorkingPoints in_morton_order(const PointCloud& cloud, std::vector<std::uint32_t>& order, Report& report,
+                              const Progress& progress) {
+  const auto t = Clock::now();
+  if (progress) progress("order", 0, cloud.size());
+  WorkingPoints input = WorkingPoints::from(cloud);
+  order = detail::morton_order(input.p);
+  WorkingPoints points;
+  points.origin = input.origin;
+  points.p = detail::gather(input.p, order);
+  report.timings.order = seconds_since(t);
+  if (progress) progress("order", cloud.size(), cloud.size());
+  return points;
+}
+
 }  // namespace
+
+Step1Result run_segmentation(const PointCloud& cloud, const Params& params, Report& report,
+                             const Progress& progress) {
+  params.validate();
+  const detail::ThreadCount thread_count(params.threads);
+  report.input_points = cloud.size();
+  report.params = params;
+  // As run_pipeline does it, and for the same reasons: in input order, step 1 would also
+  // carry its rings and adjacency back (scattered writes: 0.65 s of 5.4 s at 1M, one thread).
+  std::vector<std::uint32_t> order;
+  const WorkingPoints points = in_morton_order(cloud, order, report, progress);
+  Step1Result step1 = run_step1(points, params, report, progress);
+  adapt_step1_to_noise(points, step1, measure_cloud(points, step1.adjacency), params, report);
+  const auto t_back = Clock::now();
+  step1 = detail::per_point_to_input_order(std::move(step1), order);
+  report.timings.order += seconds_since(t_back);
+  return step1;
+}
 
 PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Report& report,
                             const Progress& progress) {
@@ -126,18 +160,8 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
     if (progress) progress(stage, done, total);
   };
   const std::size_t n = cloud.size();
-  const auto t_order = Clock::now();
-  step("order", 0, n);
   std::vector<std::uint32_t> order;
-  WorkingPoints points;
-  {
-    WorkingPoints input = WorkingPoints::from(cloud);
-    order = detail::morton_order(input.p);
-    points.origin = input.origin;
-    points.p = detail::gather(input.p, order);
-  }
-  report.timings.order = seconds_since(t_order);
-  step("order", n, n);
+  const WorkingPoints points = in_morton_order(cloud, order, report, progress);
   result.origin = points.origin;
   result.step1 = run_step1(points, params, report, progress);
 

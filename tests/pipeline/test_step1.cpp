@@ -223,3 +223,27 @@ TEST(Step1, ReportsTimingsAndRejectsBadParameters) {
   EXPECT_EQ(two.rings[0].size(), 1u);
   EXPECT_EQ(two.clustering.count(), 1u);
 }
+
+// `segment`'s path (Morton order, then back) gives step 1's per-point results in input
+// order, duplicates and all; on a clean cloud the noise stage changes nothing.
+TEST(Step1, SegmentationInMortonOrderEqualsStep1InInputOrder) {
+  PointCloud cloud = generate_shape("lblock", {}).cloud;
+  std::mt19937 rng(17);
+  std::shuffle(cloud.points.begin(), cloud.points.end(), rng);
+  for (std::size_t i = 0; i < 50; ++i) cloud.points.push_back(cloud.points[i * 7]);  // copies, after their firsts
+  const WorkingPoints w = WorkingPoints::from(cloud);
+  Report step1_report, segmentation_report;
+  const Step1Result a = run_step1(w, Params{}, step1_report);
+  const Step1Result b = run_segmentation(cloud, Params{}, segmentation_report);
+  EXPECT_EQ(b.clustering.label, a.clustering.label);
+  EXPECT_EQ(b.clustering.size, a.clustering.size);
+  EXPECT_EQ(b.first_copy, a.first_copy);
+  ASSERT_EQ(b.normals.size(), a.normals.size());
+  EXPECT_EQ(std::memcmp(a.normals.data(), b.normals.data(), a.normals.size() * sizeof(V3)), 0);
+  EXPECT_EQ(std::memcmp(a.variation.data(), b.variation.data(), a.variation.size() * sizeof(float)), 0);
+  EXPECT_TRUE(b.rings.indices.empty());
+  EXPECT_EQ(segmentation_report.segmentation.clusters_large, step1_report.segmentation.clusters_large);
+  EXPECT_EQ(segmentation_report.segmentation.clusters_small, step1_report.segmentation.clusters_small);
+  EXPECT_EQ(segmentation_report.segmentation.ring_avg_size, step1_report.segmentation.ring_avg_size);
+  EXPECT_GT(segmentation_report.timings.order, 0.0);
+}
