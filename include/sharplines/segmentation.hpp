@@ -21,7 +21,9 @@ Adjacency symmetrise(const Adjacency& rings);
 // Step 1.6: region growing. The seed is the unassigned point of smallest variation (ties
 // by index); the cluster grows breadth-first over the adjacency, taking q from an adjacent
 // cluster point p when angle(n_p, n_q) = acos(|n_p . n_q|) <= alpha_max. Repeated until
-// every point has a cluster. Linear time after one sort of the seeds.
+// every point has a cluster. Computed as the connected components of the edges that pass
+// (the same clusters, numbered in the same seed order: see the definition), by a parallel
+// union-find: near-linear time, any thread count gives the same labels.
 //
 // Inputs:  adjacency      N symmetric lists (symmetrise)
 //          normals        N unit normals (unoriented)

@@ -5,8 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
-#include <functional>
-#include <parallel/algorithm>
+#include <numeric>
 
 namespace sharplines {
 
@@ -66,51 +65,88 @@ std::uint32_t sortable_bits(float x) {
 
 Clustering grow_regions(const Adjacency& adjacency, std::span<const Eigen::Vector3f> normals,
                         std::span<const float> variation, double alpha_max_deg) {
+  // The growth test is one per edge and symmetric (|n_p . n_q| is the same float either
+  // way round), so a region grown breadth-first from its seed is exactly the connected
+  // component of its seed over the edges that pass: it takes every point they reach, and
+  // none of an earlier region (that region would have taken the point first). The seeds only
+  // number the regions. So the components come from a union-find over the passing edges, on
+  // every thread, and each is numbered by its flattest point (variation, then index): the
+  // seed the sequential growth starts it from. Same labels, same numbers, whatever the
+  // thread count (tests: GrowRegions.UnionFindEqualsBreadthFirstGrowth*). It also needs no
+  // sorted list of all seeds (8 bytes a point at step 1's memory peak).
   const std::size_t n = adjacency.size();
-  // Seeds by (variation, index) in one sort of 64-bit keys, all different: any sort gives
-  // the one order. In place and on every thread (libstdc++'s parallel quicksort): region
-  // growing is step 1's memory peak, and a radix sort's second buffer sat on top of it.
-  std::vector<std::uint64_t> seeds(n);
+  const double min_cos = std::cos(alpha_max_deg * (3.14159265358979323846 / 180.0));  // angle <= alpha <=> |cos| >= cos alpha
+  const auto ni = static_cast<std::int64_t>(n);
+  std::vector<std::uint32_t> parent(n);
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i)
-    seeds[static_cast<std::size_t>(i)] = (std::uint64_t{sortable_bits(variation[static_cast<std::size_t>(i)])} << 32) |
-                                         static_cast<std::uint64_t>(i);
-  __gnu_parallel::sort(seeds.begin(), seeds.end(), std::less<std::uint64_t>(), __gnu_parallel::balanced_quicksort_tag());
+  for (std::int64_t i = 0; i < ni; ++i) parent[static_cast<std::size_t>(i)] = static_cast<std::uint32_t>(i);
 
-  // angle <= alpha  <=>  |cos angle| >= cos alpha (acos is decreasing on [0, 1]).
-  const double min_cos = std::cos(alpha_max_deg * (3.14159265358979323846 / 180.0));
-  Clustering c;
-  c.label.assign(n, -1);
-  std::vector<std::uint32_t> queue;
-  queue.reserve(1024);
-  for (std::uint64_t key : seeds) {
-    const auto seed = static_cast<std::uint32_t>(key & 0xffffffffu);
-    if (c.label[seed] >= 0) continue;
-    const auto id = static_cast<std::int32_t>(c.size.size());
-    c.label[seed] = id;
-    queue.clear();
-    queue.push_back(seed);
-    // Breadth first; the processed front of the queue is dropped now and then, so that the
-    // queue holds about a front of the region, not the whole face (memory on big clouds).
-    std::size_t size = 1;
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      if (head >= 4096 && 2 * head >= queue.size()) {
-        queue.erase(queue.begin(), queue.begin() + static_cast<std::ptrdiff_t>(head));
-        head = 0;
-      }
-      const std::uint32_t p = queue[head];
-      const Eigen::Vector3f np = normals[p];
-      for (std::uint32_t q : adjacency[p]) {
-        if (c.label[q] >= 0) continue;
-        if (std::abs(static_cast<double>(np.dot(normals[q]))) >= min_cos) {
-          c.label[q] = id;
-          queue.push_back(q);
-          ++size;
-        }
+  // Lock-free union-find: a root is linked only by a compare-exchange that sees it still a
+  // root, always under the smaller root (so no cycle); path halving only ever points a node
+  // at one of its ancestors. The forest's shape depends on the threads, its components not.
+  const auto at = [&](std::uint32_t x) { return std::atomic_ref<std::uint32_t>(parent[x]); };
+  const auto find = [&](std::uint32_t x) {
+    for (;;) {
+      std::uint32_t up = at(x).load(std::memory_order_relaxed);
+      if (up == x) return x;
+      const std::uint32_t next = at(up).load(std::memory_order_relaxed);
+      if (next != up) at(x).compare_exchange_weak(up, next, std::memory_order_relaxed);
+      x = next;
+    }
+  };
+#pragma omp parallel for schedule(dynamic, 4096)
+  for (std::int64_t i = 0; i < ni; ++i) {
+    const auto p = static_cast<std::uint32_t>(i);
+    const Eigen::Vector3f np = normals[p];
+    for (std::uint32_t q : adjacency[p]) {
+      if (q <= p || std::abs(static_cast<double>(np.dot(normals[q]))) < min_cos) continue;  // each edge once
+      for (std::uint32_t a = find(p), b = find(q); a != b; a = find(a), b = find(b)) {
+        if (a < b) std::swap(a, b);
+        std::uint32_t expected = a;
+        if (at(a).compare_exchange_strong(expected, b, std::memory_order_acq_rel)) break;
       }
     }
-    c.size.push_back(static_cast<std::uint32_t>(size));
   }
+  // Every point at its root.
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < ni; ++i) at(static_cast<std::uint32_t>(i)).store(find(static_cast<std::uint32_t>(i)), std::memory_order_relaxed);
+
+  // Each component's seed: its smallest (variation, index) key.
+  Clustering c;
+  c.label.assign(n, -1);
+  std::int32_t components = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (parent[i] == i) c.label[i] = components++;  // roots only, for now
+  std::vector<std::uint64_t> seed(static_cast<std::size_t>(components), ~std::uint64_t{0});
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < ni; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    const std::uint64_t key = (std::uint64_t{sortable_bits(variation[u])} << 32) | static_cast<std::uint64_t>(u);
+    std::atomic_ref<std::uint64_t> best(seed[static_cast<std::size_t>(c.label[parent[u]])]);
+    for (std::uint64_t now = best.load(std::memory_order_relaxed); key < now;)
+      if (best.compare_exchange_weak(now, key, std::memory_order_relaxed)) break;
+  }
+  // Numbered in seed order: the keys are all different, so the order is one.
+  std::vector<std::int32_t> by_seed(static_cast<std::size_t>(components));
+  std::iota(by_seed.begin(), by_seed.end(), 0);
+  std::sort(by_seed.begin(), by_seed.end(), [&](std::int32_t a, std::int32_t b) {
+    return seed[static_cast<std::size_t>(a)] < seed[static_cast<std::size_t>(b)];
+  });
+  std::vector<std::int32_t> number(static_cast<std::size_t>(components));
+  for (std::int32_t r = 0; r < components; ++r) number[static_cast<std::size_t>(by_seed[static_cast<std::size_t>(r)])] = r;
+  // The other points read their root's label, then the roots change theirs.
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < ni; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    if (parent[u] != u) c.label[u] = number[static_cast<std::size_t>(c.label[parent[u]])];
+  }
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < ni; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    if (parent[u] == u) c.label[u] = number[static_cast<std::size_t>(c.label[u])];
+  }
+  c.size.assign(static_cast<std::size_t>(components), 0);
+  for (std::int32_t l : c.label) ++c.size[static_cast<std::size_t>(l)];
   return c;
 }
 

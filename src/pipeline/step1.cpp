@@ -14,6 +14,10 @@
 
 #include <omp.h>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -144,6 +148,17 @@ Adjacency adjacency_to_input_order(const Adjacency& adj, const MortonOrder& m) {
   return out;
 }
 
+// The ring blocks just freed (28 bytes a point) would stay resident in the allocator's
+// heaps: glibc trims a heap only above a threshold that follows its mmap threshold, which
+// the large frees before have raised to megabytes. Given back now, the adjacency and the
+// region growing that come next take their place: step 1's peak at 1M, above its input,
+// went from 101 to 92 bytes a point (bench_step1, BM_Step1Sorted).
+void give_back_freed_memory() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+}
+
 }  // namespace
 
 Step1Result run_step1(const WorkingPoints& points, const Params& params, Report& report, const Progress& progress) {
@@ -259,6 +274,7 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
     std::vector<std::uint32_t>().swap(br);
   }
   std::vector<std::uint32_t>().swap(ring_size);
+  give_back_freed_memory();
   Adjacency adjacency_m = symmetrise(rings_m);
   double rings_time = seconds_since(t);
 

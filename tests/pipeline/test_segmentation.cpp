@@ -1,8 +1,15 @@
 #include "sharplines/segmentation.hpp"
 
+#include "sharplines/pipeline.hpp"
+#include "sharplines/synth.hpp"
+
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
+#include <algorithm>
 #include <cmath>
+#include <deque>
 #include <random>
 #include <vector>
 
@@ -25,6 +32,52 @@ std::vector<std::uint32_t> list(const Adjacency& a, std::size_t i) { return {a[i
 V3 tilted(double deg) {
   const double r = deg * 3.14159265358979323846 / 180.0;
   return V3(0.0f, static_cast<float>(std::sin(r)), static_cast<float>(std::cos(r)));
+}
+
+// Region growing exactly as ALGORITHM.md states it: seeds by (variation, index), each
+// region grown breadth-first from its seed. The reference grow_regions must equal.
+Clustering breadth_first_growth(const Adjacency& adj, const std::vector<V3>& normals, const std::vector<float>& variation,
+                                double alpha_max_deg) {
+  const std::size_t n = adj.size();
+  std::vector<std::uint32_t> seeds(n);
+  std::iota(seeds.begin(), seeds.end(), 0u);
+  std::sort(seeds.begin(), seeds.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return variation[a] < variation[b] || (variation[a] == variation[b] && a < b);
+  });
+  const double min_cos = std::cos(alpha_max_deg * 3.14159265358979323846 / 180.0);
+  Clustering c;
+  c.label.assign(n, -1);
+  for (std::uint32_t seed : seeds) {
+    if (c.label[seed] >= 0) continue;
+    const auto id = static_cast<std::int32_t>(c.size.size());
+    std::deque<std::uint32_t> queue{seed};
+    c.label[seed] = id;
+    std::uint32_t size = 1;
+    while (!queue.empty()) {
+      const std::uint32_t p = queue.front();
+      queue.pop_front();
+      for (std::uint32_t q : adj[p])
+        if (c.label[q] < 0 && std::abs(static_cast<double>(normals[p].dot(normals[q]))) >= min_cos) {
+          c.label[q] = id;
+          queue.push_back(q);
+          ++size;
+        }
+    }
+    c.size.push_back(size);
+  }
+  return c;
+}
+
+void expect_same_growth(const Adjacency& adj, const std::vector<V3>& normals, const std::vector<float>& variation,
+                        double alpha, const char* what) {
+  const Clustering expected = breadth_first_growth(adj, normals, variation, alpha);
+  for (int threads : {1, 2, 3, 5}) {
+    omp_set_num_threads(threads);
+    const Clustering c = grow_regions(adj, normals, variation, alpha);
+    EXPECT_EQ(c.label, expected.label) << what << ", " << threads << " threads";
+    EXPECT_EQ(c.size, expected.size) << what << ", " << threads << " threads";
+  }
+  omp_set_num_threads(omp_get_num_procs());
 }
 
 }  // namespace
@@ -93,4 +146,42 @@ TEST(GrowRegions, AngleExactlyAtTheLimitIsAccepted) {
   const std::vector<float> variation{0.0f, 0.0f};
   EXPECT_EQ(grow_regions(adj, normals, variation, 8.001).count(), 1u);
   EXPECT_EQ(grow_regions(adj, normals, variation, 7.999).count(), 2u);
+}
+
+// The union-find's clusters and numbers are the breadth-first growth's: on step 1 of real
+// shapes (clean and noisy: many small clusters, long thin ones), with ties in variation.
+TEST(GrowRegions, UnionFindEqualsBreadthFirstGrowthOnShapes) {
+  for (const char* name : {"cube", "cylinders", "lblock", "sphere"})
+    for (double noise : {0.0, 0.5}) {
+      SynthOptions o;
+      o.noise = noise;
+      const WorkingPoints w = WorkingPoints::from(generate_shape(name, o).cloud);
+      Report report;
+      const Step1Result r = run_step1(w, Params{}, report);
+      for (double alpha : {2.0, 8.0, 30.0}) expect_same_growth(r.adjacency, r.normals, r.variation, alpha, name);
+      std::vector<float> coarse(r.variation);  // many equal seeds: ties go by index
+      for (float& v : coarse) v = std::round(v * 20.0f) / 20.0f;
+      expect_same_growth(r.adjacency, r.normals, coarse, 8.0, name);
+    }
+}
+
+// Random symmetric graphs with random normals: components of every shape and size.
+TEST(GrowRegions, UnionFindEqualsBreadthFirstGrowthOnRandomGraphs) {
+  std::mt19937 rng(5);
+  std::normal_distribution<float> g(0.0f, 1.0f);
+  for (std::uint32_t n : {1u, 2u, 50u, 3000u}) {
+    std::vector<std::vector<std::uint32_t>> lists(n);
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (int t = 0; t < 3; ++t) {
+        const std::uint32_t j = rng() % n;
+        if (j != i) lists[i].push_back(j);
+      }
+    for (auto& l : lists) std::sort(l.begin(), l.end());
+    const Adjacency adj = symmetrise(csr(lists));
+    std::vector<V3> normals(n);
+    for (auto& x : normals) x = (V3(0, 0, 4) + V3(g(rng), g(rng), g(rng))).normalized();
+    std::vector<float> variation(n);
+    for (auto& v : variation) v = static_cast<float>(rng() % 7);
+    for (double alpha : {5.0, 20.0, 60.0}) expect_same_growth(adj, normals, variation, alpha, "random");
+  }
 }
