@@ -11,20 +11,23 @@ namespace sharplines {
 
 Adjacency symmetrise(const Adjacency& rings) {
   const std::size_t n = rings.size();
-  // Most ring relations are mutual; only the one-sided entries add a reverse entry. Their
-  // count is known up front, so the output is allocated once at its final size. Which
-  // entries they are is found again in the fill pass rather than kept (a byte per entry at
-  // the step's memory peak, for a pass of binary searches in lists of ~6).
-  const auto one_sided = [&](std::uint32_t v, std::uint32_t u) {
-    const auto ru = rings[u];
-    return !std::binary_search(ru.begin(), ru.end(), v);
-  };
+  const auto ni = static_cast<std::int64_t>(n);
+  // Most ring relations are mutual; only the one-sided entries add a reverse entry. One pass
+  // finds them (a bit per entry: 0.1 byte a point at step 1's memory peak) and counts the
+  // reverse entries per point, so the output is allocated once at its final size and
+  // filled without searching again.
+  std::vector<std::uint64_t> one_sided((rings.indices.size() + 63) / 64, 0);
   std::vector<std::uint32_t> extra(n, 0);
 #pragma omp parallel for schedule(dynamic, 1024)
-  for (std::int64_t v = 0; v < static_cast<std::int64_t>(n); ++v)
-    for (std::uint32_t u : rings[static_cast<std::size_t>(v)])
-      if (one_sided(static_cast<std::uint32_t>(v), u))
-        std::atomic_ref<std::uint32_t>(extra[u]).fetch_add(1, std::memory_order_relaxed);
+  for (std::int64_t v = 0; v < ni; ++v)
+    for (std::uint32_t e = rings.offsets[static_cast<std::size_t>(v)]; e < rings.offsets[static_cast<std::size_t>(v) + 1]; ++e) {
+      const std::uint32_t u = rings.indices[e];
+      bool mutual = false;  // lists of ~6: a scan without branches beats a binary search
+      for (std::uint32_t w : rings[u]) mutual |= w == static_cast<std::uint32_t>(v);
+      if (mutual) continue;
+      std::atomic_ref<std::uint64_t>(one_sided[e / 64]).fetch_or(std::uint64_t{1} << (e % 64), std::memory_order_relaxed);
+      std::atomic_ref<std::uint32_t>(extra[u]).fetch_add(1, std::memory_order_relaxed);
+    }
   Adjacency adj;
   adj.offsets.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i)
@@ -32,24 +35,25 @@ Adjacency symmetrise(const Adjacency& rings) {
   adj.indices.resize(adj.offsets[n]);
   // extra[] becomes the fill cursor of the reverse entries.
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
-    const auto r = rings[i];
-    std::copy(r.begin(), r.end(), adj.indices.begin() + static_cast<std::ptrdiff_t>(adj.offsets[i]));
-    extra[i] = static_cast<std::uint32_t>(r.size());
+  for (std::int64_t i = 0; i < ni; ++i) {
+    const auto r = rings[static_cast<std::size_t>(i)];
+    std::copy(r.begin(), r.end(), adj.indices.begin() + static_cast<std::ptrdiff_t>(adj.offsets[static_cast<std::size_t>(i)]));
+    extra[static_cast<std::size_t>(i)] = static_cast<std::uint32_t>(r.size());
   }
 #pragma omp parallel for schedule(dynamic, 1024)
-  for (std::int64_t v = 0; v < static_cast<std::int64_t>(n); ++v)
-    for (std::uint32_t u : rings[static_cast<std::size_t>(v)]) {
-      if (!one_sided(static_cast<std::uint32_t>(v), u)) continue;
+  for (std::int64_t v = 0; v < ni; ++v)
+    for (std::uint32_t e = rings.offsets[static_cast<std::size_t>(v)]; e < rings.offsets[static_cast<std::size_t>(v) + 1]; ++e) {
+      if (!(one_sided[e / 64] >> (e % 64) & 1)) continue;
+      const std::uint32_t u = rings.indices[e];
       const std::uint32_t slot = std::atomic_ref<std::uint32_t>(extra[u]).fetch_add(1, std::memory_order_relaxed);
       adj.indices[adj.offsets[u] + slot] = static_cast<std::uint32_t>(v);
     }
   // The fill order above depends on the threads; sorting makes the result not.
 #pragma omp parallel for schedule(dynamic, 1024)
-  for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i)
-    if (adj.offsets[i + 1] - adj.offsets[i] > rings[i].size())
-      std::sort(adj.indices.begin() + static_cast<std::ptrdiff_t>(adj.offsets[i]),
-                adj.indices.begin() + static_cast<std::ptrdiff_t>(adj.offsets[i + 1]));
+  for (std::int64_t i = 0; i < ni; ++i)
+    if (adj.offsets[static_cast<std::size_t>(i) + 1] - adj.offsets[static_cast<std::size_t>(i)] > rings[static_cast<std::size_t>(i)].size())
+      std::sort(adj.indices.begin() + static_cast<std::ptrdiff_t>(adj.offsets[static_cast<std::size_t>(i)]),
+                adj.indices.begin() + static_cast<std::ptrdiff_t>(adj.offsets[static_cast<std::size_t>(i) + 1]));
   return adj;
 }
 

@@ -268,9 +268,11 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
   rings_m.offsets.assign(u_count + 1, 0);
   for (std::size_t u = 0; u < u_count; ++u)
     rings_m.offsets[u + 1] = adjacency_offset(std::uint64_t{rings_m.offsets[u]} + ring_size[u]);
-  rings_m.indices.reserve(rings_m.offsets[u_count]);
-  for (auto& br : block_rings) {
-    rings_m.indices.insert(rings_m.indices.end(), br.begin(), br.end());
+  rings_m.indices.resize(rings_m.offsets[u_count]);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t b = 0; b < static_cast<std::int64_t>(blocks); ++b) {
+    auto& br = block_rings[static_cast<std::size_t>(b)];
+    std::copy(br.begin(), br.end(), rings_m.indices.begin() + rings_m.offsets[static_cast<std::size_t>(b) * block]);
     std::vector<std::uint32_t>().swap(br);
   }
   std::vector<std::uint32_t>().swap(ring_size);
