@@ -164,23 +164,48 @@ bool ring_gaps_close_through_sides(const WorkingPoints& points, const Adjacency&
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     const Direction a = dirs[i], b = dirs[(i + 1) % dirs.size()];
     if (!above(a, b)) continue;
-    // The directions strictly inside the gap, as pseudo-angles measured from a.
+    // Whether the directions of some points strictly inside the gap (as pseudo-angles
+    // measured from a) split it into pieces at or below the threshold.
     const double span = b.key > a.key ? b.key - a.key : b.key + 4.0 - a.key;
-    inside.clear();
-    for (const std::uint32_t side : {own[static_cast<std::size_t>(a.index)], own[static_cast<std::size_t>(b.index)]})
-      for (std::uint32_t r : rings[side]) {
+    const auto splits = [&](auto&& for_each_point) {
+      inside.clear();
+      for_each_point([&](std::uint32_t r) {
         Direction d = direction_of(o, points.p[r], u, v, 0);
-        if (!(d.x * d.x + d.y * d.y > 1e-12 * far2)) continue;
+        if (!(d.x * d.x + d.y * d.y > 1e-12 * far2)) return;
         const double from_a = d.key >= a.key ? d.key - a.key : d.key + 4.0 - a.key;
-        if (from_a <= 0.0 || from_a >= span) continue;
+        if (from_a <= 0.0 || from_a >= span) return;
         d.key = from_a;
         inside.push_back(d);
+      });
+      if (inside.empty()) return false;
+      std::sort(inside.begin(), inside.end(), [](const Direction& x, const Direction& y) { return x.key < y.key; });
+      if (above(a, inside.front()) || above(inside.back(), b)) return false;
+      for (std::size_t t = 1; t < inside.size(); ++t)
+        if (above(inside[t - 1], inside[t])) return false;
+      return true;
+    };
+    const auto ring_a = rings[own[static_cast<std::size_t>(a.index)]], ring_b = rings[own[static_cast<std::size_t>(b.index)]];
+    // First only the points in both sides' rings: usually the apex of the triangle across
+    // the gap's far edge, which alone splits an obtuse gap. They are some of the points
+    // below, so a split by them is one by those too (1M cube: 1 direction instead of ~12).
+    const bool split_by_common = splits([&](auto&& add) {
+      for (std::size_t x = 0, y = 0; x < ring_a.size() && y < ring_b.size();) {
+        if (ring_a[x] < ring_b[y]) {
+          ++x;
+        } else if (ring_b[y] < ring_a[x]) {
+          ++y;
+        } else {
+          add(ring_a[x]);
+          ++x, ++y;
+        }
       }
-    if (inside.empty()) return false;
-    std::sort(inside.begin(), inside.end(), [](const Direction& x, const Direction& y) { return x.key < y.key; });
-    if (above(a, inside.front()) || above(inside.back(), b)) return false;
-    for (std::size_t t = 1; t < inside.size(); ++t)
-      if (above(inside[t - 1], inside[t])) return false;
+    });
+    if (split_by_common) continue;
+    const bool split_by_all = splits([&](auto&& add) {
+      for (std::uint32_t r : ring_a) add(r);
+      for (std::uint32_t r : ring_b) add(r);
+    });
+    if (!split_by_all) return false;
   }
   return true;
 }
