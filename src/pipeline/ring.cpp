@@ -95,13 +95,23 @@ void delaunay_ring_of_origin(std::span<const Eigen::Vector2d> q, double toleranc
   const std::uint32_t first = idx.front(), last = idx.back();
   const Eigen::Vector2d span = s.w[last] - s.w[first];
   std::vector<std::uint32_t>& above = s.candidates;
-  above.clear();
-  chain.push_back(first);
+  // Both sides listed first without a branch (which side a point falls is a coin toss).
+  above.resize(n);
+  std::vector<std::uint32_t>& below = s.below;
+  below.resize(n);
+  std::uint32_t above_count = 0, below_count = 0;
   for (std::uint32_t t = 1; t + 1 < n; ++t) {
     const std::uint32_t j = idx[t];
     const double side = cross(span, s.w[j] - s.w[first]);
-    if (side > 0.0) above.push_back(j);
-    if (!(side < 0.0)) continue;
+    above[above_count] = j;
+    above_count += side > 0.0;
+    below[below_count] = j;
+    below_count += side < 0.0;
+  }
+  above.resize(above_count);
+  chain.push_back(first);
+  for (std::uint32_t t = 0; t < below_count; ++t) {
+    const std::uint32_t j = below[t];
     while (chain.size() >= 2 && !turns_left(chain[chain.size() - 2], chain.back(), j)) chain.pop_back();
     chain.push_back(j);
   }
