@@ -2,8 +2,9 @@
 
 #include "sharplines/normals.hpp"
 
+#include "pipeline/union_find.hpp"
+
 #include <algorithm>
-#include <numeric>
 #include <stdexcept>
 
 namespace sharplines {
@@ -32,23 +33,13 @@ std::vector<std::uint8_t> find_outliers(const WorkingPoints& points, const Adjac
   const double cut2 = static_cast<double>(*mid) * params.edge_factor * params.edge_factor;
   std::vector<float>().swap(sample);
 
-  // Parts: union-find over the edges no longer than the cut (union by index, path halving:
-  // the result is independent of the order in which edges are met).
-  std::vector<std::uint32_t> parent(n);
-  std::iota(parent.begin(), parent.end(), 0u);
-  auto find = [&](std::uint32_t v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::uint32_t j : adjacency[i]) {
-      if (j <= i || static_cast<double>(length2(i, j)) > cut2) continue;
-      const std::uint32_t a = find(static_cast<std::uint32_t>(i)), b = find(j);
-      if (a != b) parent[std::max(a, b)] = std::min(a, b);
-    }
+  // Parts: the components of the edges no longer than the cut, each rooted at its smallest
+  // index (union_find.hpp).
+  const std::vector<std::uint32_t> root = detail::component_roots(
+      adjacency, [&](std::uint32_t i, std::uint32_t j) { return static_cast<double>(length2(i, j)) <= cut2; });
   std::vector<std::uint32_t> part_size(n, 0);
   for (std::size_t i = 0; i < n; ++i)
-    if (first_copy.empty() || first_copy[i] == i) ++part_size[find(static_cast<std::uint32_t>(i))];
+    if (first_copy.empty() || first_copy[i] == i) ++part_size[root[i]];
   std::vector<std::uint8_t> outlier(n, 0);
   bool any = false;
   // Off the surface: the distance to the plane fitted to the neighbours, the point left out.
@@ -80,8 +71,7 @@ std::vector<std::uint8_t> find_outliers(const WorkingPoints& points, const Adjac
   for (std::size_t i = 0; i < n; ++i)
     if (part_size[i] > part_size[largest]) largest = static_cast<std::uint32_t>(i);
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t root = find(static_cast<std::uint32_t>(i));
-    if (root != largest && part_size[root] < params.min_part) {
+    if (root[i] != largest && part_size[root[i]] < params.min_part) {
       outlier[i] = 1;
       any = true;
     }

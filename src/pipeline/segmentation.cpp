@@ -1,5 +1,7 @@
 #include "sharplines/segmentation.hpp"
 
+#include "pipeline/union_find.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <bit>
@@ -81,39 +83,9 @@ Clustering grow_regions(const Adjacency& adjacency, std::span<const Eigen::Vecto
   const std::size_t n = adjacency.size();
   const double min_cos = std::cos(alpha_max_deg * (3.14159265358979323846 / 180.0));  // angle <= alpha <=> |cos| >= cos alpha
   const auto ni = static_cast<std::int64_t>(n);
-  std::vector<std::uint32_t> parent(n);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < ni; ++i) parent[static_cast<std::size_t>(i)] = static_cast<std::uint32_t>(i);
-
-  // Lock-free union-find: a root is linked only by a compare-exchange that sees it still a
-  // root, always under the smaller root (so no cycle); path halving only ever points a node
-  // at one of its ancestors. The forest's shape depends on the threads, its components not.
-  const auto at = [&](std::uint32_t x) { return std::atomic_ref<std::uint32_t>(parent[x]); };
-  const auto find = [&](std::uint32_t x) {
-    for (;;) {
-      std::uint32_t up = at(x).load(std::memory_order_relaxed);
-      if (up == x) return x;
-      const std::uint32_t next = at(up).load(std::memory_order_relaxed);
-      if (next != up) at(x).compare_exchange_weak(up, next, std::memory_order_relaxed);
-      x = next;
-    }
-  };
-#pragma omp parallel for schedule(dynamic, 4096)
-  for (std::int64_t i = 0; i < ni; ++i) {
-    const auto p = static_cast<std::uint32_t>(i);
-    const Eigen::Vector3f np = normals[p];
-    for (std::uint32_t q : adjacency[p]) {
-      if (q <= p || std::abs(static_cast<double>(np.dot(normals[q]))) < min_cos) continue;  // each edge once
-      for (std::uint32_t a = find(p), b = find(q); a != b; a = find(a), b = find(b)) {
-        if (a < b) std::swap(a, b);
-        std::uint32_t expected = a;
-        if (at(a).compare_exchange_strong(expected, b, std::memory_order_acq_rel)) break;
-      }
-    }
-  }
-  // Every point at its root.
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < ni; ++i) at(static_cast<std::uint32_t>(i)).store(find(static_cast<std::uint32_t>(i)), std::memory_order_relaxed);
+  const std::vector<std::uint32_t> parent = detail::component_roots(adjacency, [&](std::uint32_t p, std::uint32_t q) {
+    return std::abs(static_cast<double>(normals[p].dot(normals[q]))) >= min_cos;
+  });
 
   // Each component's seed: its smallest (variation, index) key.
   Clustering c;

@@ -1,4 +1,4 @@
-// The parallel stable radix sort behind the Morton order and the region-growing seeds.
+// The parallel stable radix sort behind the Morton order.
 #include "pipeline/radix_sort.hpp"
 #include "pipeline/thread_count.hpp"
 

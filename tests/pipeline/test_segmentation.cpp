@@ -3,9 +3,9 @@
 #include "sharplines/pipeline.hpp"
 #include "sharplines/synth.hpp"
 
-#include <gtest/gtest.h>
+#include "pipeline/thread_count.hpp"
 
-#include <omp.h>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -72,12 +72,11 @@ void expect_same_growth(const Adjacency& adj, const std::vector<V3>& normals, co
                         double alpha, const char* what) {
   const Clustering expected = breadth_first_growth(adj, normals, variation, alpha);
   for (int threads : {1, 2, 3, 5}) {
-    omp_set_num_threads(threads);
+    const detail::ThreadCount count(threads);
     const Clustering c = grow_regions(adj, normals, variation, alpha);
     EXPECT_EQ(c.label, expected.label) << what << ", " << threads << " threads";
     EXPECT_EQ(c.size, expected.size) << what << ", " << threads << " threads";
   }
-  omp_set_num_threads(omp_get_num_procs());
 }
 
 }  // namespace
