@@ -189,15 +189,10 @@ bool ring_gaps_close_through_sides(const WorkingPoints& points, const Adjacency&
     // the gap's far edge, which alone splits an obtuse gap. They are some of the points
     // below, so a split by them is one by those too (1M cube: 1 direction instead of ~12).
     const bool split_by_common = splits([&](auto&& add) {
-      for (std::size_t x = 0, y = 0; x < ring_a.size() && y < ring_b.size();) {
-        if (ring_a[x] < ring_b[y]) {
-          ++x;
-        } else if (ring_b[y] < ring_a[x]) {
-          ++y;
-        } else {
-          add(ring_a[x]);
-          ++x, ++y;
-        }
+      for (std::uint32_t x : ring_a) {  // rings of ~6: all pairs, no branch, beat a merge
+        bool in_b = false;
+        for (std::uint32_t y : ring_b) in_b |= x == y;
+        if (in_b) add(x);
       }
     });
     if (split_by_common) continue;
