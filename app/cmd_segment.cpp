@@ -22,6 +22,7 @@ namespace {
 struct SegmentArgs {
   std::string input, output, report;
   Params params;
+  bool quiet = false;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
@@ -48,7 +49,7 @@ void run_segment(const SegmentArgs& a) {
 
   Step1Result step1;
   {
-    ProgressLine line(false);  // cleared before anything else is printed
+    ProgressLine line(a.quiet);  // cleared before anything else is printed
     step1 = run_segmentation(cloud, a.params, report, line.callback());
   }
 
@@ -58,6 +59,7 @@ void run_segment(const SegmentArgs& a) {
   report.timings.total = seconds_since(start);
   if (!a.report.empty()) write_text_file(a.report, report.to_json() + "\n");
 
+  if (a.quiet) return;
   const auto& s = report.segmentation;
   std::printf("segment: %zu points, %zu large + %zu small clusters (small: %.2f points on average), rings of %.2f, %.2f s\n",
               cloud.size(), s.clusters_large, s.clusters_small, s.small_avg_size, s.ring_avg_size,
@@ -72,6 +74,7 @@ void add_segment(CLI::App& app) {
   cmd->add_option("input", args->input, "Point cloud (PLY, XYZ/TXT/CSV, PCD, OBJ)")->required();
   cmd->add_option("-o,--output", args->output, "Labelled points (.ply): cluster, small, normals, colours")->required();
   cmd->add_option("--report", args->report, "Run report (.json)");
+  cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
   add_step1_options(cmd, args->params);
   cmd->callback([args] { run_segment(*args); });
 }

@@ -116,6 +116,10 @@ TEST(DetectCli, ProgressLineOnlyOnATerminalAndNotWhenQuiet) {
   EXPECT_TRUE(piped.err.empty()) << piped.err;
   EXPECT_EQ(slurp(dir / "a.obj"), slurp(dir / "d.obj"));  // drawing it changes nothing
   EXPECT_NE(run_on_a_terminal("segment c.ply -o l.ply", dir).find("sharplines: step 1"), std::string::npos);
+  const std::string quiet_segment = run_on_a_terminal("segment c.ply -o q.ply --quiet", dir);
+  EXPECT_EQ(quiet_segment.find("sharplines: "), std::string::npos) << quiet_segment;
+  EXPECT_EQ(quiet_segment.find("segment: "), std::string::npos) << "--quiet: no summary either";
+  EXPECT_EQ(slurp(dir / "l.ply"), slurp(dir / "q.ply"));
 }
 
 // The tool restarts itself once with glibc's huge-page malloc (app/huge_pages.hpp) where the
