@@ -152,7 +152,7 @@ Adjacency adjacency_to_input_order(const Adjacency& adj, const MortonOrder& m) {
 // heaps: glibc trims a heap only above a threshold that follows its mmap threshold, which
 // the large frees before have raised to megabytes. Given back now, the adjacency and the
 // region growing that come next take their place: step 1's peak at 1M, above its input,
-// went from 101 to 92 bytes a point (bench_step1, BM_Step1Sorted).
+// went from 101 to 95 bytes a point (bench_step1, BM_Step1Sorted).
 void give_back_freed_memory() {
 #if defined(__GLIBC__)
   malloc_trim(0);
