@@ -1,5 +1,5 @@
 // A stable LSD radix sort over a key of up to 64 bits, its passes split among the OpenMP
-// threads. Used for the Morton order and for the seeds of region growing. Internal to
+// threads. Used for the Morton order (spatial_order.cpp). Internal to
 // src/pipeline.
 #pragma once
 

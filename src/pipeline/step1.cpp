@@ -280,7 +280,7 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
   Adjacency adjacency_m = symmetrise(rings_m);
   double rings_time = seconds_since(t);
 
-  // Region growing over the unique points (sequential: linear and memory-local).
+  // Region growing over the unique points (a parallel union-find: segmentation.cpp).
   t = Clock::now();
   if (progress) progress("region growing", 0, u_count);
   Clustering clusters_m = grow_regions(adjacency_m, normals_m, variation_m, params.alpha_max_deg);
