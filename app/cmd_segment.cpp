@@ -36,13 +36,11 @@ void run_segment(const SegmentArgs& a) {
   if (!a.report.empty()) check_output_file(a.report, {".json"});
 
   Report report;
-  report.params = a.params;
   report.input_file = a.input;
   auto t = std::chrono::steady_clock::now();
   ReadStats stats;
   const PointCloud cloud = read_points(a.input, {}, &stats);
   report.timings.read = seconds_since(t);
-  report.input_points = cloud.size();
   report.dropped_non_finite = stats.dropped_non_finite;
   check_enough_points(a.input, cloud);
   check_memory(a.input, cloud.size(), a.params);

@@ -84,22 +84,30 @@ Direction direction_of(const Eigen::Vector3f& p, const Eigen::Vector3f& q, const
   return {x >= 0 ? (y >= 0 ? r : 4.0 + r) : 2.0 - r, x, y, index};
 }
 
-// Whether the counter-clockwise angle g from a to b, in [0, 2 pi), exceeds the threshold
-// (c: its cosine), compared by cosines on the half where cos is monotone.
-bool angle_above(const Direction& a, const Direction& b, double threshold, double c) {
+// The gap threshold with its cosine, taken once per call of detect_border, not per point.
+struct GapAngle {
+  double angle, cos;
+  explicit GapAngle(double a) : angle(a), cos(std::cos(a)) {}
+};
+
+// Whether the counter-clockwise angle g from a to b, in [0, 2 pi), exceeds the threshold,
+// compared by cosines on the half where cos is monotone.
+bool angle_above(const Direction& a, const Direction& b, const GapAngle& t) {
   const double cross = a.x * b.y - a.y * b.x, dot = a.x * b.x + a.y * b.y;
   const double norms = std::sqrt((a.x * a.x + a.y * a.y) * (b.x * b.x + b.y * b.y));
   const bool beyond_pi = cross < 0 || (cross == 0 && dot < 0);
-  return threshold < std::numbers::pi ? (beyond_pi || dot < c * norms) : (cross < 0 && dot > c * norms);
+  return t.angle < std::numbers::pi ? (beyond_pi || dot < t.cos * norms) : (cross < 0 && dot > t.cos * norms);
 }
 
 // ring_gap_exceeds, also naming a gap above the threshold: returns the position in
 // `neighbours` of the direction it starts from (counter-clockwise) and sets *end to the one
 // it ends at; no_gap or gap_without_sides otherwise. (u, v): the tangent basis of p's
-// normal, computed once per point; `dirs`: a buffer.
+// normal, computed once per point; `dirs`: a buffer, left sorted by key; *far2 (when
+// given): the squared distance of the farthest neighbour, as the directions were filtered.
 int gap_above(const Eigen::Vector3f& p, const Eigen::Vector3d& u, const Eigen::Vector3d& v,
-              std::span<const Eigen::Vector3f> neighbours, double threshold, int* end, std::vector<Direction>& dirs) {
-  if (!(threshold < 2.0 * std::numbers::pi)) return no_gap;
+              std::span<const Eigen::Vector3f> neighbours, const GapAngle& threshold, int* end,
+              std::vector<Direction>& dirs, double* far2_out = nullptr) {
+  if (!(threshold.angle < 2.0 * std::numbers::pi)) return no_gap;
   double far2 = 0.0;
   for (const Eigen::Vector3f& q : neighbours) far2 = std::max(far2, (q - p).cast<double>().squaredNorm());
   dirs.clear();
@@ -107,6 +115,7 @@ int gap_above(const Eigen::Vector3f& p, const Eigen::Vector3d& u, const Eigen::V
     const Direction d = direction_of(p, neighbours[k], u, v, static_cast<int>(k));
     if (d.x * d.x + d.y * d.y > 1e-12 * far2) dirs.push_back(d);  // as largest_ring_gap: within 1e-6 of the farthest
   }
+  if (far2_out) *far2_out = far2;
   if (dirs.size() < 2) return gap_without_sides;
   // Insertion sort: a ring or two of neighbours, a few dozen at most. Equal keys may come in
   // any order: they only choose which side of a gap is named, never whether there is one.
@@ -117,11 +126,10 @@ int gap_above(const Eigen::Vector3f& p, const Eigen::Vector3d& u, const Eigen::V
     dirs[j] = d;
   }
   if (dirs.front().key == dirs.back().key) return gap_without_sides;  // one direction: the wrap is 2 pi
-  const double c = std::cos(threshold);
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     const Direction& a = dirs[i];
     const Direction& b = dirs[(i + 1) % dirs.size()];
-    if (angle_above(a, b, threshold, c)) {
+    if (angle_above(a, b, threshold)) {
       *end = b.index;
       return a.index;
     }
@@ -137,30 +145,27 @@ bool ring_gap_exceeds(const Eigen::Vector3f& p, const Eigen::Vector3f& normal,
   tangent_basis(normal, u, v);
   thread_local std::vector<Direction> dirs;
   int end = 0;
-  return gap_above(p, u, v, neighbours, threshold, &end, dirs) != no_gap;
+  return gap_above(p, u, v, neighbours, GapAngle(threshold), &end, dirs) != no_gap;
 }
 
 namespace {
 
 // Whether the rings of the two points bounding each gap of p's 1-ring above the threshold
-// split every such gap into pieces at or below it. `near` holds the positions of p's ring,
-// `own` their ids. Sound, like gap_sides_close: adding points only splits gaps, so each
+// split every such gap into pieces at or below it. `own` holds the ids of p's ring, `dirs`
+// its directions sorted with at least two keys and `far2` their filter (gap_above's, when
+// it named a gap). Sound, like gap_sides_close: adding points only splits gaps, so each
 // gap's pieces over the directions found inside it are at least those of any larger
 // neighbourhood, and a true answer is that of the full ring_depth-ring test (depth >= 2).
 // Cheaper than gap_sides_close: only the few directions inside a gap are sorted, and no
 // set of ids is kept (a point met twice gives the same direction twice: harmless).
-// False for anything unusual (one direction, wrapping ties): the caller then goes on.
+// False when a gap does not close this way: the caller then goes on.
 bool ring_gaps_close_through_sides(const WorkingPoints& points, const Adjacency& rings, std::uint32_t p,
-                                   const Eigen::Vector3d& u, const Eigen::Vector3d& v, double threshold,
-                                   std::span<const std::uint32_t> own, std::span<const Eigen::Vector3f> near,
-                                   std::span<const Direction> dirs, std::vector<Direction>& inside) {
-  if (!(threshold < std::numbers::pi)) return false;  // the common case only (90 deg)
+                                   const Eigen::Vector3d& u, const Eigen::Vector3d& v, const GapAngle& threshold,
+                                   std::span<const std::uint32_t> own, std::span<const Direction> dirs, double far2,
+                                   std::vector<Direction>& inside) {
+  if (!(threshold.angle < std::numbers::pi)) return false;  // the common case only (90 deg)
   const Eigen::Vector3f& o = points.p[p];
-  double far2 = 0.0;
-  for (const Eigen::Vector3f& q : near) far2 = std::max(far2, (q - o).cast<double>().squaredNorm());
-  if (dirs.size() < 2 || dirs.front().key == dirs.back().key) return false;
-  const double c = std::cos(threshold);
-  const auto above = [&](const Direction& a, const Direction& b) { return angle_above(a, b, threshold, c); };
+  const auto above = [&](const Direction& a, const Direction& b) { return angle_above(a, b, threshold); };
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     const Direction a = dirs[i], b = dirs[(i + 1) % dirs.size()];
     if (!above(a, b)) continue;
@@ -210,7 +215,7 @@ bool ring_gaps_close_through_sides(const WorkingPoints& points, const Adjacency&
 // (first, last) its gap. Round r draws on points of the (r + 1)-ring, so `rounds` up to
 // ring_depth - 1 stay within the ring_depth-ring and a true answer is that of the full test.
 bool gap_sides_close(const WorkingPoints& points, const Adjacency& rings, std::uint32_t p, const Eigen::Vector3d& u,
-                     const Eigen::Vector3d& v, double threshold, int rounds, int first, int last,
+                     const Eigen::Vector3d& v, const GapAngle& threshold, int rounds, int first, int last,
                      std::vector<std::uint32_t>& ids, std::vector<std::uint32_t>& members,
                      std::vector<Eigen::Vector3f>& near, std::vector<Direction>& dirs) {
   const auto own = rings[p];
@@ -241,7 +246,7 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
   const std::size_t n = points.size();
   if (rings.size() != n || adjacency.size() != n || normals.size() != n || clustering.label.size() != n)
     throw std::invalid_argument("detect_border: points, rings, adjacency, normals and clusters differ in size");
-  const double threshold = params.angle_deg * std::numbers::pi / 180.0;
+  const GapAngle threshold(params.angle_deg * std::numbers::pi / 180.0);
   const double mean = clustering.count() ? static_cast<double>(n) / static_cast<double>(clustering.count()) : 0.0;
   std::vector<std::uint8_t> border(n, 0);
   detail::ParallelError error;
@@ -266,10 +271,11 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
       int end = 0;
       Eigen::Vector3d u, v;
       tangent_basis(normals[p], u, v);
-      const int start = gap_above(points.p[p], u, v, near, threshold, &end, dirs);
+      double far2 = 0.0;
+      const int start = gap_above(points.p[p], u, v, near, threshold, &end, dirs, &far2);
       if (start == no_gap) return;
       if (start >= 0 && params.ring_depth >= 2 &&
-          ring_gaps_close_through_sides(points, rings, p, u, v, threshold, own, near, dirs, inside))
+          ring_gaps_close_through_sides(points, rings, p, u, v, threshold, own, dirs, far2, inside))
         return;
       if (start >= 0 && gap_sides_close(points, rings, p, u, v, threshold, params.ring_depth - 1, start, end, ids,
                                         members, near, dirs))
@@ -279,7 +285,7 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
       bool gap_above_threshold = true;  // the 1-ring's, found above
       for (int depth = 0; depth < params.ring_depth && gap_above_threshold && walk.expand(rings); ++depth) {
         for (std::uint32_t q : walk.added()) near.push_back(points.p[q]);
-        if (depth > 0) gap_above_threshold = ring_gap_exceeds(points.p[p], normals[p], near, threshold);
+        if (depth > 0) gap_above_threshold = gap_above(points.p[p], u, v, near, threshold, &end, dirs) != no_gap;
       }
       border[p] = gap_above_threshold;
     });

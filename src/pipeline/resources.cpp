@@ -12,8 +12,8 @@ namespace sharplines {
 std::uint64_t estimate_pipeline_bytes(std::uint64_t points, const Params& params) {
   // Per point: the double input cloud and float working copy, the k-neighbour lists, the
   // rings and their symmetrised adjacency, normals, variation, clusters and the Morton-order
-  // scratch arrays of step 1. Measured peak resident size: 151 bytes per point at k = 20 for
-  // 1M points, 133 at 10M (README, "Limits"); this gives 224 there, for margin.
+  // scratch arrays of step 1. The measured peak resident size at k = 20 (README, "Limits";
+  // docs/PERFORMANCE.md) is well below the 224 this gives there: the margin.
   const std::uint64_t k = static_cast<std::uint64_t>(std::max(params.k, 3));
   const std::uint64_t per_point = 64 + 8 * k;
   return points > UINT64_MAX / per_point ? UINT64_MAX : points * per_point;
