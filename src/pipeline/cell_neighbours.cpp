@@ -148,11 +148,21 @@ int CellNeighbours::select(std::uint32_t i, int want, float bound2, std::uint32_
   // float order as its value, so (d2, index) order is integer order (TieBreakingResultSet's).
   std::uint64_t* top = s.top.data();
   int count = 0;
-  // Keys above (bound2, any index) never enter: most candidates, without a shift.
-  std::uint64_t worst = std::uint64_t{std::bit_cast<std::uint32_t>(bound2)} << 32 | 0xffffffffu;
+  // Keys above (bound2, any index) never enter: most candidates. They are dropped first
+  // without a branch (whether one passes is a coin toss the predictor loses), keeping the
+  // order of the others, so the insertion below sees the same keys in the same order.
+  const std::uint32_t bound_bits = std::bit_cast<std::uint32_t>(bound2);
+  s.near.resize(m);
+  std::uint64_t* near = s.near.data();
+  std::size_t near_count = 0;
   for (std::size_t t = 0; t < m; ++t) {
-    const std::uint64_t key = std::uint64_t{std::bit_cast<std::uint32_t>(s.d2[t])} << 32 | s.index[t];
-    if (key >= worst || s.index[t] == i) continue;
+    near[near_count] = std::uint64_t{std::bit_cast<std::uint32_t>(s.d2[t])} << 32 | s.index[t];
+    near_count += (std::bit_cast<std::uint32_t>(s.d2[t]) <= bound_bits) & (s.index[t] != i);
+  }
+  std::uint64_t worst = std::uint64_t{bound_bits} << 32 | 0xffffffffu;  // no index reaches 2^32 - 1
+  for (std::size_t t = 0; t < near_count; ++t) {
+    const std::uint64_t key = near[t];
+    if (key >= worst) continue;
     int at = count == want ? want - 1 : count++;
     for (; at > 0 && key < top[at - 1]; --at) top[at] = top[at - 1];
     top[at] = key;

@@ -35,6 +35,7 @@ class CellNeighbours {
     std::vector<float> x, y, z, d2;  // candidates' coordinates (apart: the distances vectorise)
     std::vector<std::uint32_t> index;
     std::vector<std::uint64_t> top;  // the k best so far, as (d2 bits, index) keys
+    std::vector<std::uint64_t> near;  // the keys within the bound, in candidate order
     // The last query answered with this scratch and its k-th distance: by the triangle
     // inequality, the next query's k nearest lie within that distance plus the step.
     std::uint32_t last = ~std::uint32_t{0};

@@ -197,7 +197,9 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
   std::vector<float> variation_m(u_count);
   double part_knn = 0, part_ring = 0, part_normal = 0;
   // Per-thread buffers, allocated here and not in the parallel region (see ParallelError).
-  struct Buffers {
+  // A cache line each: every point writes their vectors' headers, and two threads writing
+  // one line took 10% of step 1 at 1M (2 threads).
+  struct alignas(64) Buffers {
     std::vector<std::uint32_t> nb, ring;
     std::vector<float> d2;
     std::vector<Eigen::Vector3f> nb_pos;
@@ -225,7 +227,9 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
 #pragma omp for schedule(dynamic, 1)
     for (std::int64_t b = 0; b < static_cast<std::int64_t>(blocks); ++b) error.run([&] {
       const std::size_t lo = static_cast<std::size_t>(b) * block, hi = std::min(u_count, lo + block);
-      auto& out = block_rings[static_cast<std::size_t>(b)];
+      // Filled here and moved in at the end: the vectors' headers of consecutive blocks share
+      // cache lines, and other threads fill the blocks next to this one.
+      std::vector<std::uint32_t> out;
       out.reserve((hi - lo) * 7);
       for (std::size_t u = lo; u < hi; ++u) {
         const bool timed = (u & 7) == 0;
@@ -250,6 +254,7 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
           part_normal += std::chrono::duration<double>(t3 - t2).count();
         }
       }
+      block_rings[static_cast<std::size_t>(b)] = std::move(out);
       const std::size_t done = points_done.fetch_add(hi - lo, std::memory_order_relaxed) + (hi - lo);
       if (progress && omp_get_thread_num() == 0) progress("step 1", done, u_count);  // one thread only
     });
