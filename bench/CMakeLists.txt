@@ -6,6 +6,9 @@ foreach(src ${bench_srcs})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(${name} PRIVATE sharplines benchmark::benchmark)
 endforeach()
+# bench_step1 runs on huge pages as the tool does (its main).
+target_sources(bench_step1 PRIVATE ${PROJECT_SOURCE_DIR}/app/huge_pages.cpp)
+target_include_directories(bench_step1 PRIVATE ${PROJECT_SOURCE_DIR}/app)
 
 # Not a Google Benchmark: the quality table of docs/ (precision, recall, F1 per shape).
 add_executable(quality_table ${CMAKE_CURRENT_SOURCE_DIR}/quality_table.cpp)

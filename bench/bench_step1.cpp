@@ -9,12 +9,15 @@
 // growing; step 1's peak memory per point above what was allocated before it (VmHWM, reset
 // through /proc/self/clear_refs before each run). The memory figure holds for the first
 // benchmark of a process only (later ones reuse what the allocator kept): run one at a
-// time, e.g. --benchmark_filter='BM_Step1Sorted/1000000'.
+// time, e.g. --benchmark_filter='BM_Step1Sorted/1000000'. The process restarts itself
+// once on huge pages, as the tool does (SHARPLINES_HUGE_PAGES=0: not).
 #include "sharplines/neighbours.hpp"
 #include "sharplines/normals.hpp"
 #include "sharplines/pipeline.hpp"
 
 #include "pipeline/spatial_order.hpp"
+
+#include "huge_pages.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -147,4 +150,14 @@ BENCHMARK(BM_Step1)->Arg(100'000)->Arg(1'000'000)->Arg(4'000'000)->Unit(benchmar
 BENCHMARK(BM_Step1Sorted)->Arg(100'000)->Arg(1'000'000)->Arg(4'000'000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_Floor)->Arg(100'000)->Arg(1'000'000)->Arg(4'000'000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
-BENCHMARK_MAIN();
+// As the tool runs (app/main.cpp): on transparent huge pages where the kernel offers them
+// on request. On this machine's VM a 4 KiB page fault costs about 7 us, and step 1 at 1M
+// takes 42,000 of them without (0.2-0.3 s of its 1.7 s). The floor runs with them too.
+int main(int argc, char** argv) {
+  sharplines::app::restart_with_huge_pages(argv);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
