@@ -152,7 +152,7 @@ BENCHMARK(BM_Floor)->Arg(100'000)->Arg(1'000'000)->Arg(4'000'000)->Unit(benchmar
 
 // As the tool runs (app/main.cpp): on transparent huge pages where the kernel offers them
 // on request. On this machine's VM a 4 KiB page fault costs about 7 us, and step 1 at 1M
-// takes 42,000 of them without (0.2-0.3 s of its 1.7 s). The floor runs with them too.
+// takes 42,000 of them without (1.8 s against 1.3 s, measured). The floor runs with them too.
 int main(int argc, char** argv) {
   sharplines::app::restart_with_huge_pages(argv);
   benchmark::Initialize(&argc, argv);
