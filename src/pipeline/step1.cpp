@@ -197,8 +197,8 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
   std::vector<float> variation_m(u_count);
   double part_knn = 0, part_ring = 0, part_normal = 0;
   // Per-thread buffers, allocated here and not in the parallel region (see ParallelError).
-  // A cache line each: every point writes their vectors' headers, and two threads writing
-  // one line took 10% of step 1 at 1M (2 threads).
+  // A cache line each: every point writes their vectors' headers, and two threads sharing a
+  // line cost 5-10% of step 1 at 1M (2 threads), more or less as fields moved across lines.
   struct alignas(64) Buffers {
     std::vector<std::uint32_t> nb, ring;
     std::vector<float> d2;
