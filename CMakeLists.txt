@@ -39,7 +39,7 @@ function(sharplines_component name)
   target_link_libraries(sharplines_${name} PUBLIC sharplines_options Eigen3::Eigen ${ARGN})
 endfunction()
 
-sharplines_component(core)
+sharplines_component(core nanoflann::nanoflann OpenMP::OpenMP_CXX)
 sharplines_component(io sharplines_core)
 sharplines_component(synth sharplines_core)
 sharplines_component(eval sharplines_io nanoflann::nanoflann)

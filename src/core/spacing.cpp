@@ -1,0 +1,49 @@
+#include "sharplines/spacing.hpp"
+
+#include <nanoflann.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace sharplines {
+
+namespace {
+
+struct PointsAdaptor {
+  std::span<const Vec3> pts;
+  std::size_t kdtree_get_point_count() const { return pts.size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t d) const { return pts[i][static_cast<int>(d)]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const { return false; }
+};
+
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>,
+                                                   PointsAdaptor, 3, std::uint32_t>;
+
+}  // namespace
+
+double mean_nearest_neighbour_distance(std::span<const Vec3> points) {
+  const std::size_t n = points.size();
+  if (n < 2) return 0.0;
+  PointsAdaptor adaptor{points};
+  KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  tree.buildIndex();
+  std::vector<double> nearest(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    // Two results: the point itself (distance 0) and its nearest other point; with exact
+    // copies the second may be a copy, which is the point's true nearest distance (0).
+    std::uint32_t index[2];
+    double dist2[2];
+    nanoflann::KNNResultSet<double, std::uint32_t> result(2);
+    result.init(index, dist2);
+    tree.findNeighbors(result, points[i].data(), nanoflann::SearchParams(32, 0.0, true));
+    nearest[i] = std::sqrt(dist2[1]);
+  }
+  double sum = 0.0;
+  for (double d : nearest) sum += d;  // in index order: the same bits with any thread count
+  return sum / static_cast<double>(n);
+}
+
+}  // namespace sharplines
