@@ -44,8 +44,13 @@ void print_json(const EvalArgs& a, const EvalResult& r) {
                       {"predicted_length", r.predicted_length},
                       {"gt_length", r.gt_length},
                       {"predicted_points", r.predicted_points},
+                      {"ambiguous_share", r.ambiguous_share},
                       {"ground_truth", to_json(r.ground_truth)}};
   if (!r.point_mode) j["predicted"] = to_json(r.predicted);
+  if (r.point_mode)
+    j["ambiguous_points"] = r.ambiguous_points;
+  else
+    j["ambiguous_length"] = r.ambiguous_length;
   std::cout << j.dump(2) << "\n";
 }
 
@@ -59,10 +64,13 @@ void print_table(const EvalArgs& a, const EvalResult& r) {
   std::printf("chamfer = %.6g\n", r.chamfer);
   std::printf("hausdorff = %.6g\n", r.hausdorff);
   std::printf("tolerance = %.6g\n", r.tolerance);
-  if (r.point_mode)
+  if (r.point_mode) {
     std::printf("predicted points = %zu\n", r.predicted_points);
-  else
+    std::printf("ambiguous points = %zu (%.4f, not scored)\n", r.ambiguous_points, r.ambiguous_share);
+  } else {
     std::printf("predicted length = %.6g\n", r.predicted_length);
+    std::printf("ambiguous length = %.6g (%.4f, not scored)\n", r.ambiguous_length, r.ambiguous_share);
+  }
   std::printf("GT length = %.6g\n", r.gt_length);
   if (!r.point_mode) {
     std::printf("endpoints = %zu\n", r.predicted.endpoints);

@@ -8,6 +8,7 @@
 namespace sharplines::app {
 
 void add_generate(CLI::App& app);
+void add_sample(CLI::App& app);
 void add_eval(CLI::App& app);
 void add_segment(CLI::App& app);
 void add_detect(CLI::App& app);

@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "sharplines 0.1.0");
   sharplines::app::add_generate(app);
+  sharplines::app::add_sample(app);
   sharplines::app::add_eval(app);
   sharplines::app::add_segment(app);
   sharplines::app::add_detect(app);

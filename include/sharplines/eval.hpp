@@ -6,6 +6,11 @@
 // scores exactly 1 whatever the two samplings. Conventions for empty sides: a share of
 // nothing is 1 (an empty prediction has precision 1, recall 0, F1 0); a distance to nothing
 // is infinite.
+//
+// Ambiguous ground truth (CurveKind::ambiguous: shallow creases, `sharplines sample`) is
+// never scored: it is left out of recall, and predicted length within T of it but not within
+// T of the scored ground truth counts as neither a true nor a false positive (out of
+// precision's denominator and of the pred -> GT distances), reported as ambiguous_length.
 #pragma once
 
 #include "sharplines/types.hpp"
@@ -37,7 +42,8 @@ GraphStats graph_stats(const Curves& curves);
 struct EvalOptions {
   double tolerance = 0.0;               // 0: 2 x gt.spacing
   // Kind scored: only the curves of that kind, on both sides (curve mode; in point mode the
-  // prediction has no kinds and only the GT is filtered); nullopt: everything.
+  // prediction has no kinds and only the GT is filtered); nullopt: everything but the
+  // ambiguous curves.
   std::optional<CurveKind> which;
 };
 
@@ -48,8 +54,11 @@ struct EvalResult {
   double f1 = 0.0;
   double chamfer = 0.0;     // mean symmetric distance: (mean pred->gt + mean gt->pred) / 2
   double hausdorff = 0.0;   // max symmetric distance
-  double predicted_length = 0.0, gt_length = 0.0;
+  double predicted_length = 0.0, gt_length = 0.0;  // predicted: all of it, ambiguous included
+  double ambiguous_length = 0.0;  // predicted length on ambiguous GT only, not scored
+  double ambiguous_share = 0.0;   // of the predicted length (or points) not scored
   std::size_t predicted_points = 0;     // point mode only
+  std::size_t ambiguous_points = 0;     // point mode: points on ambiguous GT only, not scored
   GraphStats predicted;     // topology of the prediction (curve mode)
   GraphStats ground_truth;  // topology of the scored GT group
   bool point_mode = false;  // the prediction was a set of points

@@ -1,8 +1,8 @@
 // Reading and writing point clouds and line files.
 //
 // Points: PLY (ascii, binary little/big endian), text (.xyz .txt .csv), PCD (ascii,
-// binary), OBJ (`v` lines). Lines: OBJ (`v` then `l`, grouped `g sharp` / `g border`)
-// and PLY (vertex + edge elements, with a `kind` per edge).
+// binary), OBJ (`v` lines). Lines: OBJ (`v` then `l`, grouped `g sharp` / `g border` /
+// `g ambiguous`) and PLY (vertex + edge elements, with a `kind` per edge).
 //
 // Every reader throws InputError naming the file and what is wrong. Every writer writes a
 // temporary file beside the target and renames it when complete, so a failed write never
@@ -73,11 +73,11 @@ void write_points_ply(const std::filesystem::path& path, const PointCloud& cloud
 void write_curves(const std::filesystem::path& path, const Curves& curves);
 
 // Reads a line file written by write_curves (or by MeshLab, CloudCompare, Blender: OBJ
-// `l` lines; PLY edge elements). OBJ: `g sharp` / `g border` set the kind (other groups are
-// sharp), 1-based or negative indices, a repeated first index closes the curve. PLY: curves
+// `l` lines; PLY edge elements). OBJ: `g sharp` / `g border` / `g ambiguous` set the kind
+// (other groups are sharp), 1-based or negative indices, a repeated first index closes the curve. PLY: curves
 // are the runs of consecutive edges that continue each other (same kind, one edge's
 // vertex2 is the next one's vertex1), closed when a run returns to its start; `kind` 1 is
-// border, anything else (or no `kind`) sharp.
+// border, 2 ambiguous, anything else (or no `kind`) sharp.
 Curves read_curves(const std::filesystem::path& path);
 
 // True when the extension is one read_curves understands (.obj, .ply).

@@ -100,4 +100,9 @@ std::size_t default_point_count(const std::string& name);
 // The stripe direction and period (in spacings) of scanner sampling, documented above.
 inline constexpr double kScannerPeriodSpacings = 20.0;
 
+// Scanner sampling's probability of keeping a point drawn at p, for stripes of period
+// kScannerPeriodSpacings x spacing across d = (1,1,1)/sqrt(3): from 1/3 to 1. Shared by
+// generate_shape and sample_mesh (mesh_sample.hpp).
+double scanner_acceptance(const Vec3& p, double spacing);
+
 }  // namespace sharplines

@@ -51,8 +51,10 @@ struct Adjacency {
 // `entries` as an Adjacency offset; throws std::length_error when it does not fit.
 std::uint32_t adjacency_offset(std::uint64_t entries);
 
-// What kind of feature a line follows: a sharp crease, or the border of an open scan.
-enum class CurveKind : std::uint8_t { sharp = 0, border = 1 };
+// What kind of feature a line follows: a sharp crease, the border of an open scan, or (in
+// ground truth only) a shallow crease that scoring neither rewards nor penalises: a mesh
+// edge between --ambiguous-angle and --sharp-angle (`sharplines sample`).
+enum class CurveKind : std::uint8_t { sharp = 0, border = 1, ambiguous = 2 };
 
 const char* to_string(CurveKind kind);
 
@@ -71,8 +73,9 @@ struct Curves {
   // files record it so the evaluator can pick its tolerance.
   double spacing = 0.0;
 
-  // Total length of all curves (closing segments included).
+  // Total length of all curves (closing segments included), or of those of one kind.
   double length() const;
+  double length(CurveKind kind) const;
   // Number of line segments (closing segments included).
   std::size_t segment_count() const;
 };

@@ -6,7 +6,14 @@
 
 namespace sharplines {
 
-const char* to_string(CurveKind kind) { return kind == CurveKind::border ? "border" : "sharp"; }
+const char* to_string(CurveKind kind) {
+  switch (kind) {
+    case CurveKind::border: return "border";
+    case CurveKind::ambiguous: return "ambiguous";
+    case CurveKind::sharp: break;
+  }
+  return "sharp";
+}
 
 std::uint32_t adjacency_offset(std::uint64_t entries) {
   if (entries > std::numeric_limits<std::uint32_t>::max())
@@ -28,14 +35,28 @@ WorkingPoints WorkingPoints::from(const PointCloud& cloud) {
   return w;
 }
 
+namespace {
+
+double curve_length(const std::vector<Vec3>& positions, const Curve& c) {
+  double total = 0.0;
+  for (std::size_t i = 1; i < c.vertices.size(); ++i)
+    total += (positions[c.vertices[i]] - positions[c.vertices[i - 1]]).norm();
+  if (c.closed && c.vertices.size() > 2) total += (positions[c.vertices.front()] - positions[c.vertices.back()]).norm();
+  return total;
+}
+
+}  // namespace
+
 double Curves::length() const {
   double total = 0.0;
-  for (const Curve& c : curves) {
-    for (std::size_t i = 1; i < c.vertices.size(); ++i)
-      total += (positions[c.vertices[i]] - positions[c.vertices[i - 1]]).norm();
-    if (c.closed && c.vertices.size() > 2)
-      total += (positions[c.vertices.front()] - positions[c.vertices.back()]).norm();
-  }
+  for (const Curve& c : curves) total += curve_length(positions, c);
+  return total;
+}
+
+double Curves::length(CurveKind kind) const {
+  double total = 0.0;
+  for (const Curve& c : curves)
+    if (c.kind == kind) total += curve_length(positions, c);
   return total;
 }
 

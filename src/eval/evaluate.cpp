@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 namespace sharplines {
@@ -52,8 +53,9 @@ std::vector<Segment> points_as_segments(const std::vector<Vec3>& points) {
 
 // One direction of the comparison: how much of `from` lies within T of `to`.
 struct Side {
-  double weight = 0;         // total length (or number of points)
+  double weight = 0;         // total length (or number of points), `excluded` left out
   double within = 0;         // of it, within T
+  double excluded = 0;       // length (or points) on an ambiguous crease only: not scored
   double weighted_sum = 0;   // sum of weight x distance
   double max_distance = 0;
 
@@ -61,9 +63,19 @@ struct Side {
   double mean() const { return weight > 0 ? weighted_sum / weight : 0.0; }
 };
 
+// A sample's distance to `to`, or nothing when it is not scored: farther than T from `to`
+// but within T of an ambiguous crease (`ambiguous` may be null).
+std::optional<double> scored_distance(const Vec3& q, SegmentIndex& to, SegmentIndex* ambiguous, double tolerance) {
+  const double d = to.distance(q);
+  if (d > tolerance && ambiguous && ambiguous->distance(q) <= tolerance) return std::nullopt;
+  return d;
+}
+
 // Samples `from` at the midpoints of pieces <= step (each weighted by its length, so the
 // shares are exact length shares) and at its vertices (weight 0: for the maximum only).
-Side measure(const std::vector<Segment>& from, SegmentIndex& to, double tolerance, double step) {
+// Samples on an ambiguous crease only count in `excluded`, not in the shares or distances.
+Side measure(const std::vector<Segment>& from, SegmentIndex& to, double tolerance, double step,
+             SegmentIndex* ambiguous = nullptr) {
   Side side;
   double samples = 0;
   for (const Segment& s : from) samples += std::ceil(s.d.norm() / step) + 1;
@@ -71,7 +83,12 @@ Side measure(const std::vector<Segment>& from, SegmentIndex& to, double toleranc
     throw InputError("", "tolerance " + std::to_string(tolerance) + " is too small for these lines (more than " +
                              std::to_string(std::int64_t(kMaxSamples)) + " samples)");
   auto visit = [&](const Vec3& q, double w) {
-    const double d = to.distance(q);
+    const std::optional<double> scored = scored_distance(q, to, ambiguous, tolerance);
+    if (!scored) {
+      side.excluded += w;
+      return;
+    }
+    const double d = *scored;
     side.weight += w;
     if (d <= tolerance) side.within += w;
     if (w > 0) side.weighted_sum += w * d;  // 0 x inf would be NaN
@@ -89,10 +106,15 @@ Side measure(const std::vector<Segment>& from, SegmentIndex& to, double toleranc
   return side;
 }
 
-Side measure_points(const std::vector<Vec3>& points, SegmentIndex& to, double tolerance) {
+Side measure_points(const std::vector<Vec3>& points, SegmentIndex& to, double tolerance, SegmentIndex* ambiguous) {
   Side side;
   for (const Vec3& q : points) {
-    const double d = to.distance(q);
+    const std::optional<double> scored = scored_distance(q, to, ambiguous, tolerance);
+    if (!scored) {
+      side.excluded += 1;
+      continue;
+    }
+    const double d = *scored;
     side.weight += 1;
     if (d <= tolerance) side.within += 1;
     side.weighted_sum += d;
@@ -107,6 +129,25 @@ void finish(EvalResult& r, const Side& pred_to_gt, const Side& gt_to_pred) {
   r.f1 = r.precision + r.recall > 0 ? 2 * r.precision * r.recall / (r.precision + r.recall) : 0.0;
   r.chamfer = 0.5 * (pred_to_gt.mean() + gt_to_pred.mean());
   r.hausdorff = std::max(pred_to_gt.max_distance, gt_to_pred.max_distance);
+  const double all = pred_to_gt.weight + pred_to_gt.excluded;
+  r.ambiguous_share = all > 0 ? pred_to_gt.excluded / all : 0.0;
+}
+
+// The GT curves scored (of kind `which`, or all but the ambiguous ones) and the ambiguous
+// ones that mark where predictions are not scored (none when `which` asks for them).
+struct GtGroups {
+  Curves scored, ambiguous;
+};
+
+GtGroups split_gt(const Curves& gt, const std::optional<CurveKind>& which) {
+  GtGroups g;
+  g.scored.positions = g.ambiguous.positions = gt.positions;
+  g.scored.spacing = g.ambiguous.spacing = gt.spacing;
+  for (const Curve& c : gt.curves) {
+    if (which ? c.kind == *which : c.kind != CurveKind::ambiguous) g.scored.curves.push_back(c);
+    else if (c.kind == CurveKind::ambiguous) g.ambiguous.curves.push_back(c);
+  }
+  return g;
 }
 
 }  // namespace
@@ -134,8 +175,8 @@ EvalResult evaluate_curves(const Curves& predicted_all, const Curves& gt_all, co
   r.tolerance = resolve_tolerance(gt_all, options);
   validate(predicted_all, "prediction");
   validate(gt_all, "ground truth");
-  const Curves selected = options.which ? select_kind(gt_all, *options.which) : Curves{};
-  const Curves& gt = options.which ? selected : gt_all;
+  const GtGroups groups = split_gt(gt_all, options.which);
+  const Curves& gt = groups.scored;
   // A per-kind score takes the prediction's curves of that kind only (else border lines
   // would count as false positives against the sharp ground truth).
   const Curves pred_selected = options.which ? select_kind(predicted_all, *options.which) : Curves{};
@@ -143,11 +184,14 @@ EvalResult evaluate_curves(const Curves& predicted_all, const Curves& gt_all, co
   const double step = r.tolerance / 4;
 
   SegmentIndex gt_index(segments_of(gt), r.tolerance, step, kMaxSamples);
+  SegmentIndex ambiguous_index(segments_of(groups.ambiguous), r.tolerance, step, kMaxSamples);
   SegmentIndex pred_index(segments_of(predicted), r.tolerance, step, kMaxSamples);
-  const Side pred_to_gt = measure(pred_index.segments(), gt_index, r.tolerance, step);
+  const Side pred_to_gt = measure(pred_index.segments(), gt_index, r.tolerance, step,
+                                  ambiguous_index.empty() ? nullptr : &ambiguous_index);
   const Side gt_to_pred = measure(gt_index.segments(), pred_index, r.tolerance, step);
   finish(r, pred_to_gt, gt_to_pred);
-  r.predicted_length = pred_to_gt.weight;
+  r.predicted_length = pred_to_gt.weight + pred_to_gt.excluded;
+  r.ambiguous_length = pred_to_gt.excluded;
   r.gt_length = gt_to_pred.weight;
   r.predicted = graph_stats(predicted);
   r.ground_truth = graph_stats(gt);
@@ -162,16 +206,19 @@ EvalResult evaluate_points(const std::vector<Vec3>& sharp_points, const Curves& 
   validate(gt_all, "ground truth");
   for (const Vec3& p : sharp_points)
     if (!p.allFinite()) throw InputError("", "prediction has a non-finite point");
-  const Curves selected = options.which ? select_kind(gt_all, *options.which) : Curves{};
-  const Curves& gt = options.which ? selected : gt_all;
+  const GtGroups groups = split_gt(gt_all, options.which);
+  const Curves& gt = groups.scored;
   const double step = r.tolerance / 4;
 
   SegmentIndex gt_index(segments_of(gt), r.tolerance, step, kMaxSamples);
+  SegmentIndex ambiguous_index(segments_of(groups.ambiguous), r.tolerance, step, kMaxSamples);
   SegmentIndex point_index(points_as_segments(sharp_points), r.tolerance, step, kMaxSamples);
-  const Side pred_to_gt = measure_points(sharp_points, gt_index, r.tolerance);
+  const Side pred_to_gt = measure_points(sharp_points, gt_index, r.tolerance,
+                                         ambiguous_index.empty() ? nullptr : &ambiguous_index);
   const Side gt_to_pred = measure(gt_index.segments(), point_index, r.tolerance, step);
   finish(r, pred_to_gt, gt_to_pred);
   r.predicted_points = sharp_points.size();
+  r.ambiguous_points = static_cast<std::size_t>(pred_to_gt.excluded);
   r.gt_length = gt_to_pred.weight;
   r.ground_truth = graph_stats(gt);
   return r;

@@ -1,4 +1,4 @@
-// Line files: OBJ (`v`, then `l` lines grouped under `g sharp` / `g border`) and PLY (vertex
+// Line files: OBJ (`v`, then `l` lines grouped under `g sharp` / `g border` / `g ambiguous`) and PLY (vertex
 // element + edge element with a `kind` per edge).
 #include "io/io_util.hpp"
 #include "io/ply_format.hpp"
@@ -36,7 +36,7 @@ std::string curves_obj(const Curves& curves) {
     append_double(out, p.z());
     out += '\n';
   }
-  for (CurveKind kind : {CurveKind::sharp, CurveKind::border}) {
+  for (CurveKind kind : {CurveKind::sharp, CurveKind::border, CurveKind::ambiguous}) {
     bool any = false;
     for (const Curve& c : curves.curves) any = any || (c.kind == kind && !c.vertices.empty());
     if (!any) continue;
@@ -108,19 +108,6 @@ std::uint32_t obj_index(std::string_view token, std::size_t vertices_so_far,
   return static_cast<std::uint32_t>(zero_based);
 }
 
-std::vector<std::string_view> words_of(std::string_view line) {
-  std::vector<std::string_view> w;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
-    std::size_t j = i;
-    while (j < line.size() && line[j] != ' ' && line[j] != '\t') ++j;
-    if (j > i) w.push_back(line.substr(i, j - i));
-    i = j;
-  }
-  return w;
-}
-
 Curves read_curves_obj(std::string_view data, const std::string& file) {
   Curves out;
   CurveKind kind = CurveKind::sharp;
@@ -133,7 +120,7 @@ Curves read_curves_obj(std::string_view data, const std::string& file) {
     pos = eol + 1;
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    const std::vector<std::string_view> w = words_of(line);
+    const std::vector<std::string_view> w = split_words(line);
     if (w.empty()) continue;
     const std::string where = "line " + std::to_string(line_no) + ": ";
     if (w[0] == "#") {
@@ -146,7 +133,10 @@ Curves read_curves_obj(std::string_view data, const std::string& file) {
         throw InputError(file, where + "expected 'v x y z'");
       out.positions.push_back(p);
     } else if (w[0] == "g") {
-      kind = (w.size() >= 2 && w[1] == "border") ? CurveKind::border : CurveKind::sharp;
+      kind = w.size() < 2         ? CurveKind::sharp
+             : w[1] == "border"    ? CurveKind::border
+             : w[1] == "ambiguous" ? CurveKind::ambiguous
+                                   : CurveKind::sharp;
     } else if (w[0] == "l") {
       Curve c;
       c.kind = kind;
@@ -167,7 +157,7 @@ Curves read_curves_ply(std::string_view data, const std::string& file) {
   const PlyHeader h = parse_ply_header(data, file);
   Curves out;
   for (const std::string& c : h.comments) {
-    const std::vector<std::string_view> w = words_of(c);
+    const std::vector<std::string_view> w = split_words(c);
     if (w.size() >= 2 && w[0] == "spacing" && !parse_double(w[1], out.spacing))
       throw InputError(file, "bad spacing comment '" + c + "'");
   }
@@ -202,7 +192,10 @@ Curves read_curves_ply(std::string_view data, const std::string& file) {
         throw InputError(file, "edge " + std::to_string(r) + " has a vertex index out of range");
     const auto a = static_cast<std::uint32_t>(row[0]);
     const auto b = static_cast<std::uint32_t>(row[1]);
-    const CurveKind kind = (kind_col >= 0 && row[2] == 1) ? CurveKind::border : CurveKind::sharp;
+    const CurveKind kind = kind_col < 0   ? CurveKind::sharp
+                           : row[2] == 1 ? CurveKind::border
+                           : row[2] == 2 ? CurveKind::ambiguous
+                                         : CurveKind::sharp;
     if (run && !run->closed && run->kind == kind && run->vertices.back() == a) {
       if (b == run->vertices.front() && run->vertices.size() >= 3) run->closed = true;
       else run->vertices.push_back(b);

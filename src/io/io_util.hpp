@@ -5,6 +5,7 @@
 #include "sharplines/atomic_file.hpp"
 #include "sharplines/error.hpp"
 #include "sharplines/io.hpp"
+#include "sharplines/mesh.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -45,6 +46,20 @@ FileBuffer read_whole_file(const std::filesystem::path& path);
 
 // Lower-case extension with its dot (".ply"), or "" when there is none.
 std::string lower_extension(const std::filesystem::path& path);
+
+// The words of one line, split at spaces and tabs.
+inline std::vector<std::string_view> split_words(std::string_view line) {
+  std::vector<std::string_view> words;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+    std::size_t j = i;
+    while (j < line.size() && line[j] != ' ' && line[j] != '\t') ++j;
+    if (j > i) words.push_back(line.substr(i, j - i));
+    i = j;
+  }
+  return words;
+}
 
 // Parses a whole token as a double (accepts a leading '+', nan and inf). False on failure.
 inline bool parse_double(std::string_view token, double& out) {
@@ -118,5 +133,8 @@ RawPoints read_text_points(std::string_view data, const std::string& file,
                            const ReadOptions& options);
 RawPoints read_obj_points(std::string_view data, const std::string& file,
                           const ReadOptions& options);
+
+// read_mesh on a file's bytes; `ext` (".off" ".stl" ".obj" ".ply") picks the format.
+TriangleMesh read_mesh_bytes(std::string_view data, const std::string& file, std::string_view ext);
 
 }  // namespace sharplines::io_detail

@@ -26,19 +26,6 @@ bool parse_type(std::string_view s, PlyType& t) {
   return false;
 }
 
-std::vector<std::string_view> split_words(std::string_view line) {
-  std::vector<std::string_view> words;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
-    std::size_t j = i;
-    while (j < line.size() && line[j] != ' ' && line[j] != '\t') ++j;
-    if (j > i) words.push_back(line.substr(i, j - i));
-    i = j;
-  }
-  return words;
-}
-
 double load_binary(PlyType t, const char* p, bool swap) {
   switch (t) {
     case PlyType::i8: return static_cast<double>(static_cast<std::int8_t>(*p));
@@ -148,6 +135,44 @@ std::string truncated(const PlyElement& e, const std::string& noun, std::uint64_
                       bool at_most) {
   return "truncated: header says " + std::to_string(e.count) + " " + noun + ", data holds " +
          (at_most ? "at most " : "") + std::to_string(held);
+}
+
+// Moves `w` past the elements stored before element `element`.
+void skip_elements_before(Walker& w, const PlyHeader& header, std::size_t element, const std::string& file) {
+  for (std::size_t i = 0; i < element; ++i) {
+    const PlyElement& e = header.elements[i];
+    if (e.properties.empty()) continue;  // rows without properties take no bytes
+    const std::vector<int> none(e.properties.size(), -1);
+    // In ascii the last value needs no separator after it, hence the + 1.
+    const std::uint64_t min_bytes = min_row_bytes(e, w.ascii());
+    const std::uint64_t room = w.remaining() + (w.ascii() ? 1 : 0);
+    if (min_bytes > 0 && e.count > room / min_bytes)
+      throw InputError(file, truncated(e, "'" + e.name + "' rows", room / min_bytes, true));
+    bool fixed = !w.ascii();
+    std::uint64_t stride = 0;
+    for (const PlyProperty& p : e.properties) {
+      fixed = fixed && !p.is_list;
+      stride += ply_type_size(p.type);
+    }
+    if (fixed) {
+      w.advance(static_cast<std::size_t>(e.count * stride));  // bounded by the check above
+      continue;
+    }
+    for (std::uint64_t r = 0; r < e.count; ++r)
+      if (!read_row(w, e, none, nullptr, file)) throw InputError(file, truncated(e, "'" + e.name + "' rows", r, false));
+  }
+}
+
+// Refuses, before anything is allocated, a row count the remaining data cannot hold or
+// above the limit (the checks read_ply_element makes, for an element with lists).
+void check_row_count(const Walker& w, const PlyElement& e, std::uint64_t max_rows, const std::string& file,
+                     const std::string& noun) {
+  const std::uint64_t min_bytes = min_row_bytes(e, w.ascii());
+  const std::uint64_t can_hold = min_bytes == 0 ? e.count : (w.remaining() + (w.ascii() ? 1 : 0)) / min_bytes;
+  if (e.count > can_hold) throw InputError(file, truncated(e, noun, can_hold, true));
+  if (e.count > max_rows)
+    throw InputError(file, "header says " + std::to_string(e.count) + " " + noun +
+                               ", more than the limit of " + std::to_string(max_rows));
 }
 
 }  // namespace
@@ -266,29 +291,7 @@ void decode_ply_element(const PlyHeader& header, std::string_view data, std::siz
                         const std::vector<int>& columns, std::uint64_t max_rows,
                         const std::string& file, const std::string& noun, PlyRowSink& sink) {
   Walker w(header, data, file);
-  // Skip the elements stored before the wanted one.
-  for (std::size_t i = 0; i < element; ++i) {
-    const PlyElement& e = header.elements[i];
-    if (e.properties.empty()) continue;  // rows without properties take no bytes
-    const std::vector<int> none(e.properties.size(), -1);
-    // In ascii the last value needs no separator after it, hence the + 1.
-    const std::uint64_t min_bytes = min_row_bytes(e, w.ascii());
-    const std::uint64_t room = w.remaining() + (w.ascii() ? 1 : 0);
-    if (min_bytes > 0 && e.count > room / min_bytes)
-      throw InputError(file, truncated(e, "'" + e.name + "' rows", room / min_bytes, true));
-    bool fixed = !w.ascii();
-    std::uint64_t stride = 0;
-    for (const PlyProperty& p : e.properties) {
-      fixed = fixed && !p.is_list;
-      stride += ply_type_size(p.type);
-    }
-    if (fixed) {
-      w.advance(static_cast<std::size_t>(e.count * stride));  // bounded by the check above
-      continue;
-    }
-    for (std::uint64_t r = 0; r < e.count; ++r)
-      if (!read_row(w, e, none, nullptr, file)) throw InputError(file, truncated(e, "'" + e.name + "' rows", r, false));
-  }
+  skip_elements_before(w, header, element, file);
 
   const PlyElement& e = header.elements[element];
   const std::size_t width = columns.size();
@@ -296,8 +299,6 @@ void decode_ply_element(const PlyHeader& header, std::string_view data, std::siz
   std::vector<int> slot(e.properties.size(), -1);
   for (std::size_t c = 0; c < columns.size(); ++c) slot[static_cast<std::size_t>(columns[c])] = static_cast<int>(c);
 
-  const std::uint64_t min_bytes = min_row_bytes(e, w.ascii());
-  const std::uint64_t can_hold = min_bytes == 0 ? e.count : (w.remaining() + (w.ascii() ? 1 : 0)) / min_bytes;
   bool fixed = !w.ascii();
   std::uint64_t stride = 0;
   for (const PlyProperty& p : e.properties) {
@@ -306,10 +307,7 @@ void decode_ply_element(const PlyHeader& header, std::string_view data, std::siz
   }
   if (fixed && stride > 0 && e.count > w.remaining() / stride)
     throw InputError(file, truncated(e, noun, w.remaining() / stride, false));
-  if (e.count > can_hold) throw InputError(file, truncated(e, noun, can_hold, true));
-  if (e.count > max_rows)
-    throw InputError(file, "header says " + std::to_string(e.count) + " " + noun +
-                               ", more than the limit of " + std::to_string(max_rows));
+  check_row_count(w, e, max_rows, file, noun);
 
   sink.begin(e.count);
   if (fixed) {
@@ -333,6 +331,44 @@ void decode_ply_element(const PlyHeader& header, std::string_view data, std::siz
   for (std::uint64_t r = 0; r < e.count; ++r) {
     if (!read_row(w, e, slot, values.data(), file)) throw InputError(file, truncated(e, noun, r, false));
     sink.row(r, values.data());
+  }
+}
+
+void decode_ply_list(const PlyHeader& header, std::string_view data, std::size_t element, int list,
+                     std::uint64_t max_rows, const std::string& file, const std::string& noun,
+                     PlyListSink& sink) {
+  Walker w(header, data, file);
+  skip_elements_before(w, header, element, file);
+  const PlyElement& e = header.elements[element];
+  check_row_count(w, e, max_rows, file, noun);
+  sink.begin(e.count);
+  std::vector<double> items;
+  for (std::uint64_t r = 0; r < e.count; ++r) {
+    for (std::size_t p = 0; p < e.properties.size(); ++p) {
+      const PlyProperty& prop = e.properties[p];
+      double v;
+      bool ok = true;
+      if (!prop.is_list) {
+        ok = w.skip(prop.type, 1);
+      } else {
+        ok = w.next(prop.count_type, v);
+        if (ok && (!(v >= 0) || !(v < 18446744073709551616.0) || v != static_cast<double>(static_cast<std::uint64_t>(v))))
+          throw InputError(file, "bad list length in element '" + e.name + "'");
+        const auto n = ok ? static_cast<std::uint64_t>(v) : 0;
+        if (ok && static_cast<int>(p) != list) {
+          ok = w.skip(prop.type, n);
+        } else if (ok) {
+          // Each item takes at least one byte (binary) or two (ascii): a length past the
+          // data is a truncation, found before allocating for it.
+          if (n > w.remaining() / (w.ascii() ? 1 : ply_type_size(prop.type)) + 1)
+            throw InputError(file, truncated(e, noun, r, false));
+          items.resize(static_cast<std::size_t>(n));
+          for (std::size_t k = 0; k < items.size() && ok; ++k) ok = w.next(prop.type, items[k]);
+        }
+      }
+      if (!ok) throw InputError(file, truncated(e, noun, r, false));
+    }
+    sink.row(r, items.data(), items.size());
   }
 }
 

@@ -64,6 +64,21 @@ void decode_ply_element(const PlyHeader& header, std::string_view data, std::siz
                         const std::vector<int>& columns, std::uint64_t max_rows,
                         const std::string& file, const std::string& noun, PlyRowSink& sink);
 
+// Receives the rows of one list property (a face's vertex_indices): begin(rows) once, then
+// row(i, items, n) for each row, the n items decoded to double.
+class PlyListSink {
+ public:
+  virtual ~PlyListSink() = default;
+  virtual void begin(std::uint64_t rows) = 0;
+  virtual void row(std::uint64_t i, const double* items, std::size_t n) = 0;
+};
+
+// Decodes list property `list` of element `element` (skipping the elements before it and
+// the element's other properties), with the same checks as read_ply_element.
+void decode_ply_list(const PlyHeader& header, std::string_view data, std::size_t element, int list,
+                     std::uint64_t max_rows, const std::string& file, const std::string& noun,
+                     PlyListSink& sink);
+
 // Decodes element `element` (skipping the elements stored before it), keeping the scalar
 // properties whose indices are in `columns`, in that order. Refuses, before allocating, a
 // count above max_rows or larger than the data could hold; a short file is "truncated:

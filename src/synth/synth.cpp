@@ -40,12 +40,6 @@ std::string format_number(double v) {
   return buf;
 }
 
-// Acceptance probability of scanner sampling: stripes across d = (1,1,1)/sqrt(3).
-double scanner_acceptance(const Vec3& p, double spacing) {
-  const double u = p.sum() / std::sqrt(3.0);
-  return (2.0 + std::cos(2.0 * std::numbers::pi * u / (kScannerPeriodSpacings * spacing))) / 3.0;
-}
-
 }  // namespace
 
 std::size_t default_point_count(const std::string& name) { return make_spec(name, false).default_points; }
