@@ -10,13 +10,15 @@ using sharplines::test::TempDir;
 
 namespace {
 
-// A closed square (sharp), an open polyline (border) and an open sharp line sharing a vertex.
+// A closed square (sharp), an open polyline (border), an open sharp line sharing a vertex,
+// and an ambiguous crease.
 Curves sample_curves() {
   Curves c;
   c.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.1, 0.2, 0.3}, {5e10, -1e-7, 1.0 / 3.0}};
   c.curves.push_back(Curve{{0, 1, 2, 3}, true, CurveKind::sharp});
   c.curves.push_back(Curve{{3, 4, 5}, false, CurveKind::border});
   c.curves.push_back(Curve{{5, 0}, false, CurveKind::sharp});
+  c.curves.push_back(Curve{{4, 2, 1}, false, CurveKind::ambiguous});
   c.spacing = 0.1 + 0.2;  // not exactly 0.3: must survive printing
   return c;
 }
@@ -60,9 +62,12 @@ TEST(CurvesIo, ObjLayoutHasGroupsClosingIndexAndSpacing) {
   EXPECT_NE(text.find("# spacing 0.30000000000000004\n"), std::string::npos) << text;
   const auto sharp = text.find("g sharp\nl 1 2 3 4 1\nl 6 1\n");
   const auto border = text.find("g border\nl 4 5 6\n");
+  const auto ambiguous = text.find("g ambiguous\nl 5 3 2\n");
   EXPECT_NE(sharp, std::string::npos) << text;
   EXPECT_NE(border, std::string::npos) << text;
+  EXPECT_NE(ambiguous, std::string::npos) << text;
   EXPECT_LT(sharp, border);
+  EXPECT_LT(border, ambiguous);
   EXPECT_LT(text.find("v 0 0 0\n"), sharp);
 }
 
@@ -74,9 +79,12 @@ TEST(CurvesIo, PlyHeaderDeclaresEdgesWithKindAndSpacing) {
   EXPECT_NE(header.find("format binary_little_endian 1.0\n"), std::string::npos);
   EXPECT_NE(header.find("comment spacing 0.30000000000000004\n"), std::string::npos);
   EXPECT_NE(header.find("element vertex 6\nproperty double x\nproperty double y\nproperty double z\n"), std::string::npos);
-  // 4 edges of the square (closing one included) + 2 + 1.
-  EXPECT_NE(header.find("element edge 7\nproperty int vertex1\nproperty int vertex2\nproperty uchar kind\n"), std::string::npos);
-  EXPECT_EQ(bytes.size(), header.size() + 6 * 24 + 7 * 9);
+  // 4 edges of the square (closing one included) + 2 + 1 + 2.
+  EXPECT_NE(header.find("element edge 9\nproperty int vertex1\nproperty int vertex2\nproperty uchar kind\n"), std::string::npos);
+  ASSERT_EQ(bytes.size(), header.size() + 6 * 24 + 9 * 9);
+  // The ambiguous crease's two edges come last, kind 2.
+  EXPECT_EQ(bytes[bytes.size() - 1], 2);
+  EXPECT_EQ(bytes[bytes.size() - 10], 2);
 }
 
 TEST(CurvesIo, ObjReaderHandlesNegativeIndicesGroupsAndForeignGroupNames) {
