@@ -203,7 +203,7 @@ void add_render(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand("render", "Draw a cloud and its feature lines into a PNG (software renderer)");
   cmd->add_option("input", a->input, "Point file (.ply .xyz .txt .csv .pcd .obj)")->required();
-  cmd->add_option("--lines", a->lines, "Lines to draw over the points (.obj or .ply); sharp red, border blue");
+  cmd->add_option("--lines", a->lines, "Lines to draw over the points (.obj or .ply); sharp red, border blue, ambiguous orange");
   cmd->add_option("--labels", a->labels, "Segmented points from detect/segment --labels (.ply): colour by cluster, shade by normal");
   cmd->add_option("-o,--output", a->output, "PNG to write")->required();
   cmd->add_option("--view", a->view, "iso, front, back, left, right, top, bottom, or AZ,EL in degrees (default iso)");

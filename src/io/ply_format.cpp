@@ -358,8 +358,8 @@ void decode_ply_list(const PlyHeader& header, std::string_view data, std::size_t
         if (ok && static_cast<int>(p) != list) {
           ok = w.skip(prop.type, n);
         } else if (ok) {
-          // Each item takes at least one byte (binary) or two (ascii): a length past the
-          // data is a truncation, found before allocating for it.
+          // Each item takes at least its size (binary) or one byte (ascii): a length past
+          // the data is a truncation, found before allocating for it.
           if (n > w.remaining() / (w.ascii() ? 1 : ply_type_size(prop.type)) + 1)
             throw InputError(file, truncated(e, noun, r, false));
           items.resize(static_cast<std::size_t>(n));

@@ -229,7 +229,10 @@ Image render(const Scene& scene, const RenderOptions& o, const Camera& cam) {
   }
   for (std::size_t k = 0; k < coverage.size(); ++k) {
     if (coverage[k] <= 0) continue;
-    const Rgb& lc = kind[k] == static_cast<std::uint8_t>(CurveKind::border) ? o.border_colour : o.sharp_colour;
+    const auto line_kind = static_cast<CurveKind>(kind[k]);
+    const Rgb& lc = line_kind == CurveKind::border      ? o.border_colour
+                    : line_kind == CurveKind::ambiguous ? o.ambiguous_colour
+                                                        : o.sharp_colour;
     for (int ch = 0; ch < 3; ++ch) {
       std::uint8_t& v = image.rgb[k * 3 + ch];
       v = static_cast<std::uint8_t>(std::lround(v + (lc[ch] - v) * static_cast<double>(coverage[k])));
