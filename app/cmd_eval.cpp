@@ -41,6 +41,9 @@ void print_json(const EvalArgs& a, const EvalResult& r) {
                       {"f1", r.f1},
                       {"chamfer", distance(r.chamfer)},
                       {"hausdorff", distance(r.hausdorff)},
+                      {"spacing", r.spacing},
+                      {"chamfer_s", distance(r.chamfer_s)},
+                      {"hausdorff_s", distance(r.hausdorff_s)},
                       {"predicted_length", r.predicted_length},
                       {"gt_length", r.gt_length},
                       {"predicted_points", r.predicted_points},
@@ -59,6 +62,12 @@ void print_table(const EvalArgs& a, const EvalResult& r) {
   std::printf("chamfer = %.6g\n", r.chamfer);
   std::printf("hausdorff = %.6g\n", r.hausdorff);
   std::printf("tolerance = %.6g\n", r.tolerance);
+  if (r.spacing > 0) {  // the GT records s: the same distances in s
+    std::printf("spacing s = %.6g\n", r.spacing);
+    std::printf("chamfer / s = %.4g\n", r.chamfer_s);
+    std::printf("hausdorff / s = %.4g\n", r.hausdorff_s);
+    std::printf("tolerance / s = %.4g\n", r.tolerance / r.spacing);
+  }
   if (r.point_mode)
     std::printf("predicted points = %zu\n", r.predicted_points);
   else
@@ -85,7 +94,7 @@ void add_eval(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("GT", args->gt, "ground-truth lines (.obj or .ply)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--tol", args->tolerance, "distance tolerance T (default: 2 x the spacing recorded in GT)")
+  cmd->add_option("--tol", args->tolerance, "distance tolerance T (default: 2 s, s the spacing recorded in GT: mean nearest-neighbour distance)")
       ->check(CLI::Validator(
           [](std::string& text) {
             double v = 0;

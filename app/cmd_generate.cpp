@@ -62,7 +62,7 @@ void run_generate(const GenerateArgs& a) {
     if (c.closed && c.vertices.size() > 2)
       length[k] += (s.ground_truth.positions[c.vertices.front()] - s.ground_truth.positions[c.vertices.back()]).norm();
   }
-  std::printf("%s%s: %zu points, spacing %.6g, ground truth sharp %.4f (%zu curves), border %.4f (%zu curves)\n",
+  std::printf("%s%s: %zu points, spacing s %.6g (mean nearest-neighbour distance), ground truth sharp %.4f (%zu curves), border %.4f (%zu curves)\n",
               a.shape.c_str(), a.equal_radii && a.shape == "cylinders" ? " (equal radii)" : "", s.cloud.size(),
               s.spacing, length[0], count[0], length[1], count[1]);
 }
@@ -78,7 +78,7 @@ void add_generate(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "point cloud to write (.ply, x y z only)")->required();
   cmd->add_option("--gt", args->gt, "ground-truth curves to write (.obj or .ply; groups sharp and border)");
   cmd->add_option("--points", args->points, "number of points (at least 10; default: the shape's own)");
-  cmd->add_option("--noise", args->noise, "Gaussian noise along the normal, sigma in units of spacing");
+  cmd->add_option("--noise", args->noise, "Gaussian noise along the normal, sigma in s (mean nearest-neighbour distance of the clean points)");
   cmd->add_option("--seed", args->seed, "random seed (same seed, same cloud)");
   cmd->add_option("--sampling", args->sampling, "uniform, or scanner (density stripes varying 3x)");
   cmd->add_flag("--equal-radii", args->equal_radii, "cylinders: both radii 1 (the crease fades at two points)");

@@ -1,6 +1,7 @@
 // Prints a markdown table of the method's quality on the generated parts: for each shape,
-// noise level and sampling, curve precision / recall / F1 against the exact ground truth,
-// endpoints and cycles of the result, and the graph sizes per stage.
+// noise level (in s, the mean nearest-neighbour distance of the clean cloud) and sampling,
+// curve precision / recall / F1 against the exact ground truth at T = 2 s (and F1 at 1 s),
+// chamfer in s, endpoints and cycles of the result, and the graph sizes per stage.
 //
 //   quality_table [--shapes cube,cylinders] [--noise 0,0.1,0.3] [--sampling uniform,scanner]
 //                 [--smooth taubin|snap|none] [--stages]
@@ -46,8 +47,8 @@ int main(int argc, char** argv) {
   Params params;
   params.smooth = smooth == "snap" ? SmoothMethod::snap : smooth == "none" ? SmoothMethod::none : SmoothMethod::taubin;
 
-  std::printf("| shape | sampling | noise | est. noise | alpha | points | large | small | P | R | F1 | chamfer/spacing | border F1 | endpoints | cycles | curves | seconds |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| shape | sampling | noise | est. noise | alpha | points | large | small | P | R | F1 | F1 at 1 s | chamfer | border F1 | endpoints | cycles | curves | seconds |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<std::string> stage_rows;
   for (const std::string& shape : shapes)
     for (const std::string& sampling : samplings)
@@ -60,7 +61,10 @@ int main(int argc, char** argv) {
         const PipelineResult result = run_pipeline(s.cloud, params, report);
         EvalOptions eval;
         eval.which = CurveKind::sharp;
-        const EvalResult e = evaluate_curves(result.curves, s.ground_truth, eval);
+        const EvalResult e = evaluate_curves(result.curves, s.ground_truth, eval);  // T = 2 s
+        EvalOptions tight = eval;
+        tight.tolerance = s.spacing;
+        const double f1_tight = evaluate_curves(result.curves, s.ground_truth, tight).f1;
         std::string border_f1 = "-";  // only for parts with a border
         for (const Curve& c : s.ground_truth.curves)
           if (c.kind == CurveKind::border) {
@@ -70,12 +74,12 @@ int main(int argc, char** argv) {
             border_f1 = buf;
             break;
           }
-        // The estimate in units of the true spacing, beside the true noise.
-        std::printf("| %s | %s | %s | %.3f | %.1f | %zu | %zu | %zu | %.3f | %.3f | %.3f | %.3f | %s | %zu | %zu | %zu | %.2f |\n",
+        // The estimate in units of the true s, beside the true noise.
+        std::printf("| %s | %s | %s | %.3f | %.1f | %zu | %zu | %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %s | %zu | %zu | %zu | %.2f |\n",
                     shape.c_str(), sampling.c_str(), noise.c_str(), report.measure.noise / s.spacing,
                     report.measure.alpha_deg, s.cloud.size(),
                     report.segmentation.clusters_large, report.segmentation.clusters_small, e.precision,
-                    e.recall, e.f1, e.chamfer / s.spacing, border_f1.c_str(), report.lines.endpoints,
+                    e.recall, e.f1, f1_tight, e.chamfer_s, border_f1.c_str(), report.lines.endpoints,
                     report.lines.cycles, report.lines.curves, report.timings.total);
         std::fflush(stdout);
         if (stages) {

@@ -35,7 +35,7 @@ struct GraphStats {
 GraphStats graph_stats(const Curves& curves);
 
 struct EvalOptions {
-  double tolerance = 0.0;               // 0: 2 x gt.spacing
+  double tolerance = 0.0;               // 0: 2 s (s = gt.spacing, mean nearest-neighbour distance)
   // Kind scored: only the curves of that kind, on both sides (curve mode; in point mode the
   // prediction has no kinds and only the GT is filtered); nullopt: everything.
   std::optional<CurveKind> which;
@@ -48,6 +48,9 @@ struct EvalResult {
   double f1 = 0.0;
   double chamfer = 0.0;     // mean symmetric distance: (mean pred->gt + mean gt->pred) / 2
   double hausdorff = 0.0;   // max symmetric distance
+  // The same two in s, the GT's spacing (Curves::spacing, the mean nearest-neighbour
+  // distance of its cloud); spacing 0 and both 0 when the GT records none.
+  double spacing = 0.0, chamfer_s = 0.0, hausdorff_s = 0.0;
   double predicted_length = 0.0, gt_length = 0.0;
   std::size_t predicted_points = 0;     // point mode only
   GraphStats predicted;     // topology of the prediction (curve mode)
@@ -55,7 +58,7 @@ struct EvalResult {
   bool point_mode = false;  // the prediction was a set of points
 };
 
-// The tolerance `options` asks for: options.tolerance, else 2 x gt.spacing. Throws
+// The tolerance `options` asks for: options.tolerance, else 2 s (s = gt.spacing). Throws
 // InputError("", ...) when it is not a positive finite number or none can be chosen.
 double resolve_tolerance(const Curves& gt, const EvalOptions& options);
 

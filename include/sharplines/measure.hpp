@@ -16,6 +16,8 @@ struct CloudMeasure {
   double edge_median = 0;  // median length of the adjacency edges (Delaunay 1-ring edges)
   double spacing = 0;      // point spacing along the surface: edge_median without the noise's share
   double noise = 0;        // estimated Gaussian sigma of the points along the surface normal
+  double nn_spacing = 0;   // mean distance from a point to its nearest neighbour (below)
+  double s = 0;            // the same within the fitted plane: the clean cloud's s (below)
   std::size_t samples = 0; // points the estimates were taken at
 };
 
@@ -23,7 +25,19 @@ struct CloudMeasure {
 // plane through the point's 2-ring (about 19 points within 2 spacings), corrected for the
 // degrees of freedom of the fit; the median ignores the minority of points on creases. The
 // spacing is the median edge, less the noise's share of it (edge^2 = spacing^2 + 1.75 sigma^2,
-// measured).
+// measured). Every decision of the pipeline reads `spacing` (about 2.2 s) and `noise`.
+// Reported only, the unit s (spacing.hpp), over the same sampled points and their 2-rings
+// (which hold the nearest neighbour) at no extra cost; an exact KD-tree pass over all points
+// (mean_nearest_neighbour_distance) took 11 s of CPU at 1M random-order points on this
+// machine, against 1.9 s for the whole detect (docs/PERFORMANCE.md):
+//   nn_spacing  the mean distance from a point to the nearest point of its 2-ring: within 1%
+//               of mean_nearest_neighbour_distance of all points on every generated part,
+//               clean and noisy (0.992-1.003); noise makes it grow (1.24 s at 0.6 s of
+//               noise, 1.76 s at 2 s);
+//   s           the same distance taken within the plane fitted to the 2-ring, which noise
+//               along the normal does not move: an estimate of the clean cloud's s (spacing.hpp),
+//               0.98-1.01 of it on every generated part from 0 to 2 s of noise (uniform and
+//               scanner sampling; tests/pipeline/test_measure.cpp).
 // Deterministic: sampled points are every (P / max_samples)-th, rounded up.
 //
 // Inputs:  points     working points (P)

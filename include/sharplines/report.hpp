@@ -36,7 +36,16 @@ struct Report {
   } segmentation;
 
   struct Measure {               // noise.hpp: the cloud as measured, and what was done about it
-    double spacing = 0, noise = 0, noise_ratio = 0;  // in input units; ratio = noise / spacing
+    // In input units. edge_spacing: the median Delaunay edge less the noise's share (about
+    // 2.2 s), the length every decision of the pipeline is scaled by; noise_ratio = noise /
+    // edge_spacing, the quantity params.noise_threshold is compared with.
+    double edge_spacing = 0, noise = 0, noise_ratio = 0;
+    // The unit s (spacing.hpp), estimated over sampled working points, before outliers are
+    // left out (measure.hpp): nn_spacing, their mean nearest-neighbour distance as they are
+    // (grows with noise); s, the same within the local fitted plane, the clean cloud's s
+    // (within 2% from 0 to 2 s of noise); noise_s = noise / s, the noise in s. Reported
+    // only: no decision reads them.
+    double nn_spacing = 0, s = 0, noise_s = 0;
     double neighbour_angle_deg = 0;   // median angle between adjacent step-1 normals
     bool filtered = false;            // noise above the threshold: normals refitted and filtered
     int shift_rings = 0;              // rings searched for shifted fits (noise.hpp)

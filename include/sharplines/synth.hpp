@@ -45,14 +45,21 @@
 // random order. Draws until exactly `points` points are kept. The generator is
 // std::mt19937_64 with its own uniform and Box-Muller transforms, so a seed gives the same
 // cloud with any standard library.
-//   spacing  = sqrt(total surface area / points) (the same with scanner sampling).
+//   spacing  s = the mean distance from a point to its nearest neighbour in the clean cloud
+//            (mean_nearest_neighbour_distance, spacing.hpp), measured on the points before
+//            the noise: the project's one unit of length. For uniform sampling s is about
+//            0.5 sqrt(total area / points) (0.49-0.51 on these shapes).
 //   noise    after all points are drawn, each moves along its exact normal by a Gaussian
-//            of sigma = noise * spacing (so the noise-free points of a seed are the same).
+//            of sigma = noise * s (so the noise-free points of a seed are the same).
 //   scanner  each drawn point is also kept with probability
-//            (2 + cos(2 pi (p . d) / (20 spacing))) / 3, d = (1,1,1)/sqrt(3): stripes whose
-//            density varies from 1/3 to 1 (a factor of 3) with a period of 20 spacings.
-// Ground truth: every curve sampled with exact points on the curve, at most spacing/4
-// apart; curves split at junctions; corners and junctions shared as one vertex.
+//            (2 + cos(2 pi (p . d) / (20 a))) / 3, d = (1,1,1)/sqrt(3), a = sqrt(total
+//            area / points): stripes whose density varies from 1/3 to 1 (a factor of 3).
+//            The period keeps its physical length of 20 a (about 40 s), not restated in s:
+//            a must be known before the first point is drawn, s only after the last, and
+//            the scanner clouds of a seed stay the ones they were.
+// Ground truth: every curve sampled with exact points on the curve, at most s/4 apart;
+// curves split at junctions; corners and junctions shared as one vertex. It records s
+// (Curves::spacing), so `eval`'s default tolerance is 2 s.
 #pragma once
 
 #include "sharplines/types.hpp"
@@ -71,7 +78,7 @@ enum class Sampling {
 
 struct SynthOptions {
   std::size_t points = 0;      // 0: the shape's default count
-  double noise = 0.0;          // Gaussian sigma along the surface normal, in units of spacing
+  double noise = 0.0;          // Gaussian sigma along the surface normal, in s (SynthShape::spacing)
   std::uint64_t seed = 1;      // same seed, same cloud
   Sampling sampling = Sampling::uniform;
   bool equal_radii = false;    // cylinders: both radii 1 (the crease fades at two points)
@@ -82,7 +89,7 @@ struct SynthShape {
   std::vector<Vec3> normals;   // exact unit surface normal of each point (before noise)
   Curves ground_truth;         // sharp curves (kind sharp) and border curves (kind border);
                                // ground_truth.spacing == spacing
-  double spacing = 0.0;        // mean point spacing: sqrt(total area / points)
+  double spacing = 0.0;        // s: mean nearest-neighbour distance of the clean points
   std::vector<std::uint32_t> face;  // per point: the face it was sampled on (see above)
   std::vector<double> face_area;    // per face: its exact area (trimmed); sum = total area
 };
@@ -97,7 +104,8 @@ const std::vector<std::string>& shape_names();
 // The point count a shape gets when SynthOptions::points is 0. Throws like generate_shape.
 std::size_t default_point_count(const std::string& name);
 
-// The stripe direction and period (in spacings) of scanner sampling, documented above.
-inline constexpr double kScannerPeriodSpacings = 20.0;
+// The stripe period of scanner sampling, in units of sqrt(total area / points) (not of s;
+// see above).
+inline constexpr double kScannerPeriodAreaSpacings = 20.0;
 
 }  // namespace sharplines

@@ -67,7 +67,7 @@ struct Curve {
 struct Curves {
   std::vector<Vec3> positions;
   std::vector<Curve> curves;
-  // Mean point spacing of the cloud the curves belong to (0 when unknown). Ground-truth
+  // s (mean nearest-neighbour distance) of the cloud the curves belong to; 0: unknown. Ground-truth
   // files record it so the evaluator can pick its tolerance.
   double spacing = 0.0;
 

@@ -109,6 +109,14 @@ void finish(EvalResult& r, const Side& pred_to_gt, const Side& gt_to_pred) {
   r.hausdorff = std::max(pred_to_gt.max_distance, gt_to_pred.max_distance);
 }
 
+// The distances again in s, when the GT records it.
+void in_spacings(EvalResult& r, const Curves& gt) {
+  if (!(gt.spacing > 0) || !std::isfinite(gt.spacing)) return;
+  r.spacing = gt.spacing;
+  r.chamfer_s = r.chamfer / gt.spacing;
+  r.hausdorff_s = r.hausdorff / gt.spacing;
+}
+
 }  // namespace
 
 double resolve_tolerance(const Curves& gt, const EvalOptions& options) {
@@ -147,6 +155,7 @@ EvalResult evaluate_curves(const Curves& predicted_all, const Curves& gt_all, co
   const Side pred_to_gt = measure(pred_index.segments(), gt_index, r.tolerance, step);
   const Side gt_to_pred = measure(gt_index.segments(), pred_index, r.tolerance, step);
   finish(r, pred_to_gt, gt_to_pred);
+  in_spacings(r, gt_all);
   r.predicted_length = pred_to_gt.weight;
   r.gt_length = gt_to_pred.weight;
   r.predicted = graph_stats(predicted);
@@ -171,6 +180,7 @@ EvalResult evaluate_points(const std::vector<Vec3>& sharp_points, const Curves& 
   const Side pred_to_gt = measure_points(sharp_points, gt_index, r.tolerance);
   const Side gt_to_pred = measure(gt_index.segments(), point_index, r.tolerance, step);
   finish(r, pred_to_gt, gt_to_pred);
+  in_spacings(r, gt_all);
   r.predicted_points = sharp_points.size();
   r.gt_length = gt_to_pred.weight;
   r.ground_truth = graph_stats(gt);

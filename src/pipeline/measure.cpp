@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace sharplines {
@@ -27,6 +28,7 @@ CloudMeasure measure_cloud(const WorkingPoints& points, const Adjacency& adjacen
   const std::size_t stride = std::max<std::size_t>(1, (n + max_samples - 1) / std::max<std::size_t>(1, max_samples));
 
   std::vector<double> edges, residuals;
+  double nearest_sum = 0.0, tangent_sum = 0.0;
   std::vector<std::uint32_t> two_ring;
   detail::RingWalk walk;
   for (std::size_t i = 0; i < n; i += stride) {
@@ -44,9 +46,21 @@ CloudMeasure measure_cloud(const WorkingPoints& points, const Adjacency& adjacen
     // E[lambda0] = sigma^2 (m - 3) / m for m points on a plane (3 parameters fitted).
     residuals.push_back(std::max(0.0, plane.lambda[0]) * static_cast<double>(fit_points) /
                         static_cast<double>(fit_points - 3));
+    // The nearest neighbour, in space and within the fitted plane (measure.hpp).
+    double nearest2 = std::numeric_limits<double>::infinity(), tangent2 = nearest2;
+    for (std::uint32_t j : two_ring) {
+      const Eigen::Vector3d d = (points.p[j] - points.p[i]).cast<double>();
+      nearest2 = std::min(nearest2, d.squaredNorm());
+      const double along = d.dot(plane.normal);
+      tangent2 = std::min(tangent2, d.squaredNorm() - along * along);
+    }
+    nearest_sum += std::sqrt(nearest2);
+    tangent_sum += std::sqrt(std::max(tangent2, 0.0));
     ++m.samples;
   }
   m.edge_median = median(edges);
+  m.nn_spacing = m.samples > 0 ? nearest_sum / static_cast<double>(m.samples) : 0.0;
+  m.s = m.samples > 0 ? tangent_sum / static_cast<double>(m.samples) : 0.0;
   m.noise = std::sqrt(median(residuals));
   // Two independent normal offsets add 2 sigma^2 to a squared edge, but the Delaunay ring of
   // noisy points prefers the nearer of its candidates: 1.75 is the share measured on the

@@ -28,9 +28,12 @@ void adapt_step1_to_noise(const WorkingPoints& points, Step1Result& step1, const
   const detail::ThreadCount thread_count(params.threads);
   Report::Measure& out = report.measure;
   out = {};
-  out.spacing = m.spacing;
+  out.edge_spacing = m.spacing;
   out.noise = m.noise;
   out.noise_ratio = m.spacing > 0 ? m.noise / m.spacing : 0.0;
+  out.nn_spacing = m.nn_spacing;
+  out.s = m.s;
+  out.noise_s = m.s > 0 ? m.noise / m.s : 0.0;
   out.alpha_deg = params.alpha_max_deg;
   out.neighbour_angle_deg = median_neighbour_angle_deg(step1.normals, step1.adjacency);
   if (params.noise_threshold < 0 || !(out.noise_ratio > params.noise_threshold)) return;

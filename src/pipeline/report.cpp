@@ -44,9 +44,12 @@ std::string Report::to_json(int indent) const {
                        {"clusters_large", segmentation.clusters_large},
                        {"small_avg_size", segmentation.small_avg_size},
                        {"ring_avg_size", segmentation.ring_avg_size}};
-  j["measure"] = {{"spacing", measure.spacing},
+  j["measure"] = {{"edge_spacing", measure.edge_spacing},
                   {"noise", measure.noise},
                   {"noise_ratio", measure.noise_ratio},
+                  {"nn_spacing", measure.nn_spacing},
+                  {"s", measure.s},
+                  {"noise_s", measure.noise_s},
                   {"neighbour_angle_deg", measure.neighbour_angle_deg},
                   {"filtered", measure.filtered},
                   {"shift_rings", measure.shift_rings},

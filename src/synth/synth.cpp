@@ -2,6 +2,7 @@
 #include "detail.hpp"
 
 #include "sharplines/error.hpp"
+#include "sharplines/spacing.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -40,10 +41,11 @@ std::string format_number(double v) {
   return buf;
 }
 
-// Acceptance probability of scanner sampling: stripes across d = (1,1,1)/sqrt(3).
-double scanner_acceptance(const Vec3& p, double spacing) {
+// Acceptance probability of scanner sampling: stripes across d = (1,1,1)/sqrt(3), of period
+// kScannerPeriodAreaSpacings x sqrt(area / points) (known before any point is drawn).
+double scanner_acceptance(const Vec3& p, double area_spacing) {
   const double u = p.sum() / std::sqrt(3.0);
-  return (2.0 + std::cos(2.0 * std::numbers::pi * u / (kScannerPeriodSpacings * spacing))) / 3.0;
+  return (2.0 + std::cos(2.0 * std::numbers::pi * u / (kScannerPeriodAreaSpacings * area_spacing))) / 3.0;
 }
 
 }  // namespace
@@ -62,7 +64,7 @@ SynthShape generate_shape(const std::string& name, const SynthOptions& options) 
   double area = 0.0;
   for (double a : spec.face_area) area += a;
   out.face_area = spec.face_area;
-  out.spacing = std::sqrt(area / static_cast<double>(n));
+  const double area_spacing = std::sqrt(area / static_cast<double>(n));
 
   std::vector<double> cdf;  // over untrimmed patch areas; trimming is by rejection
   double sum = 0.0;
@@ -79,12 +81,14 @@ SynthShape generate_shape(const std::string& name, const SynthOptions& options) 
     const Surfel s = spec.patches[k].sample(rng);
     const int f = spec.patches[k].face(s.p);
     if (f < 0) continue;
-    if (options.sampling == Sampling::scanner && rng.uniform() >= scanner_acceptance(s.p, out.spacing)) continue;
+    if (options.sampling == Sampling::scanner && rng.uniform() >= scanner_acceptance(s.p, area_spacing)) continue;
     out.cloud.points.push_back(s.p);
     out.normals.push_back(s.n);
     out.face.push_back(static_cast<std::uint32_t>(f));
   }
-  // Noise last, so a seed's noise-free points stay the same with noise.
+  // s, on the clean points; then the noise, last, so a seed's noise-free points stay the
+  // same with noise.
+  out.spacing = mean_nearest_neighbour_distance(out.cloud.points);
   if (options.noise > 0.0) {
     const double sigma = options.noise * out.spacing;
     for (std::size_t i = 0; i < n; ++i) out.cloud.points[i] += sigma * rng.normal() * out.normals[i];

@@ -56,6 +56,15 @@ TEST(DetectCli, ReportHasEveryKeyStatsPrintsTheStagesAndStagesWritesTheSixGraphs
   for (const char* key : {"clusters_small", "clusters_large", "small_avg_size"})
     EXPECT_TRUE(j["segmentation"].contains(key)) << key;
   EXPECT_EQ(j["segmentation"]["clusters_large"], 6);
+  for (const char* key : {"edge_spacing", "noise", "noise_ratio", "nn_spacing", "s", "noise_s", "neighbour_angle_deg",
+                          "filtered", "shift_rings", "fitted_angle_deg", "filtered_angle_deg", "alpha_deg"})
+    EXPECT_TRUE(j["measure"].contains(key)) << key;
+  // The two lengths apart: s as measured within 2% of the generator's (the GT records it),
+  // the pipeline's edge spacing about 2.2 s (2.18 measured on this cube).
+  const double s = read_curves(dir / "c_gt.obj").spacing;
+  EXPECT_NEAR(j["measure"]["s"].get<double>() / s, 1.0, 0.02);
+  EXPECT_NEAR(j["measure"]["nn_spacing"].get<double>() / s, 1.0, 0.01);
+  EXPECT_NEAR(j["measure"]["edge_spacing"].get<double>() / s, 2.2, 0.1);
   for (const char* key : {"read", "order", "neighbours", "rings", "normals", "region_growing", "border", "graph", "write", "total"})
     EXPECT_TRUE(j["timings"].contains(key)) << key;
   for (const char* key : {"curves", "closed_loops", "endpoints", "junctions", "cycles", "length"})

@@ -40,9 +40,27 @@ TEST_F(EvalCli, JsonHasTheScoresAndTheGraph) {
   EXPECT_EQ(j["predicted"]["cycles"], 5);
 }
 
+TEST_F(EvalCli, DistancesAreAlsoGivenInTheSpacingTheGroundTruthRecords) {
+  // The cube's points against its edges: the mean point is far from every edge.
+  const CliResult r = run_cli("eval c.ply c.obj --json", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const double s = j["spacing"].get<double>();
+  EXPECT_EQ(s, read_curves(dir / "c.obj").spacing);
+  EXPECT_DOUBLE_EQ(j["tolerance"].get<double>(), 2 * s);
+  EXPECT_GT(j["chamfer"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(j["chamfer_s"].get<double>(), j["chamfer"].get<double>() / s);
+  EXPECT_DOUBLE_EQ(j["hausdorff_s"].get<double>(), j["hausdorff"].get<double>() / s);
+  const CliResult table = run_cli("eval c.ply c.obj", dir);
+  EXPECT_NE(table.out.find("tolerance / s = 2\n"), std::string::npos) << table.out;
+}
+
 TEST_F(EvalCli, PointCloudIsScoredInPointMode) {
   // Every cube point is a prediction: all edges are covered, most points are on faces.
-  const CliResult r = run_cli("eval c.ply c.obj --json", dir);
+  // At T = 4 s: at the default 2 s about 5% of the edges' length has no point within T
+  // (recall 0.952 measured; the expected number of points within 2 s of an edge is pi).
+  const std::string tol = std::to_string(4 * read_curves(dir / "c.obj").spacing);
+  const CliResult r = run_cli("eval c.ply c.obj --json --tol " + tol, dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["mode"], "points");

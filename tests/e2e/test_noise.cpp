@@ -1,5 +1,8 @@
 // Noisy clouds (issue: real scans): the targets that hold reliably, at default parameters.
-// The full table, noise 0 to 1 spacing, is docs/QUALITY.md (scripts/quality.sh).
+// Noise is in s (the mean nearest-neighbour distance of the clean cloud); these tests were
+// written for noise in sqrt(area / points), about 2 s, and a default tolerance of about 4 s:
+// their levels are doubled, and the robustness tests keep T = 4 s explicitly. The full
+// table, noise 0 to 1 s at T = 2 s, is docs/QUALITY.md (scripts/quality.sh).
 #include "sharplines/eval.hpp"
 #include "sharplines/noise.hpp"
 #include "sharplines/pipeline.hpp"
@@ -22,7 +25,9 @@ struct Detection {
   double spacing = 0;
 };
 
-Detection detect(const std::string& shape, double noise, Sampling sampling = Sampling::uniform, Params params = {}) {
+// tolerance_s: the evaluation tolerance in s (0: eval's default, 2 s).
+Detection detect(const std::string& shape, double noise, Sampling sampling = Sampling::uniform, Params params = {},
+                 double tolerance_s = 0) {
   SynthOptions o;
   o.noise = noise;
   o.sampling = sampling;
@@ -31,6 +36,7 @@ Detection detect(const std::string& shape, double noise, Sampling sampling = Sam
   r.result = run_pipeline(s.cloud, params, r.report);
   EvalOptions e;
   e.which = CurveKind::sharp;
+  e.tolerance = tolerance_s * s.spacing;
   r.eval = evaluate_curves(r.result.curves, s.ground_truth, e);
   r.spacing = s.spacing;
   return r;
@@ -38,10 +44,10 @@ Detection detect(const std::string& shape, double noise, Sampling sampling = Sam
 
 }  // namespace
 
-TEST(Noise, AtAThirdOfTheSpacingCubeCylindersAndLBlockAreFoundAndClosed) {
+TEST(Noise, AtSixTenthsOfSCubeCylindersAndLBlockAreFoundAndClosed) {
   for (const char* shape : {"cube", "cylinders", "lblock"}) {
     SCOPED_TRACE(shape);
-    const Detection r = detect(shape, 0.3);
+    const Detection r = detect(shape, 0.6, Sampling::uniform, {}, 4.0);
     EXPECT_TRUE(r.report.measure.filtered);
     EXPECT_GE(r.eval.f1, 0.9);
     EXPECT_EQ(r.report.lines.endpoints, 0u);
@@ -49,10 +55,11 @@ TEST(Noise, AtAThirdOfTheSpacingCubeCylindersAndLBlockAreFoundAndClosed) {
 }
 
 TEST(Noise, TheEstimateIsWithinThirtyPercentOfTheTruth) {
-  for (double noise : {0.1, 0.3, 1.0}) {
+  for (double noise : {0.2, 0.6, 2.0}) {
     SCOPED_TRACE(noise);
     const Detection r = detect("cube", noise);
     EXPECT_NEAR(r.report.measure.noise / (noise * r.spacing), 1.0, 0.3);
+    EXPECT_NEAR(r.report.measure.noise_s / noise, 1.0, 0.3);  // the same, in the s it measured
   }
 }
 
@@ -75,7 +82,10 @@ TEST(Noise, CleanCloudsTakeThePapersPathExactly) {
 TEST(Noise, ScannerSamplingMatchesUniformOnCleanParts) {
   for (const char* shape : {"cube", "cylinders", "lblock"}) {
     SCOPED_TRACE(shape);
-    EXPECT_NEAR(detect(shape, 0.0, Sampling::scanner).eval.f1, detect(shape, 0.0).eval.f1, 0.03);
+    // At T = 4 s: at 2 s the clean scanner cube scores 0.957 against 0.990 uniform (measured),
+    // its lines a little further from the edges where the stripes are sparse.
+    EXPECT_NEAR(detect(shape, 0.0, Sampling::scanner, {}, 4.0).eval.f1, detect(shape, 0.0, Sampling::uniform, {}, 4.0).eval.f1,
+                0.03);
   }
 }
 
@@ -83,27 +93,28 @@ TEST(Noise, AlphaGivenOnTheCommandLineIsUsedAsIs) {
   Params fixed;
   fixed.alpha_max_deg = 8.0;
   fixed.alpha_auto = false;
-  const Detection r = detect("cube", 0.3, Sampling::uniform, fixed);
+  const Detection r = detect("cube", 0.6, Sampling::uniform, fixed);
   EXPECT_TRUE(r.report.measure.filtered);
   EXPECT_EQ(r.report.measure.alpha_deg, 8.0);
 }
 
-TEST(Noise, OnePercentOfStrayPointsUpToTenSpacingsOffTheSurfaceCreateNoLines) {
+TEST(Noise, OnePercentOfStrayPointsUpToTwentySOffTheSurfaceCreateNoLines) {
   for (const char* shape : {"cube", "lblock"}) {
     SCOPED_TRACE(shape);
     const SynthShape s = generate_shape(shape, {});
     PointCloud stray = s.cloud;
     std::mt19937_64 rng(5);
-    std::uniform_real_distribution<double> offset(-10.0, 10.0);
+    std::uniform_real_distribution<double> offset(-20.0, 20.0);
     for (std::size_t i = 0; i < s.cloud.size() / 100; ++i) {
       const std::size_t j = rng() % s.cloud.size();
       stray.points.push_back(s.cloud.points[j] + offset(rng) * s.spacing * s.normals[j]);
     }
     Report report;
     const PipelineResult result = run_pipeline(stray, Params{}, report);
-    EXPECT_GT(report.outliers, s.cloud.size() / 200);  // those more than 1.5 spacings off
+    EXPECT_GT(report.outliers, s.cloud.size() / 200);  // those more than 1.5 x 2.2 s off
     EvalOptions e;
     e.which = CurveKind::sharp;
+    e.tolerance = 4 * s.spacing;  // robustness, at the tolerance it was written for (at 2 s: cube 0.941)
     EXPECT_GE(evaluate_curves(result.curves, s.ground_truth, e).f1, 0.95);
     EXPECT_EQ(report.lines.endpoints, 0u);
   }
@@ -123,8 +134,12 @@ TEST(Noise, HalfTheDensityOnOneSideGivesTheSameLines) {
     const PipelineResult result = run_pipeline(thinned, Params{}, report);
     EvalOptions e;
     e.which = CurveKind::sharp;
+    // At T = 4 s, as written (at 2 s: cube 0.934 against 0.960, lblock 0.943 against 0.960:
+    // the lines run a little further from the edges on the thin side).
+    e.tolerance = 4 * s.spacing;
     const EvalResult thin = evaluate_curves(result.curves, s.ground_truth, e);
-    EXPECT_GE(thin.f1, detect(shape, 0.0).eval.f1 - 0.03) << "P " << thin.precision << " R " << thin.recall;
+    EXPECT_GE(thin.f1, detect(shape, 0.0, Sampling::uniform, {}, 4.0).eval.f1 - 0.03)
+        << "P " << thin.precision << " R " << thin.recall;
     EXPECT_EQ(report.lines.endpoints, 0u);
     EXPECT_EQ(report.outliers, 0u);
   }
@@ -132,7 +147,7 @@ TEST(Noise, HalfTheDensityOnOneSideGivesTheSameLines) {
 
 TEST(Noise, TheSegmentationFindsTheSixFacesOfANoisyCube) {
   SynthOptions o;
-  o.noise = 0.3;
+  o.noise = 0.6;
   const SynthShape s = generate_shape("cube", o);
   const WorkingPoints points = WorkingPoints::from(s.cloud);
   Report report;
@@ -154,11 +169,11 @@ namespace {
 // A noisy open cube with stray points and copies: every stage past step 1 runs on it.
 PointCloud noisy_opencube_with_strays_and_copies() {
   SynthOptions o;
-  o.noise = 0.3;
+  o.noise = 0.6;
   o.points = 6000;
   const SynthShape s = generate_shape("opencube", o);
   PointCloud cloud = s.cloud;
-  for (std::size_t i = 0; i < 50; ++i) cloud.points.push_back(s.cloud.points[i * 7] + 6.0 * s.spacing * s.normals[i * 7]);
+  for (std::size_t i = 0; i < 50; ++i) cloud.points.push_back(s.cloud.points[i * 7] + 12.0 * s.spacing * s.normals[i * 7]);
   for (std::size_t i = 0; i < 100; ++i) cloud.points.push_back(s.cloud.points[i * 3]);
   return cloud;
 }
@@ -212,10 +227,10 @@ TEST(Noise, ShuffledInputGivesTheSameLinesAndLabels) {
   EXPECT_EQ(differ, 0u);
 }
 
-TEST(Noise, AtOneSpacingTheLinesAreStillMostlyThere) {
+TEST(Noise, AtTwoSTheLinesAreStillMostlyThere) {
   for (const char* shape : {"cube", "cylinders", "lblock"}) {
     SCOPED_TRACE(shape);
-    const Detection r = detect(shape, 1.0);
+    const Detection r = detect(shape, 2.0, Sampling::uniform, {}, 4.0);
     EXPECT_GE(r.eval.f1, 0.7);
     EXPECT_EQ(r.report.lines.endpoints, 0u);
   }

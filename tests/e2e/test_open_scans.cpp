@@ -1,5 +1,5 @@
 // Open scans end to end: the border found, chained into loops of kind border and joined to
-// the sharp lines, scored per kind against the exact ground truth (2 x spacing tolerance).
+// the sharp lines, scored per kind against the exact ground truth (T = 4 s: see detect).
 #include "cli.hpp"
 
 #include "sharplines/eval.hpp"
@@ -27,8 +27,12 @@ std::size_t curves_of_kind(const Curves& c, CurveKind kind) {
   return n;
 }
 
+// Scored at T = 4 s (tolerance_s), the tolerance these tests were written for (2 x sqrt(area /
+// points)): they are about topology and finding each curve. At T = 2 s the border lines,
+// which lie 1-2 s inside the outline, score F1 0.89 (uniform) and 0.78 (scanner) on the clean
+// plane, 0.76 and 0.79 on the open cube, 0.90 on the brick (measured); that is issue 20's.
 OpenRun detect(const std::string& name, Sampling sampling = Sampling::uniform, const Params& params = {},
-               double noise = 0.0) {
+               double noise = 0.0, double tolerance_s = 4.0) {
   OpenRun r;
   SynthOptions options;
   options.sampling = sampling;
@@ -36,6 +40,7 @@ OpenRun detect(const std::string& name, Sampling sampling = Sampling::uniform, c
   r.shape = generate_shape(name, options);
   r.result = run_pipeline(r.shape.cloud, params, r.report);
   EvalOptions eval;
+  eval.tolerance = tolerance_s * r.shape.spacing;
   eval.which = CurveKind::sharp;
   r.sharp = evaluate_curves(r.result.curves, r.shape.ground_truth, eval);
   eval.which = CurveKind::border;
@@ -88,25 +93,27 @@ TEST(OpenScans, BrickFindsEveryRimFootAndBorder) {
     one.curves = {gt.curves[i]};
     EvalOptions eval;
     eval.which = gt.curves[i].kind;
+    eval.tolerance = r.sharp.tolerance;  // 4 s, as detect scores
     const EvalResult e = evaluate_curves(r.result.curves, one, eval);
     EXPECT_GE(e.recall, 0.9) << to_string(gt.curves[i].kind) << " curve " << i << " not found";
   }
 }
 
 TEST(OpenScans, NoisyOpenScansStayClosedAndKeepTheirBorder) {
-  // At 0.3 spacings of noise. The floors are the levels measured when this test was written
-  // (docs/QUALITY.md), a guard against losing ground, not a goal: the brick's faces fragment
-  // under noise and its lines are far from the noise-free 0.99.
+  // At 0.6 s of noise (the test was written for 0.3 x sqrt(area / points), about 0.6 s). The floors are the levels
+  // measured when this test was written (docs/QUALITY.md), a guard against losing ground,
+  // not a goal: the brick's faces fragment under noise and its lines are far from the
+  // noise-free 0.99.
   for (const Sampling sampling : {Sampling::uniform, Sampling::scanner}) {
-    const OpenRun cube = detect("opencube", sampling, {}, 0.3);
+    const OpenRun cube = detect("opencube", sampling, {}, 0.6);
     EXPECT_EQ(cube.report.lines.endpoints, 0u);
     EXPECT_GE(cube.sharp.f1, 0.95);
     EXPECT_GE(cube.border.f1, 0.95);
-    const OpenRun plane = detect("plane", sampling, {}, 0.3);
+    const OpenRun plane = detect("plane", sampling, {}, 0.6);
     EXPECT_EQ(plane.report.lines.endpoints, 0u);
     EXPECT_GE(plane.border.f1, 0.95);
   }
-  const OpenRun brick = detect("brick", Sampling::uniform, {}, 0.3);
+  const OpenRun brick = detect("brick", Sampling::uniform, {}, 0.6);
   EXPECT_EQ(brick.report.lines.endpoints, 0u);
   EXPECT_GE(brick.sharp.f1, 0.6);
   EXPECT_GE(brick.border.f1, 0.7);

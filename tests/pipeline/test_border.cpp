@@ -172,9 +172,9 @@ TEST(DetectBorder, ScannerSampledPlaneHasItsBorderOnlyAtTheOutline) {
   const auto border = border_of(s);
   for (std::size_t p = 0; p < plane.cloud.size(); ++p)
     if (border[p]) {
-      EXPECT_LT(to_square_outline(plane.cloud.points[p], -0.5, 0.5), 3 * plane.spacing);
+      EXPECT_LT(to_square_outline(plane.cloud.points[p], -0.5, 0.5), 6 * plane.spacing);  // spacing: s
     }
-  EXPECT_GT(count(border), static_cast<std::size_t>(4 * 0.8 / plane.spacing));
+  EXPECT_GT(count(border), static_cast<std::size_t>(4 * 0.8 / (2 * plane.spacing)));  // one per 2 s
 }
 
 TEST(DetectBorder, ClosedCubeHasNoBorder) {
@@ -197,9 +197,9 @@ TEST(DetectBorder, ShortcutsDecideAsTheFullRingDepthTest) {
     double noise;
   };
   std::size_t compared = 0, flagged = 0;
-  for (const Case& c : {Case{"opencube", Sampling::uniform, 0.0}, Case{"opencube", Sampling::uniform, 0.3},
-                        Case{"plane", Sampling::scanner, 0.3}, Case{"brick", Sampling::scanner, 0.0},
-                        Case{"cube", Sampling::uniform, 1.0}}) {
+  for (const Case& c : {Case{"opencube", Sampling::uniform, 0.0}, Case{"opencube", Sampling::uniform, 0.6},
+                        Case{"plane", Sampling::scanner, 0.6}, Case{"brick", Sampling::scanner, 0.0},
+                        Case{"cube", Sampling::uniform, 2.0}}) {  // noise in s
     SCOPED_TRACE(c.shape);
     SynthOptions options;
     options.points = 6000;
@@ -250,7 +250,7 @@ TEST(BorderLines, PlaneBorderIsOneClosedLoop) {
       EXPECT_EQ(lines.degree(v), 2u) << "vertex " << v;
       EXPECT_EQ(lines.kind[v], CurveKind::border);
       EXPECT_EQ(lines.cluster[v], -1);
-      EXPECT_LT(to_square_outline(lines.position[v] + s.points.origin, -0.5, 0.5), 2 * plane.spacing);
+      EXPECT_LT(to_square_outline(lines.position[v] + s.points.origin, -0.5, 0.5), 4 * plane.spacing);  // 4 s
     }
     EXPECT_EQ(components_and_cycles(lines), (std::pair<std::size_t, std::size_t>{1, 1}));
   }

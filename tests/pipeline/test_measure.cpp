@@ -1,6 +1,8 @@
 #include "sharplines/measure.hpp"
 
 #include "sharplines/pipeline.hpp"
+#include "sharplines/spacing.hpp"
+#include "sharplines/synth.hpp"
 
 #include <gtest/gtest.h>
 
@@ -81,5 +83,28 @@ TEST(Measure, NoEdgesGiveZeros) {
   const CloudMeasure m = measure_cloud(w, a);
   EXPECT_EQ(m.noise, 0.0);
   EXPECT_EQ(m.spacing, 0.0);
+  EXPECT_EQ(m.nn_spacing, 0.0);
+  EXPECT_EQ(m.s, 0.0);
   EXPECT_EQ(measure_cloud(WorkingPoints{}, Adjacency{}).samples, 0u);
+}
+
+
+// The unit s on generated parts (measured over all eight shapes, both samplings, noise 0 to
+// 2 s: nn_spacing 0.992-1.003 of the exact mean over all points; s 0.98-1.012 of the clean
+// cloud's s; noise / s 0.97-1.02 of the truth at 1 s of noise, 1.08 on the 12,000-point
+// brick below).
+TEST(Measure, NearestNeighbourSpacingIsTheExactOneAndSIgnoresTheNoise) {
+  for (const char* shape : {"cube", "cylinders", "brick"})
+    for (double noise : {0.0, 1.0, 2.0}) {
+      SCOPED_TRACE(std::string(shape) + " noise " + std::to_string(noise));
+      const SynthShape s = generate_shape(shape, {.points = 12'000, .noise = noise});
+      const WorkingPoints w = WorkingPoints::from(s.cloud);
+      Report report;
+      const Step1Result r = run_step1(w, Params{}, report);
+      const CloudMeasure m = measure_cloud(w, r.adjacency);
+      EXPECT_NEAR(m.nn_spacing / mean_nearest_neighbour_distance(s.cloud.points), 1.0, 0.01);
+      EXPECT_NEAR(m.s / s.spacing, 1.0, 0.03);
+      if (noise == 1.0) EXPECT_NEAR(m.noise / m.s, 1.0, 0.12);
+      if (noise > 0) EXPECT_GT(m.nn_spacing, 1.3 * s.spacing);  // noise lengthens the raw distances
+    }
 }

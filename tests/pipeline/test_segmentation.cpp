@@ -151,7 +151,7 @@ TEST(GrowRegions, AngleExactlyAtTheLimitIsAccepted) {
 // shapes (clean and noisy: many small clusters, long thin ones), with ties in variation.
 TEST(GrowRegions, UnionFindEqualsBreadthFirstGrowthOnShapes) {
   for (const char* name : {"cube", "cylinders", "lblock", "sphere"})
-    for (double noise : {0.0, 0.5}) {
+    for (double noise : {0.0, 1.0}) {  // in s
       SynthOptions o;
       o.noise = noise;
       const WorkingPoints w = WorkingPoints::from(generate_shape(name, o).cloud);

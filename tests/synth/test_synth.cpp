@@ -1,5 +1,6 @@
 // Sampling behaviour of generate_shape: determinism, exact counts, option checks, noise,
 // scanner stripes.
+#include "sharplines/spacing.hpp"
 #include "sharplines/synth.hpp"
 
 #include "sharplines/error.hpp"
@@ -78,11 +79,18 @@ TEST(Synth, GivesExactlyTheRequestedNumberOfPoints) {
   }
 }
 
-TEST(Synth, SpacingIsTheSquareRootOfAreaPerPoint) {
-  // Cube: area 6; sphere: 4 pi; scanner sampling keeps the same spacing.
-  EXPECT_NEAR(generate_shape("cube").spacing, std::sqrt(6.0 / 15'206), 1e-15);
-  EXPECT_NEAR(generate_shape("sphere", {.points = 5000}).spacing, std::sqrt(4 * std::numbers::pi / 5000), 1e-15);
-  EXPECT_EQ(generate_shape("cube", {.sampling = Sampling::scanner}).spacing, generate_shape("cube").spacing);
+TEST(Synth, SpacingIsTheMeanNearestNeighbourDistanceOfTheCleanPoints) {
+  for (Sampling sampling : {Sampling::uniform, Sampling::scanner}) {
+    const SynthShape clean = generate_shape("cube", {.sampling = sampling});
+    EXPECT_EQ(clean.spacing, mean_nearest_neighbour_distance(clean.cloud.points));
+    EXPECT_EQ(clean.ground_truth.spacing, clean.spacing);
+    // Measured before the noise: the same s with noise, on the same clean points.
+    EXPECT_EQ(generate_shape("cube", {.noise = 1.0, .sampling = sampling}).spacing, clean.spacing);
+  }
+  // Uniform random points on a surface of area A: s is about 0.5 sqrt(A / N) (measured 0.4999
+  // on the cube: its edges and corners are a small share of the points).
+  EXPECT_NEAR(generate_shape("cube").spacing / std::sqrt(6.0 / 15'206), 0.5, 0.01);
+  EXPECT_NEAR(generate_shape("sphere", {.points = 5000}).spacing / std::sqrt(4 * std::numbers::pi / 5000), 0.5, 0.015);
 }
 
 TEST(Synth, RejectsUnknownShapesAndBadOptions) {
@@ -132,7 +140,7 @@ TEST(Synth, ScannerStripesVaryTheDensityByAFactorOfThree) {
   // over the area those phases cover (measured on a fine grid, not from the points).
   const auto ratio = [](Sampling sampling) {
     const SynthShape s = generate_shape("plane", {.points = 100'000, .sampling = sampling});
-    const double period = kScannerPeriodSpacings * s.spacing;
+    const double period = kScannerPeriodAreaSpacings * std::sqrt(1.0 / 100'000);  // the plane's area is 1
     const auto phase = [period](double x, double y) {
       return std::cos(2 * std::numbers::pi * (x + y) / std::sqrt(3.0) / period);
     };

@@ -143,7 +143,7 @@ TEST(SynthGeometry, AreasAndPointSharesMatchAnalyticAreas) {
     SCOPED_TRACE(shape);
     const SynthShape s = generate_shape(shape, {.points = 60'000});
     const double total = std::accumulate(expected.begin(), expected.end(), 0.0);
-    EXPECT_NEAR(s.spacing, std::sqrt(total / 60'000), 1e-12);
+    EXPECT_NEAR(s.spacing / std::sqrt(total / 60'000), 0.5, 0.01);  // s of uniform random points
     const auto faces = faces_of(shape);
     std::vector<double> share(faces.size(), 0);
     for (const Vec3& p : s.cloud.points) share[faces_at(faces, p).at(0)] += 1.0 / s.cloud.size();
