@@ -10,7 +10,8 @@ void add_step1_options(CLI::App* cmd, Params& params) {
          "Max angle, in degrees, between normals of adjacent points of one cluster (default 8, the paper's; "
          "on noisy clouds derived from the normal noise, at most 8; given, used as is)");
   cmd->add_option("--noise-threshold", params.noise_threshold,
-                  "Noise, in spacings, above which normals are refitted and filtered (negative: never)")
+                  "Noise, in units of the median Delaunay edge less noise (report measure.edge_spacing, about 2.2 s; "
+                  "0.05 is about 0.11 s), above which normals are refitted and filtered (negative: never)")
       ->capture_default_str();
   cmd->add_option("--normal-support", params.normal_support, "Rings of the wider normal fit on noisy clouds")
       ->capture_default_str();

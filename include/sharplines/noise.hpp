@@ -1,3 +1,7 @@
+// Units here: "spacing" is measure.hpp's edge spacing (about 2.2 s) for the thresholds, and
+// sqrt(area / points) (about 2 s) for the generated parts' noise levels quoted, as measured
+// before the project took s (spacing.hpp) as its one unit; the README restates them in s.
+//
 // Step 1 on noisy clouds. The method as published assumes clean points: with Gaussian noise
 // of 0.3 spacing along the normal, adjacent 1-ring normals differ by a median 18 degrees
 // and the 8-degree region growing shatters every face (docs/QUALITY.md, first table of the

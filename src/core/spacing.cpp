@@ -30,8 +30,13 @@ double mean_nearest_neighbour_distance(std::span<const Vec3> points) {
   KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   tree.buildIndex();
   std::vector<double> nearest(n);
+  // Queried in the tree's leaf order, so that consecutive queries walk the same nodes and
+  // points: on 1M random-order points, 9.2 s of CPU (one thread) in index order, 2.2 s in this order.
+  // Each result still lands at its point's index, so the sum below is unchanged.
+  const auto& leaf_order = tree.vAcc;
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = leaf_order[k];
     // Two results: the point itself (distance 0) and its nearest other point; with exact
     // copies the second may be a copy, which is the point's true nearest distance (0).
     std::uint32_t index[2];

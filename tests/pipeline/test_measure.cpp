@@ -104,7 +104,11 @@ TEST(Measure, NearestNeighbourSpacingIsTheExactOneAndSIgnoresTheNoise) {
       const CloudMeasure m = measure_cloud(w, r.adjacency);
       EXPECT_NEAR(m.nn_spacing / mean_nearest_neighbour_distance(s.cloud.points), 1.0, 0.01);
       EXPECT_NEAR(m.s / s.spacing, 1.0, 0.03);
-      if (noise == 1.0) EXPECT_NEAR(m.noise / m.s, 1.0, 0.12);
-      if (noise > 0) EXPECT_GT(m.nn_spacing, 1.3 * s.spacing);  // noise lengthens the raw distances
+      if (noise == 1.0) {
+        EXPECT_NEAR(m.noise / m.s, 1.0, 0.12);
+      }
+      if (noise > 0) {
+        EXPECT_GT(m.nn_spacing, 1.3 * s.spacing);  // noise lengthens the raw distances
+      }
     }
 }
