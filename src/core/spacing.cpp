@@ -31,8 +31,8 @@ double mean_nearest_neighbour_distance(std::span<const Vec3> points) {
   tree.buildIndex();
   std::vector<double> nearest(n);
   // Queried in the tree's leaf order, so that consecutive queries walk the same nodes and
-  // points: on 1M random-order points, 9.2 s of CPU (one thread) in index order, 2.2 s in this order.
-  // Each result still lands at its point's index, so the sum below is unchanged.
+  // points: on 1M random-order points, 9.2 s of CPU (one thread) in index order, 2.2 s in
+  // this order. Each result still lands at its point's index: the sum below is unchanged.
   const auto& leaf_order = tree.vAcc;
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
