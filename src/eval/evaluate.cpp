@@ -150,6 +150,14 @@ GtGroups split_gt(const Curves& gt, const std::optional<CurveKind>& which) {
   return g;
 }
 
+// The distances again in s, when the GT records it.
+void in_spacings(EvalResult& r, const Curves& gt) {
+  if (!(gt.spacing > 0) || !std::isfinite(gt.spacing)) return;
+  r.spacing = gt.spacing;
+  r.chamfer_s = r.chamfer / gt.spacing;
+  r.hausdorff_s = r.hausdorff / gt.spacing;
+}
+
 }  // namespace
 
 double resolve_tolerance(const Curves& gt, const EvalOptions& options) {
@@ -190,6 +198,7 @@ EvalResult evaluate_curves(const Curves& predicted_all, const Curves& gt_all, co
                                   ambiguous_index.empty() ? nullptr : &ambiguous_index);
   const Side gt_to_pred = measure(gt_index.segments(), pred_index, r.tolerance, step);
   finish(r, pred_to_gt, gt_to_pred);
+  in_spacings(r, gt_all);
   r.predicted_length = pred_to_gt.weight + pred_to_gt.excluded;
   r.ambiguous_length = pred_to_gt.excluded;
   r.gt_length = gt_to_pred.weight;
@@ -217,6 +226,7 @@ EvalResult evaluate_points(const std::vector<Vec3>& sharp_points, const Curves& 
                                          ambiguous_index.empty() ? nullptr : &ambiguous_index);
   const Side gt_to_pred = measure(gt_index.segments(), point_index, r.tolerance, step);
   finish(r, pred_to_gt, gt_to_pred);
+  in_spacings(r, gt_all);
   r.predicted_points = sharp_points.size();
   r.ambiguous_points = static_cast<std::size_t>(pred_to_gt.excluded);
   r.gt_length = gt_to_pred.weight;

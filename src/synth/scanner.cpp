@@ -6,9 +6,9 @@
 
 namespace sharplines {
 
-double scanner_acceptance(const Vec3& p, double spacing) {
+double scanner_acceptance(const Vec3& p, double area_spacing) {
   const double u = p.sum() / std::sqrt(3.0);
-  return (2.0 + std::cos(2.0 * std::numbers::pi * u / (kScannerPeriodSpacings * spacing))) / 3.0;
+  return (2.0 + std::cos(2.0 * std::numbers::pi * u / (kScannerPeriodAreaSpacings * area_spacing))) / 3.0;
 }
 
 }  // namespace sharplines
