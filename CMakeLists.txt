@@ -22,6 +22,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# liblzf (Debian's liblzf-dev, no CMake or pkg-config file; its header is <liblzf/lzf.h>):
+# PCD binary_compressed. Private to sharplines_io.
+find_path(LZF_INCLUDE_DIR liblzf/lzf.h REQUIRED)
+find_library(LZF_LIBRARY lzf REQUIRED)
 
 add_library(sharplines_options INTERFACE)
 target_compile_options(sharplines_options INTERFACE -Wall -Wextra -Wpedantic)
@@ -41,6 +45,7 @@ endfunction()
 
 sharplines_component(core nanoflann::nanoflann OpenMP::OpenMP_CXX)
 sharplines_component(io sharplines_core)
+target_link_libraries(sharplines_io PRIVATE ${LZF_LIBRARY})
 sharplines_component(synth sharplines_core)
 sharplines_component(eval sharplines_io nanoflann::nanoflann)
 sharplines_component(pipeline sharplines_core nanoflann::nanoflann OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)

@@ -23,12 +23,12 @@ namespace sharplines::app {
 
 // The pipeline sheet of `--render` (app/cmd_render.cpp).
 void write_pipeline_sheet(const std::string& path, const PointCloud& cloud, const PipelineResult& result,
-                          const Report& report);
+                          const Report& report, StagedFiles& staged);
 
 namespace {
 
 struct DetectOptions {
-  std::string input, output, report, labels, stages_dir, render, smooth = "snap";
+  std::string input, output, report, labels, stages_dir, render, smooth = "snap", precision = "auto", format;
   bool stats = false, strict = false, quiet = false;
   std::uint64_t max_points = ReadOptions{}.max_points;
   Params params;
@@ -41,11 +41,12 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 // Each graph of the pipeline as a lines file, numbered in order, so a user can look at every
 // step as in the paper's Figure 3: DIR/<output stem>_1_G_all.obj ... _6_G_smooth.obj.
 void write_stage_graphs(const std::filesystem::path& dir, const PipelineResult& result, const Report& report,
-                        const std::filesystem::path& output) {
+                        const std::filesystem::path& output, OutputSet& outputs) {
   for (std::size_t i = 0; i < result.stages.size(); ++i) {
     const std::string name = output.stem().string() + "_" + std::to_string(i + 1) + "_" +
                              report.stages[i].name + output.extension().string();
-    write_curves(dir / name, to_curves(result.stages[i], result.origin));
+    outputs.check_not_input(dir / name);
+    write_curves(dir / name, to_curves(result.stages[i], result.origin), outputs.options());
   }
 }
 
@@ -65,17 +66,19 @@ void run(const DetectOptions& o) {
   params.smooth = parse_smooth_method(o.smooth);
   params.validate();
   // Refuse unusable outputs before the work, not after it.
-  check_output_file(o.output, {".obj", ".ply"});
-  if (!o.report.empty()) check_output_file(o.report, {".json"});
-  if (!o.labels.empty()) check_output_file(o.labels, {".ply"});
-  if (!o.stages_dir.empty()) check_output_folder(o.stages_dir);
-  if (!o.render.empty()) check_output_file(o.render, {".png"});
+  OutputSet outputs({o.input}, parse_precision(o.precision));
+  outputs.add_file(o.output, {".obj", ".ply", ".vtp"});
+  if (!o.report.empty()) outputs.add_file(o.report, {".json"});
+  if (!o.labels.empty()) outputs.add_file(o.labels, {".ply"});
+  if (!o.stages_dir.empty()) outputs.add_folder(o.stages_dir);
+  if (!o.render.empty()) outputs.add_file(o.render, {".png"});
 
   Report report;
   report.input_file = o.input;
   ReadOptions read_options;
   read_options.strict = o.strict;
   read_options.max_points = o.max_points;
+  read_options.format = o.format;
   ReadStats read_stats;
   auto t = std::chrono::steady_clock::now();
   const PointCloud cloud = read_points(o.input, read_options, &read_stats);
@@ -85,6 +88,7 @@ void run(const DetectOptions& o) {
     std::cerr << "sharplines: warning: " << o.input << ": dropped " << read_stats.dropped_non_finite
               << " points with NaN or infinite coordinates\n";
   check_enough_points(o.input, cloud);
+  check_k(params, cloud.size());
   check_memory(o.input, cloud.size(), params);
 
   PipelineResult result;
@@ -94,13 +98,14 @@ void run(const DetectOptions& o) {
   }
 
   t = std::chrono::steady_clock::now();
-  if (!o.stages_dir.empty()) write_stage_graphs(o.stages_dir, result, report, o.output);
-  if (!o.labels.empty()) write_points_ply(o.labels, cloud, segmentation_attributes(result.step1));
-  if (!o.render.empty()) write_pipeline_sheet(o.render, cloud, result, report);
-  write_curves(o.output, result.curves);
+  if (!o.stages_dir.empty()) write_stage_graphs(o.stages_dir, result, report, o.output, outputs);
+  if (!o.labels.empty()) write_points_ply(o.labels, cloud, segmentation_attributes(result.step1), outputs.options());
+  if (!o.render.empty()) write_pipeline_sheet(o.render, cloud, result, report, outputs.staged());
+  write_curves(o.output, result.curves, outputs.options());
   report.timings.write = seconds_since(t);
   report.timings.total = seconds_since(t0);
-  if (!o.report.empty()) write_text_file(o.report, report.to_json() + "\n");
+  if (!o.report.empty()) write_text_file(o.report, report.to_json() + "\n", &outputs.staged());
+  outputs.commit();
 
   if (o.stats) print_stats(report);
   if (!o.quiet)
@@ -115,12 +120,15 @@ void run(const DetectOptions& o) {
 void add_detect(CLI::App& app) {
   auto o = std::make_shared<DetectOptions>();
   CLI::App* cmd = app.add_subcommand("detect", "Find the closed sharp feature lines of a point cloud");
-  cmd->add_option("input", o->input, "Point file (.ply .xyz .txt .csv .pcd .obj)")->required();
-  cmd->add_option("-o,--output", o->output, "Lines file to write (.obj or .ply)")->required();
+  cmd->add_option("input", o->input, "Point file (.ply .xyz .txt .csv .asc .pts .xyzn .xyzrgb .pcd .obj)")->required();
+  cmd->add_option("--format", o->format, "Read the input as this format whatever its extension (ply, xyz, pcd, obj, ...)");
+  cmd->add_option("-o,--output", o->output, "Lines file to write (.obj, .ply or .vtp)")->required();
   cmd->add_option("--report", o->report, "Write a JSON report of the run");
   cmd->add_option("--labels", o->labels, "Write the segmented points (.ply: cluster, small, normal, colour)");
-  cmd->add_option("--stages", o->stages_dir, "Write each graph of the pipeline as a lines file into this folder");
+  cmd->add_option("--stages", o->stages_dir, "Write each graph of the pipeline as a lines file into this folder (created if missing)");
   cmd->add_option("--render", o->render, "Draw the pipeline's six panels (segmentation, G_all .. G_smooth) into this PNG");
+  cmd->add_option("--precision", o->precision, "PLY coordinates: auto (float unless it moves a point by 1e-6 of the extent), float or double")
+      ->capture_default_str();
   cmd->add_flag("--stats", o->stats, "Print vertices, edges and seconds per stage on stderr (the paper's Table 2)");
   cmd->add_flag("--strict", o->strict, "Refuse NaN or infinite coordinates instead of dropping them");
   cmd->add_flag("-q,--quiet", o->quiet, "Print nothing on success");

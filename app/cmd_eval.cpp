@@ -2,6 +2,7 @@
 #include "commands.hpp"
 
 #include "sharplines/eval.hpp"
+#include "sharplines/io.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -82,9 +83,9 @@ void add_eval(CLI::App& app) {
   cmd->add_option("PRED", args->predicted,
                   "predicted lines (.obj with `l` lines, .ply with edges) or points (any point format; "
                   "a `sharp` property selects the points labelled sharp)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  cmd->add_option("GT", args->gt, "ground-truth lines (.obj or .ply)")->required()->check(CLI::ExistingFile);
+      ->required();
+  // No CLI::ExistingFile: the readers name a missing file in the house style ("x: file does not exist").
+  cmd->add_option("GT", args->gt, "ground-truth lines (.obj or .ply)")->required();
   cmd->add_option("--tol", args->tolerance, "distance tolerance T (default: 2 x the spacing recorded in GT)")
       ->check(CLI::Validator(
           [](std::string& text) {
@@ -107,6 +108,11 @@ void add_eval(CLI::App& app) {
     if (args->which == "sharp") options.which = CurveKind::sharp;
     if (args->which == "border") options.which = CurveKind::border;
     const EvalResult r = evaluate_files(args->predicted, args->gt, options);
+    // A cloud without labels is scored as if every point were predicted sharp: right for a
+    // file of sharp points only, a silent mistake for a whole scan, so say it.
+    if (r.point_mode && read_points_with_property(args->predicted, "sharp").property.empty())
+      std::fprintf(stderr, "sharplines: warning: %s has no 'sharp' property: every point is scored as a predicted sharp point\n",
+                   args->predicted.c_str());
     if (args->json)
       print_json(*args, r);
     else

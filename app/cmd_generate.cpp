@@ -16,7 +16,7 @@ namespace sharplines::app {
 namespace {
 
 struct GenerateArgs {
-  std::string shape, output, gt, sampling = "uniform";
+  std::string shape, output, gt, sampling = "uniform", precision = "auto";
   long long points = -1;  // -1: the shape's default
   double noise = 0.0;
   std::uint64_t seed = 1;
@@ -45,12 +45,14 @@ void run_generate(const GenerateArgs& a) {
   else
     throw InputError("", "unknown --sampling '" + a.sampling + "' (expected uniform or scanner)");
   // Check the outputs before the work, so a bad path fails fast.
-  check_output_file(a.output, {".ply"});
-  if (!a.gt.empty()) check_output_file(a.gt, {".obj", ".ply"});
+  OutputSet outputs({}, parse_precision(a.precision));
+  outputs.add_file(a.output, {".ply"});
+  if (!a.gt.empty()) outputs.add_file(a.gt, {".obj", ".ply"});
 
   const SynthShape s = generate_shape(a.shape, o);
-  write_points_ply(a.output, s.cloud);  // x y z only: the method's input is bare points
-  if (!a.gt.empty()) write_curves(a.gt, s.ground_truth);
+  write_points_ply(a.output, s.cloud, {}, outputs.options());  // x y z only: the method's input is bare points
+  if (!a.gt.empty()) write_curves(a.gt, s.ground_truth, outputs.options());
+  outputs.commit();
 
   double length[2] = {0, 0};
   std::size_t count[2] = {0, 0};
@@ -80,6 +82,8 @@ void add_generate(CLI::App& app) {
   cmd->add_option("--points", args->points, "number of points (at least 10; default: the shape's own)");
   cmd->add_option("--noise", args->noise, "Gaussian noise along the normal, sigma in units of spacing");
   cmd->add_option("--seed", args->seed, "random seed (same seed, same cloud)");
+  cmd->add_option("--precision", args->precision, "PLY coordinates: auto (float unless it moves a point by 1e-6 of the extent), float or double")
+      ->capture_default_str();
   cmd->add_option("--sampling", args->sampling, "uniform, or scanner (density stripes varying 3x)");
   cmd->add_flag("--equal-radii", args->equal_radii, "cylinders: both radii 1 (the crease fades at two points)");
   cmd->callback([args] { run_generate(*args); });

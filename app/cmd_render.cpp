@@ -156,7 +156,11 @@ Labels read_labels(const std::string& file, std::size_t points) {
 }
 
 void run(const RenderArgs& a) {
-  check_output_file(a.output, {".png"});
+  std::vector<std::filesystem::path> inputs = {a.input};
+  if (!a.labels.empty()) inputs.push_back(a.labels);
+  if (!a.lines.empty()) inputs.push_back(a.lines);
+  OutputSet outputs(inputs);
+  outputs.add_file(a.output, {".png"});
   RenderOptions options;
   options.view = parse_view(a.view);
   const auto [w, h] = parse_size(a.size);
@@ -182,21 +186,23 @@ void run(const RenderArgs& a) {
         scene.segments.push_back({curves.positions[c.vertices[i]], curves.positions[c.vertices[(i + 1) % m]], c.kind});
     }
   }
-  write_png(a.output, render(scene, options));
+  write_png(a.output, render(scene, options), &outputs.staged());
+  outputs.commit();
 }
 
 }  // namespace
 
 // `detect --render`: the six panels of the pipeline on one sheet (declared in cmd_detect.cpp).
 void write_pipeline_sheet(const std::string& path, const PointCloud& cloud, const PipelineResult& result,
-                          const Report& report) {
+                          const Report& report, StagedFiles& staged) {
   const PointAttributes a = segmentation_attributes(result.step1);
   std::vector<std::string> names;
   for (const StageStats& s : report.stages) names.push_back(s.name);
   RenderOptions options;
   options.width = 1440;
   options.height = 810;
-  write_png(path, pipeline_sheet(cloud.points, a.normals, a.rgb, result.stages, names, result.origin, options));
+  write_png(path, pipeline_sheet(cloud.points, a.normals, a.rgb, result.stages, names, result.origin, options),
+            &staged);
 }
 
 void add_render(CLI::App& app) {

@@ -20,7 +20,7 @@ namespace sharplines::app {
 namespace {
 
 struct SegmentArgs {
-  std::string input, output, report;
+  std::string input, output, report, precision = "auto", format;
   Params params;
   bool quiet = false;
 };
@@ -32,17 +32,21 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 void run_segment(const SegmentArgs& a) {
   const auto start = std::chrono::steady_clock::now();
   a.params.validate();
-  check_output_file(a.output, {".ply"});
-  if (!a.report.empty()) check_output_file(a.report, {".json"});
+  OutputSet outputs({a.input}, parse_precision(a.precision));
+  outputs.add_file(a.output, {".ply"});
+  if (!a.report.empty()) outputs.add_file(a.report, {".json"});
 
   Report report;
   report.input_file = a.input;
   auto t = std::chrono::steady_clock::now();
   ReadStats stats;
-  const PointCloud cloud = read_points(a.input, {}, &stats);
+  ReadOptions read_options;
+  read_options.format = a.format;
+  const PointCloud cloud = read_points(a.input, read_options, &stats);
   report.timings.read = seconds_since(t);
   report.dropped_non_finite = stats.dropped_non_finite;
   check_enough_points(a.input, cloud);
+  check_k(a.params, cloud.size());
   check_memory(a.input, cloud.size(), a.params);
 
   Step1Result step1;
@@ -52,10 +56,11 @@ void run_segment(const SegmentArgs& a) {
   }
 
   t = std::chrono::steady_clock::now();
-  write_points_ply(a.output, cloud, segmentation_attributes(step1));
+  write_points_ply(a.output, cloud, segmentation_attributes(step1), outputs.options());
   report.timings.write = seconds_since(t);
   report.timings.total = seconds_since(start);
-  if (!a.report.empty()) write_text_file(a.report, report.to_json() + "\n");
+  if (!a.report.empty()) write_text_file(a.report, report.to_json() + "\n", &outputs.staged());
+  outputs.commit();
 
   if (a.quiet) return;
   const auto& s = report.segmentation;
@@ -69,9 +74,12 @@ void run_segment(const SegmentArgs& a) {
 void add_segment(CLI::App& app) {
   auto args = std::make_shared<SegmentArgs>();
   CLI::App* cmd = app.add_subcommand("segment", "Step 1 only: normals and region growing; writes labelled points");
-  cmd->add_option("input", args->input, "Point cloud (PLY, XYZ/TXT/CSV, PCD, OBJ)")->required();
+  cmd->add_option("input", args->input, "Point cloud (PLY, XYZ/TXT/CSV/ASC/PTS/XYZN/XYZRGB, PCD, OBJ)")->required();
+  cmd->add_option("--format", args->format, "Read the input as this format whatever its extension (ply, xyz, pcd, obj, ...)");
   cmd->add_option("-o,--output", args->output, "Labelled points (.ply): cluster, small, normals, colours")->required();
   cmd->add_option("--report", args->report, "Run report (.json)");
+  cmd->add_option("--precision", args->precision, "PLY coordinates: auto (float unless it moves a point by 1e-6 of the extent), float or double")
+      ->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
   add_step1_options(cmd, args->params);
   cmd->callback([args] { run_segment(*args); });

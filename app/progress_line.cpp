@@ -34,8 +34,8 @@ void ProgressLine::update(std::string_view stage, std::size_t done, std::size_t 
   const double seconds = std::chrono::duration<double>(now - stage_start_).count();
   const bool points = stage != "graph";  // the graph stages count stages, not points
   if (points && seconds > 0 && done > 0)
-    std::fprintf(stderr, "\r\033[Ksharplines: %-14.*s %zu / %zu points, %.0fk points/s", static_cast<int>(stage.size()),
-                 stage.data(), done, total, static_cast<double>(done) / seconds / 1000.0);
+    std::fprintf(stderr, "\r\033[Ksharplines: %-14.*s %zu / %zu points, %s", static_cast<int>(stage.size()), stage.data(),
+                 done, total, format_rate(static_cast<double>(done) / seconds).c_str());
   else
     std::fprintf(stderr, "\r\033[Ksharplines: %-14.*s %zu / %zu%s", static_cast<int>(stage.size()), stage.data(), done,
                  total, points ? " points" : " stages");

@@ -6,9 +6,28 @@
 #include "sharplines/progress.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <string>
 
 namespace sharplines::app {
+
+// A rate with three significant figures at any size: "0.50 points/s", "950 points/s",
+// "12.3k points/s", "4.56M points/s" (a large --k runs at a few hundred points a second,
+// which "%.0fk" printed as "0k").
+inline std::string format_rate(double per_second) {
+  const char* unit = "";
+  if (per_second >= 1e6) {
+    per_second /= 1e6;
+    unit = "M";
+  } else if (per_second >= 1e3) {
+    per_second /= 1e3;
+    unit = "k";
+  }
+  char buf[48];
+  const char* format = per_second >= 100 ? "%.0f%s points/s" : per_second >= 10 ? "%.1f%s points/s" : "%.2f%s points/s";
+  std::snprintf(buf, sizeof buf, format, per_second, unit);
+  return buf;
+}
 
 class ProgressLine {
  public:

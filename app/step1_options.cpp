@@ -1,5 +1,11 @@
 #include "step1_options.hpp"
 
+#include "sharplines/error.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
 namespace sharplines::app {
 
 void add_step1_options(CLI::App* cmd, Params& params) {
@@ -21,6 +27,18 @@ void add_step1_options(CLI::App* cmd, Params& params) {
       ->capture_default_str();
   cmd->add_option("--threads", params.threads, "Worker threads (0: all cores); results do not depend on it")
       ->capture_default_str();
+}
+
+void check_k(const Params& params, std::size_t points) {
+  constexpr std::size_t warn_above = 100, refuse_above = 1000;
+  const std::size_t k = std::min(static_cast<std::size_t>(std::max(params.k, 0)), points > 0 ? points - 1 : 0);
+  const std::string why = "the Delaunay 1-ring needs about 20 neighbours (the paper's k), and time grows faster "
+                          "than k (15k points: 0.6 s at k = 20, 34 s at 640)";
+  if (k > refuse_above)
+    throw InputError("", "--k must be at most " + std::to_string(refuse_above) + " (got " + std::to_string(params.k) +
+                             "): " + why);
+  if (k > warn_above)
+    std::fprintf(stderr, "sharplines: warning: --k %d is far beyond what the method needs: %s\n", params.k, why.c_str());
 }
 
 }  // namespace sharplines::app

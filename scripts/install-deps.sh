@@ -3,7 +3,7 @@
 # lacks. Run as root (or with sudo). Does nothing when everything is there.
 set -euo pipefail
 packages=(g++ cmake make pkg-config libeigen3-dev libnanoflann-dev libcli11-dev nlohmann-json3-dev
-          libstb-dev libgtest-dev libbenchmark-dev libomp-dev
+          libstb-dev liblzf-dev libgtest-dev libbenchmark-dev libomp-dev
           clang libclang-rt-14-dev)  # clang: the libFuzzer targets (scripts/fuzz.sh)
 missing=()
 for p in "${packages[@]}"; do

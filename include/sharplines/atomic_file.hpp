@@ -5,7 +5,9 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string_view>
+#include <vector>
 
 namespace sharplines {
 
@@ -13,7 +15,35 @@ namespace sharplines {
 // write or the rename fails; the temporary file is removed on every failure.
 void write_file_atomically(const std::filesystem::path& target, std::string_view content);
 
-// Lists `temp` as a file being written until destroyed. Up to 16 at a time (beyond, or for a
+// The outputs of one run, all or none: write() puts each file whole into its temporary file
+// beside the target (listed for the interrupt handler), commit() renames them all into
+// place. A set destroyed before commit() (a late failure, an exception) removes its
+// temporary files, so every target stays as it was: a run that fails writes nothing.
+// Only a failing rename inside commit() itself (which checks the folders first) can leave
+// the outputs renamed before it in place.
+class StagedFiles {
+ public:
+  StagedFiles();
+  ~StagedFiles();
+  StagedFiles(const StagedFiles&) = delete;
+  StagedFiles& operator=(const StagedFiles&) = delete;
+
+  // Throws InputError naming `target` as write_file_atomically does; the target itself is
+  // not touched. Writing the same target twice keeps the second content.
+  void write(const std::filesystem::path& target, std::string_view content);
+  // Renames every staged file onto its target, in the order first written. Throws
+  // InputError when a rename fails (the staged files not yet renamed are removed).
+  void commit();
+  // Removes every staged file now (what the destructor does).
+  void discard() noexcept;
+  std::size_t size() const { return entries_.size(); }
+
+ private:
+  struct Entry;
+  std::vector<std::unique_ptr<Entry>> entries_;
+};
+
+// Lists `temp` as a file being written until destroyed. Up to 32 at a time (beyond, or for a
 // path of 4096 bytes or more, the file is simply not listed).
 class InFlightTempFile {
  public:

@@ -1,14 +1,16 @@
 // Reading and writing point clouds and line files.
 //
-// Points: PLY (ascii, binary little/big endian), text (.xyz .txt .csv), PCD (ascii,
-// binary), OBJ (`v` lines). Lines: OBJ (`v` then `l`, grouped `g sharp` / `g border`)
-// and PLY (vertex + edge elements, with a `kind` per edge).
+// Points: PLY (ascii, binary little/big endian), text (.xyz .txt .csv .asc .pts .xyzn
+// .xyzrgb), PCD (ascii, binary, binary_compressed), OBJ (`v` lines), LAS (1.0-1.4,
+// uncompressed). Lines: OBJ (`v` then `l`, grouped `g sharp` / `g border`), PLY (vertex +
+// edge elements, with a `kind` and a `curve` per edge), VTK XML PolyData (written only).
 //
 // Every reader throws InputError naming the file and what is wrong. Every writer writes a
 // temporary file beside the target and renames it when complete, so a failed write never
 // leaves a partial or clobbered output.
 #pragma once
 
+#include "sharplines/atomic_file.hpp"
 #include "sharplines/types.hpp"
 
 #include <array>
@@ -25,7 +27,12 @@ struct ReadOptions {
   bool strict = false;
   // Refuse clouds with more points than this before allocating for them.
   std::uint64_t max_points = 200'000'000;
+  // The format, when not the extension's: one of point_format_names() (no dot), "" = by extension.
+  std::string format;
 };
+
+// The point formats read_points knows, by extension without the dot: "ply, xyz, ..., obj".
+std::string point_format_names(const char* separator = ", ");
 
 // What a reader dropped; the counts are added to, so one ReadStats can span several reads.
 struct ReadStats {
@@ -35,9 +42,12 @@ struct ReadStats {
 // Reads the points of any supported format, chosen by extension (case-insensitive):
 //   .ply  ascii / binary little / big endian; x y z of any scalar type, other properties,
 //         lists and other elements (before or after the vertices) skipped;
-//   .xyz .txt .csv  whitespace, comma or semicolon separated; x y z are the first three
-//         columns, or the columns a first header line names x, y, z; # comments skipped;
-//   .pcd  ascii or binary (binary_compressed refused); .obj  the `v` lines.
+//   .xyz .txt .csv .asc .pts .xyzn .xyzrgb  whitespace, comma or semicolon separated; x y z
+//         are the first three columns, or the columns a first header line names x, y, z;
+//         # comments skipped; a count line (one whole number before the first point, as
+//         CloudCompare's -ADD_PTS_COUNT and Leica .pts write) must match the points read;
+//   .pcd  ascii, binary or binary_compressed; .obj  the `v` lines;
+//   .las  LAS 1.0-1.4 uncompressed, scale and offset applied (.laz and .e57 refused by name).
 // Throws InputError (file + reason) for a missing, empty, truncated or malformed file, an
 // unknown extension, a count above options.max_points, or no points at all.
 PointCloud read_points(const std::filesystem::path& path, const ReadOptions& options = {},
@@ -65,19 +75,43 @@ struct PointAttributes {
   std::vector<std::array<std::uint8_t, 3>> rgb;  // red green blue (uchar)
 };
 
-// Binary little-endian PLY, coordinates as double.
-void write_points_ply(const std::filesystem::path& path, const PointCloud& cloud,
-                      const PointAttributes& attributes = {});
+// How binary outputs store coordinates. Most readers (PCL's loadPLYFile<PointXYZ>, many
+// viewers) expect float and read double x y z as zeros, so `automatic` writes float
+// whenever it loses nothing that matters (float_is_enough) and double otherwise.
+enum class Precision : std::uint8_t { automatic, float32, float64 };
 
-// Writes lines as OBJ or PLY, chosen by extension. OBJ records `# spacing S` when known.
-void write_curves(const std::filesystem::path& path, const Curves& curves);
+// The rule of Precision::automatic: true when every coordinate, rounded to float, moves by
+// at most 1e-6 of the points' extent (the diagonal of their bounding box), i.e. a millionth
+// of the part; false for an offset cloud (a part 2 wide at 1e7 moves by up to 0.5), a
+// coordinate beyond float's range, or points all at one place that float does not hold
+// exactly.
+bool float_is_enough(const std::vector<Vec3>& points);
+// float32 or float64: what `precision` means for these points.
+Precision resolve_precision(Precision precision, const std::vector<Vec3>& points);
+
+struct WriteOptions {
+  Precision precision = Precision::automatic;
+  // When set, the file is staged there and appears only when the set commits (all the
+  // outputs of one run together, or none).
+  StagedFiles* staged = nullptr;
+};
+
+// Binary little-endian PLY; x y z as float or double (options.precision).
+void write_points_ply(const std::filesystem::path& path, const PointCloud& cloud,
+                      const PointAttributes& attributes = {}, const WriteOptions& options = {});
+
+// Writes lines as OBJ, PLY or VTK XML PolyData (.vtp), chosen by extension (README,
+// "Formats"); `kind` is 0 sharp, 1 border; PLY and .vtp carry each edge's (cell's) curve
+// index. OBJ records `# spacing S` when known; its text holds every double exactly, so
+// options.precision applies to PLY and .vtp. read_curves does not read .vtp.
+void write_curves(const std::filesystem::path& path, const Curves& curves, const WriteOptions& options = {});
 
 // Reads a line file written by write_curves (or by MeshLab, CloudCompare, Blender: OBJ
 // `l` lines; PLY edge elements). OBJ: `g sharp` / `g border` set the kind (other groups are
 // sharp), 1-based or negative indices, a repeated first index closes the curve. PLY: curves
-// are the runs of consecutive edges that continue each other (same kind, one edge's
-// vertex2 is the next one's vertex1), closed when a run returns to its start; `kind` 1 is
-// border, anything else (or no `kind`) sharp.
+// are the runs of consecutive edges that continue each other (same kind, the same `curve`
+// index when the file has one, one edge's vertex2 is the next one's vertex1), closed when
+// a run returns to its start; `kind` 1 is border, anything else (or no `kind`) sharp.
 Curves read_curves(const std::filesystem::path& path);
 
 // True when the extension is one read_curves understands (.obj, .ply).

@@ -3,6 +3,7 @@
 // labels, sheets of panels, PNG output. Orthographic views framed on the data.
 #pragma once
 
+#include "sharplines/atomic_file.hpp"
 #include "sharplines/graph.hpp"
 #include "sharplines/types.hpp"
 
@@ -99,9 +100,10 @@ int text_width(const std::string& text, int scale = 1);
 // Panels of equal size side by side, `columns` per row, on the background colour.
 Image tile(const std::vector<Image>& panels, int columns, Rgb background = {255, 255, 255});
 
-// Binary PNG, written beside the target and renamed into place. Throws InputError for a
-// path whose folder is missing or not writable.
-void write_png(const std::filesystem::path& path, const Image& image);
+// Binary PNG, written beside the target and renamed into place (or staged in `staged`, to
+// appear when it commits). Throws InputError for a path whose folder is missing or not
+// writable.
+void write_png(const std::filesystem::path& path, const Image& image, StagedFiles* staged = nullptr);
 
 // The six panels of the pipeline (the paper's Figures 3 and 7) on one sheet, 3 x 2: the
 // segmentation (points in their cluster colours), G_all and G_extended (small-small edges

@@ -19,7 +19,11 @@ std::string lower_extension(const std::filesystem::path& path) {
   return ext;
 }
 
+// The readers' messages for a missing file or a folder (io_util.cpp), so eval speaks as detect does.
 std::ifstream open(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path.string(), "file does not exist");
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path.string(), "is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string(), "cannot open for reading");
   return in;

@@ -1,5 +1,5 @@
 // Line files: OBJ (`v`, then `l` lines grouped under `g sharp` / `g border`) and PLY (vertex
-// element + edge element with a `kind` per edge).
+// element + edge element with a `kind` (0 sharp, 1 border) and a `curve` index per edge).
 #include "io/io_util.hpp"
 #include "io/ply_format.hpp"
 
@@ -60,33 +60,38 @@ std::string curves_obj(const Curves& curves) {
   return out;
 }
 
-std::string curves_ply(const Curves& curves) {
-  struct Edge { std::uint32_t a, b; CurveKind kind; };
+std::string curves_ply(const Curves& curves, Precision precision) {
+  struct Edge { std::uint32_t a, b; CurveKind kind; std::int32_t curve; };
   std::vector<Edge> edges;
-  for (const Curve& c : curves.curves) {
-    for (std::size_t i = 1; i < c.vertices.size(); ++i) edges.push_back({c.vertices[i - 1], c.vertices[i], c.kind});
-    if (c.closed && c.vertices.size() > 2) edges.push_back({c.vertices.back(), c.vertices.front(), c.kind});
+  for (std::size_t i = 0; i < curves.curves.size(); ++i) {
+    const Curve& c = curves.curves[i];
+    const auto id = static_cast<std::int32_t>(i);
+    for (std::size_t j = 1; j < c.vertices.size(); ++j) edges.push_back({c.vertices[j - 1], c.vertices[j], c.kind, id});
+    if (c.closed && c.vertices.size() > 2) edges.push_back({c.vertices.back(), c.vertices.front(), c.kind, id});
   }
+  precision = resolve_precision(precision, curves.positions);
   std::string out = "ply\nformat binary_little_endian 1.0\ncomment written by sharplines\n";
+  // Viewers that drop the edge element (CloudCompare, MeshLab, meshio) show the header.
+  out += "comment edge kind: 0 sharp, 1 border; edge curve: the curve it belongs to, 0-based\n";
   if (curves.spacing > 0) {
     out += "comment spacing ";
     append_double(out, curves.spacing);
     out += '\n';
   }
   out += "element vertex " + std::to_string(curves.positions.size()) + "\n";
-  out += "property double x\nproperty double y\nproperty double z\n";
+  out += ply_xyz_properties(precision);
   out += "element edge " + std::to_string(edges.size()) + "\n";
-  out += "property int vertex1\nproperty int vertex2\nproperty uchar kind\nend_header\n";
+  out += "property int vertex1\nproperty int vertex2\nproperty uchar kind\nproperty int curve\nend_header\n";
   const std::size_t head = out.size();
-  out.resize(head + curves.positions.size() * 24 + edges.size() * 9);
+  out.resize(head + curves.positions.size() * xyz_bytes(precision) + edges.size() * 13);
   char* p = out.data() + head;
-  for (const Vec3& q : curves.positions)
-    for (int k = 0; k < 3; ++k, p += 8) store_le<double>(p, q[k]);
+  for (const Vec3& q : curves.positions) p = store_xyz_le(p, q, precision);
   for (const Edge& e : edges) {
     store_le<std::int32_t>(p, static_cast<std::int32_t>(e.a));
     store_le<std::int32_t>(p + 4, static_cast<std::int32_t>(e.b));
     p[8] = static_cast<char>(e.kind);
-    p += 9;
+    store_le<std::int32_t>(p + 9, e.curve);
+    p += 13;
   }
   return out;
 }
@@ -189,12 +194,15 @@ Curves read_curves_ply(std::string_view data, const std::string& file) {
   if (cols[0] < 0 || cols[1] < 0) throw InputError(file, "PLY edge element lacks vertex1 or vertex2");
   const int kind_col = ee.find_scalar("kind");
   if (kind_col >= 0) cols.push_back(kind_col);
+  const int curve_col = ee.find_scalar("curve");  // sharplines' curve id: runs split at a change
+  if (curve_col >= 0) cols.push_back(curve_col);
   const PlyTable et = read_ply_element(h, data, static_cast<std::size_t>(ei), cols,
                                        std::numeric_limits<std::uint32_t>::max(), file, "edges");
   // Consecutive edges that continue each other (same kind, b of one is a of the next) are
   // one curve; a run that comes back to its start is a closed curve.
   const double n = static_cast<double>(out.positions.size());
   Curve* run = nullptr;
+  double previous_curve = 0.0;
   for (std::uint64_t r = 0; r < et.rows; ++r) {
     const double* row = et.values.data() + r * et.width;
     for (int k = 0; k < 2; ++k)
@@ -203,7 +211,10 @@ Curves read_curves_ply(std::string_view data, const std::string& file) {
     const auto a = static_cast<std::uint32_t>(row[0]);
     const auto b = static_cast<std::uint32_t>(row[1]);
     const CurveKind kind = (kind_col >= 0 && row[2] == 1) ? CurveKind::border : CurveKind::sharp;
-    if (run && !run->closed && run->kind == kind && run->vertices.back() == a) {
+    const double curve = curve_col >= 0 ? row[kind_col >= 0 ? 3 : 2] : 0.0;
+    const bool same_curve = r == 0 || curve_col < 0 || curve == previous_curve;
+    previous_curve = curve;
+    if (run && same_curve && !run->closed && run->kind == kind && run->vertices.back() == a) {
       if (b == run->vertices.front() && run->vertices.size() >= 3) run->closed = true;
       else run->vertices.push_back(b);
     } else {
@@ -221,16 +232,22 @@ bool is_curve_file(const std::filesystem::path& path) {
   return ext == ".obj" || ext == ".ply";
 }
 
-void write_curves(const std::filesystem::path& path, const Curves& curves) {
+void write_curves(const std::filesystem::path& path, const Curves& curves, const WriteOptions& options) {
   const std::string ext = lower_extension(path);
-  if (ext != ".obj" && ext != ".ply")
-    throw InputError(path.string(), "unknown line format '" + ext + "' (expected .obj .ply)");
+  if (ext != ".obj" && ext != ".ply" && ext != ".vtp")
+    throw InputError(path.string(), "unknown line format '" + ext + "' (expected .obj .ply .vtp)");
   check_indices(curves);
-  write_file_atomically(path, ext == ".obj" ? curves_obj(curves) : curves_ply(curves));
+  write_output(path,
+               ext == ".obj"   ? curves_obj(curves)
+               : ext == ".ply" ? curves_ply(curves, options.precision)
+                               : curves_vtp(curves, options.precision),
+               options);
 }
 
 Curves read_curves(const std::filesystem::path& path) {
   const std::string file = path.string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(file, "is a folder, not a lines file");
   const std::string ext = lower_extension(path);
   if (ext != ".obj" && ext != ".ply")
     throw InputError(file, "unknown line format '" + ext + "' (expected .obj .ply)");

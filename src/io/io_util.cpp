@@ -37,6 +37,7 @@ FileBuffer read_whole_file(const fs::path& path) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   if (ec || !fs::exists(status)) throw InputError(name, "file does not exist");
+  if (fs::is_directory(status)) throw InputError(name, "is a folder, not a file");
   if (!fs::is_regular_file(status)) throw InputError(name, "not a regular file");
   const int fd = ::open(name.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw InputError(name, std::string("cannot open: ") + std::strerror(errno));

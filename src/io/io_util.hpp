@@ -98,6 +98,18 @@ inline void store_le(char* p, T v) {
     for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(p[i], p[sizeof(T) - 1 - i]);
 }
 
+// Binary coordinates for a resolved precision (float32 or float64): the PLY header lines
+// for x y z, and the 12 or 24 bytes of one point (returns the byte after them).
+std::string ply_xyz_properties(Precision precision);
+char* store_xyz_le(char* out, const Vec3& q, Precision precision);
+inline std::size_t xyz_bytes(Precision precision) { return precision == Precision::float32 ? 12 : 24; }
+
+// Writes a whole output file: staged in options.staged when set, else atomically now.
+void write_output(const std::filesystem::path& path, std::string_view content, const WriteOptions& options);
+
+// The text of a .vtp lines file (curves_vtp.cpp).
+std::string curves_vtp(const Curves& curves, Precision precision);
+
 // Points as decoded by one format reader, before non-finite rows are dropped.
 struct RawPoints {
   std::vector<Vec3> points;
@@ -118,5 +130,6 @@ RawPoints read_text_points(std::string_view data, const std::string& file,
                            const ReadOptions& options);
 RawPoints read_obj_points(std::string_view data, const std::string& file,
                           const ReadOptions& options);
+RawPoints read_las_points(std::string_view data, const std::string& file, const ReadOptions& options);
 
 }  // namespace sharplines::io_detail

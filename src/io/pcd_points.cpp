@@ -1,7 +1,10 @@
-// PCD point clouds (ascii and binary; binary_compressed is refused).
+// PCD point clouds: ascii, binary and binary_compressed (what PCL's writeBinaryCompressed
+// and Open3D's compressed=True write: LZF, decoded by Debian's liblzf).
 #include "io/io_util.hpp"
 
 #include <bit>
+
+#include <liblzf/lzf.h>
 
 namespace sharplines::io_detail {
 
@@ -102,9 +105,8 @@ RawPoints read_pcd_points(std::string_view data, const std::string& file,
     }
   }
   if (encoding.empty()) throw InputError(file, "PCD header has no DATA line");
-  if (encoding == "binary_compressed")
-    throw InputError(file, "binary_compressed PCD is not supported; convert it with pcl_convert_pcd_ascii_binary");
-  if (encoding != "ascii" && encoding != "binary") throw InputError(file, "unknown PCD DATA '" + encoding + "'");
+  if (encoding != "ascii" && encoding != "binary" && encoding != "binary_compressed")
+    throw InputError(file, "unknown PCD DATA '" + encoding + "'");
   if (fields.empty()) throw InputError(file, "PCD header has no FIELDS");
   if (counts.empty()) counts.assign(fields.size(), 1);
   if (sizes.size() != fields.size() || types.size() != fields.size() || counts.size() != fields.size())
@@ -147,6 +149,44 @@ RawPoints read_pcd_points(std::string_view data, const std::string& file,
 
   const std::size_t remaining = data.size() - pos;
   RawPoints raw;
+  if (encoding == "binary_compressed") {
+    // PCL's layout (pcd_io.cpp): uint32 compressed size, uint32 uncompressed size, then the
+    // LZF stream of the fields one after the other (all x, then all y, ...), each field's
+    // block POINTS x SIZE x COUNT bytes.
+    if (remaining < 8) throw InputError(file, "truncated: binary_compressed PCD without its sizes");
+    constexpr bool swap = std::endian::native == std::endian::big;
+    const std::uint64_t packed = load<std::uint32_t>(data.data() + pos, swap);
+    const std::uint64_t unpacked = load<std::uint32_t>(data.data() + pos + 4, swap);
+    if (packed > remaining - 8)
+      throw InputError(file, "truncated: compressed data of " + std::to_string(packed) + " bytes, file holds " +
+                                 std::to_string(remaining - 8));
+    if (points > unpacked / row_bytes || points * row_bytes != unpacked)
+      throw InputError(file, "binary_compressed PCD: " + std::to_string(unpacked) + " bytes uncompressed, " +
+                                 std::to_string(points) + " points of " + std::to_string(row_bytes) + " bytes need " +
+                                 (points > unpacked / row_bytes ? "more" : std::to_string(points * row_bytes)));
+    // LZF expands at most ~88x (a 3-byte back reference copies 264 bytes): refuse, before
+    // allocating, a size the compressed data cannot hold.
+    if (unpacked > 100 * packed + 64)
+      throw InputError(file, "binary_compressed PCD: " + std::to_string(packed) + " compressed bytes cannot hold " +
+                                 std::to_string(unpacked));
+    check_limit();
+    std::vector<char> columns(static_cast<std::size_t>(unpacked));
+    if (lzf_decompress(data.data() + pos + 8, static_cast<unsigned>(packed), columns.data(),
+                       static_cast<unsigned>(unpacked)) != unpacked)
+      throw InputError(file, "binary_compressed PCD: corrupt LZF data");
+    raw.points.resize(static_cast<std::size_t>(points));
+    if (fp >= 0) raw.property.resize(static_cast<std::size_t>(points));
+    const std::size_t n = raw.points.size();
+    auto value = [&](int f, std::size_t i) {
+      const PcdField& field = fields[static_cast<std::size_t>(f)];
+      return load_field(field, columns.data() + n * field.offset + i * field.size * field.count);
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+      raw.points[i] = Vec3(value(fx, i), value(fy, i), value(fz, i));
+      if (fp >= 0) raw.property[i] = value(fp, i);
+    }
+    return raw;
+  }
   if (encoding == "binary") {
     if (points > remaining / row_bytes)
       throw InputError(file, "truncated: header says " + std::to_string(points) + " points, data holds " +

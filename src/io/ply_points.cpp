@@ -1,5 +1,5 @@
 // PLY point clouds: the reader (any encoding, any vertex layout) and the writer (binary
-// little-endian, coordinates as double, optional per-point attributes).
+// little-endian, coordinates as float or double (precision.cpp), optional per-point attributes).
 #include "io/io_util.hpp"
 #include "io/ply_format.hpp"
 
@@ -44,7 +44,7 @@ RawPoints read_ply_points(std::string_view data, const std::string& file,
 }  // namespace io_detail
 
 void write_points_ply(const std::filesystem::path& path, const PointCloud& cloud,
-                      const PointAttributes& a) {
+                      const PointAttributes& a, const WriteOptions& options) {
   const std::size_t n = cloud.size();
   auto check = [&](std::size_t size, const char* what) {
     if (size != 0 && size != n)
@@ -60,9 +60,10 @@ void write_points_ply(const std::filesystem::path& path, const PointCloud& cloud
   const bool sharp = check(a.sharp.size(), "sharp");
   const bool rgb = check(a.rgb.size(), "rgb");
 
+  const Precision precision = resolve_precision(options.precision, cloud.points);
   std::string out = "ply\nformat binary_little_endian 1.0\ncomment written by sharplines\n";
   out += "element vertex " + std::to_string(n) + "\n";
-  out += "property double x\nproperty double y\nproperty double z\n";
+  out += io_detail::ply_xyz_properties(precision);
   if (normals) out += "property float nx\nproperty float ny\nproperty float nz\n";
   if (cluster) out += "property int cluster\n";
   if (small) out += "property uchar small\n";
@@ -71,14 +72,14 @@ void write_points_ply(const std::filesystem::path& path, const PointCloud& cloud
   if (rgb) out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   out += "end_header\n";
 
-  const std::size_t row = 24 + (normals ? 12 : 0) + (cluster ? 4 : 0) + (small ? 1 : 0) +
+  const std::size_t row = io_detail::xyz_bytes(precision) + (normals ? 12 : 0) + (cluster ? 4 : 0) + (small ? 1 : 0) +
                           (border ? 1 : 0) + (sharp ? 1 : 0) + (rgb ? 3 : 0);
   const std::size_t head = out.size();
   out.resize(head + n * row);
   char* p = out.data() + head;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& q = cloud.points[i];
-    for (int k = 0; k < 3; ++k, p += 8) io_detail::store_le<double>(p, q[k]);
+    p = io_detail::store_xyz_le(p, q, precision);
     if (normals)
       for (int k = 0; k < 3; ++k, p += 4) io_detail::store_le<float>(p, static_cast<float>(a.normals[i][k]));
     if (cluster) {
@@ -91,7 +92,7 @@ void write_points_ply(const std::filesystem::path& path, const PointCloud& cloud
     if (rgb)
       for (int k = 0; k < 3; ++k) *p++ = static_cast<char>(a.rgb[i][static_cast<std::size_t>(k)]);
   }
-  write_file_atomically(path, out);
+  io_detail::write_output(path, out, options);
 }
 
 }  // namespace sharplines

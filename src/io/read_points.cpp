@@ -3,20 +3,42 @@
 
 namespace sharplines {
 
+std::string point_format_names(const char* separator) {
+  std::string out;
+  for (const char* name : {"ply", "xyz", "txt", "csv", "asc", "pts", "xyzn", "xyzrgb", "pcd", "obj", "las"})
+    out += (out.empty() ? "" : separator) + std::string(name);
+  return out;
+}
+
 PointsWithProperty read_points_with_property(const std::filesystem::path& path,
                                              const std::string& property,
                                              const ReadOptions& options, ReadStats* stats) {
   using namespace io_detail;
   const std::string file = path.string();
-  const std::string ext = lower_extension(path);
-  const bool ply = ext == ".ply", pcd = ext == ".pcd", obj = ext == ".obj";
-  const bool text = ext == ".xyz" || ext == ".txt" || ext == ".csv";
-  if (!ply && !pcd && !obj && !text)
-    throw InputError(file, "unknown point format '" + ext + "' (expected .ply .xyz .txt .csv .pcd .obj)");
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(file, "is a folder, not a point file");
+  // --format names the format when the extension does not (or says something else).
+  const std::string ext = options.format.empty() ? lower_extension(path) : "." + options.format;
+  if (ext == ".laz")
+    throw InputError(file, "compressed LAS (LAZ) is not supported: no Debian library decodes it; decompress it "
+                           "first (laszip -i IN.laz -o OUT.las, or pdal translate)");
+  if (ext == ".e57")
+    throw InputError(file, "E57 is not supported: no Debian library reads it; export it as PLY, LAS or PCD "
+                           "(CloudCompare, pdal translate)");
+  const bool ply = ext == ".ply", pcd = ext == ".pcd", obj = ext == ".obj", las = ext == ".las";
+  const bool text = ext == ".xyz" || ext == ".txt" || ext == ".csv" || ext == ".asc" || ext == ".pts" ||
+                    ext == ".xyzn" || ext == ".xyzrgb";
+  if (!ply && !pcd && !obj && !las && !text) {
+    if (!options.format.empty())
+      throw InputError(file, "unknown --format '" + options.format + "' (expected " + point_format_names() + ")");
+    throw InputError(file, "unknown point format '" + ext + "' (expected ." + point_format_names(" .") +
+                               "; --format names the format of a file with another extension)");
+  }
   const FileBuffer buf = read_whole_file(path);
   RawPoints raw = ply   ? read_ply_points(buf.view(), file, property, options)
                   : pcd ? read_pcd_points(buf.view(), file, property, options)
                   : obj ? read_obj_points(buf.view(), file, options)
+                  : las ? read_las_points(buf.view(), file, options)
                         : read_text_points(buf.view(), file, options);
   return finish_points(std::move(raw), file, options, stats);
 }

@@ -1,5 +1,7 @@
-// Text point clouds (.xyz .txt .csv) and the `v` lines of OBJ files.
+// Text point clouds (.xyz .txt .csv .asc .pts .xyzn .xyzrgb) and the `v` lines of OBJ files.
 #include "io/io_util.hpp"
+
+#include <optional>
 
 namespace sharplines::io_detail {
 
@@ -76,8 +78,24 @@ RawPoints read_text_points(std::string_view data, const std::string& file,
   std::size_t need = 3;
   bool first = true;
   std::string_view fields[64];
+  // A count line, one whole number alone before the first point: what CloudCompare writes
+  // with -ADD_PTS_COUNT (after its header line) and what starts a Leica .pts file. The file
+  // must then hold exactly that many points.
+  std::uint64_t lines_before_points = 0;
+  std::optional<std::uint64_t> announced;
   for_each_line(data, [&](std::string_view line, std::uint64_t line_no) {
     const std::size_t n = split_fields(line, fields, need);
+    if (raw.points.empty() && !announced && lines_before_points < 2 && n == 1) {
+      std::uint64_t count = 0;
+      const std::string_view f = fields[0];
+      const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), count);
+      if (ec == std::errc() && end == f.data() + f.size()) {
+        announced = count;  // a header line may still follow
+        ++lines_before_points;
+        return;
+      }
+    }
+    ++lines_before_points;
     Vec3 p;
     bool ok = n == need;
     for (int k = 0; k < 3 && ok; ++k) ok = parse_double(fields[col[k]], p[k]);
@@ -112,6 +130,9 @@ RawPoints read_text_points(std::string_view data, const std::string& file,
       throw InputError(file, "more than the limit of " + std::to_string(options.max_points) + " points");
     raw.points.push_back(p);
   });
+  if (announced && *announced != raw.points.size())
+    throw InputError(file, "count line says " + std::to_string(*announced) + " points, the file holds " +
+                               std::to_string(raw.points.size()));
   return raw;
 }
 

@@ -79,17 +79,17 @@ TEST(AtomicFile, InFlightTemporariesAreRemovedOnRequestAndOnlyWhileListed) {
   EXPECT_TRUE(fs::exists(a));
 }
 
-TEST(AtomicFile, MoreThanSixteenAtOnceAreNotListedButDoNoHarm) {
+TEST(AtomicFile, MoreThanThirtyTwoAtOnceAreNotListedButDoNoHarm) {
   TempDir dir;
   std::vector<std::unique_ptr<InFlightTempFile>> listed;
-  for (int i = 0; i < 20; ++i) {
+  for (int i = 0; i < 36; ++i) {
     const fs::path p = numbered(dir.path, i);
     touch(p);
     listed.push_back(std::make_unique<InFlightTempFile>(p));
   }
   remove_in_flight_temp_files();
   int left = 0;
-  for (int i = 0; i < 20; ++i) left += fs::exists(numbered(dir.path, i));
+  for (int i = 0; i < 36; ++i) left += fs::exists(numbered(dir.path, i));
   EXPECT_EQ(left, 4);
   listed.clear();
   // Slots are reused once free.
@@ -98,4 +98,48 @@ TEST(AtomicFile, MoreThanSixteenAtOnceAreNotListedButDoNoHarm) {
   const InFlightTempFile again(p);
   remove_in_flight_temp_files();
   EXPECT_FALSE(fs::exists(p));
+}
+
+// All or none: staged files appear only on commit(); a set destroyed before it, or one whose
+// later write fails, leaves every target as it was and no temporary file.
+TEST(StagedFiles, NothingAppearsUntilCommitAndAFailedRunWritesNothing) {
+  TempDir dir;
+  std::ofstream(dir.path / "a.txt") << "old a";
+  {
+    StagedFiles staged;
+    staged.write(dir.path / "a.txt", "new a");
+    staged.write(dir.path / "b.txt", "new b");
+    EXPECT_EQ(staged.size(), 2u);
+    EXPECT_EQ(slurp(dir.path / "a.txt"), "old a");
+    EXPECT_FALSE(fs::exists(dir.path / "b.txt"));
+    // A late failure: the third output's folder is missing.
+    EXPECT_THROW(staged.write(dir.path / "missing" / "c.txt", "c"), InputError);
+  }  // destroyed uncommitted, as when the exception leaves the command
+  EXPECT_EQ(slurp(dir.path / "a.txt"), "old a");
+  EXPECT_FALSE(fs::exists(dir.path / "b.txt"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator{}), 1);
+
+  StagedFiles staged;
+  staged.write(dir.path / "a.txt", "first");
+  staged.write(dir.path / "b.txt", "new b");
+  staged.write(dir.path / "a.txt", "second");  // the same target twice: the last content
+  staged.commit();
+  EXPECT_EQ(staged.size(), 0u);
+  EXPECT_EQ(slurp(dir.path / "a.txt"), "second");
+  EXPECT_EQ(slurp(dir.path / "b.txt"), "new b");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator{}), 2);
+}
+
+// A folder removed between the write and the commit fails the commit before any rename.
+TEST(StagedFiles, CommitChecksEveryFolderBeforeRenamingAny) {
+  TempDir dir;
+  fs::create_directory(dir.path / "sub");
+  StagedFiles staged;
+  staged.write(dir.path / "a.txt", "a");
+  staged.write(dir.path / "sub" / "b.txt", "b");
+  fs::remove_all(dir.path / "sub");
+  EXPECT_THROW(staged.commit(), InputError);
+  staged.discard();
+  EXPECT_FALSE(fs::exists(dir.path / "a.txt"));
+  EXPECT_TRUE(fs::is_empty(dir.path));
 }

@@ -137,6 +137,91 @@ TEST_F(CliErrors, UsageErrorsExitWithTwo) {
   expect_output_untouched();
 }
 
+TEST_F(CliErrors, MistypedCommandNamesTheClosestOne) {
+  const CliResult typo = run_cli("detetc c.ply -o lines.obj", dir);
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_EQ(typo.err, "sharplines: unknown command 'detetc'; did you mean 'detect'? (see --help)\n");
+  EXPECT_NE(run_cli("evl a b", dir).err.find("did you mean 'eval'?"), std::string::npos);
+  const CliResult far = run_cli("frobnicate", dir);
+  EXPECT_EQ(far.exit_code, 2);
+  EXPECT_EQ(count_lines(far.err), 1) << far.err;
+  EXPECT_NE(far.err.find("unknown command 'frobnicate'; the commands are generate, eval"),
+            std::string::npos)
+      << far.err;
+  expect_output_untouched();
+}
+
+TEST_F(CliErrors, FolderAsInputSaysItIsAFolder) {
+  std::filesystem::create_directory(dir / "scans");
+  const CliResult r = detect("scans");
+  expect_refused(r, "scans");
+  EXPECT_NE(r.err.find("is a folder"), std::string::npos) << r.err;
+  const CliResult lines = run_cli("eval scans scans", dir);
+  EXPECT_EQ(lines.exit_code, 2);
+  EXPECT_NE(lines.err.find("scans: is a folder"), std::string::npos) << lines.err;
+  expect_output_untouched();
+}
+
+// --stages into a folder that does not exist creates it (and its parents); a run that fails
+// removes the folders it created.
+TEST_F(CliErrors, StagesFolderIsCreatedAndRemovedAgainOnFailure) {
+  ASSERT_EQ(run_cli("generate cube -o cube.ply --gt cube_gt.obj --points 2000", dir).exit_code, 0);
+  const CliResult ok = run_cli("detect cube.ply -o l.obj --stages new/stages -q", dir);
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "new" / "stages" / "l_1_G_all.obj"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "new" / "stages" / "l_6_G_smooth.obj"));
+  expect_refused(run_cli("detect missing.ply -o l.obj --stages other/stages", dir), "missing.ply");
+  EXPECT_FALSE(std::filesystem::exists(dir / "other"));
+}
+
+// --k far beyond what the method needs (README, "Limits"): the k in effect, min(k, points - 1),
+// above 100 warns, above 1000 is refused before the work; a small cloud with a large --k is
+// simply all other points.
+TEST_F(CliErrors, KFarBeyondWhatTheMethodNeedsWarnsThenIsRefused) {
+  ASSERT_EQ(run_cli("generate cube -o cube.ply --gt cube_gt.obj --points 1500", dir).exit_code, 0);
+  const CliResult warned = run_cli("detect cube.ply -o l.obj -q --k 150", dir);
+  EXPECT_EQ(warned.exit_code, 0) << warned.err;
+  EXPECT_NE(warned.err.find("warning: --k 150 is far beyond what the method needs"), std::string::npos) << warned.err;
+  const CliResult quiet = run_cli("detect cube.ply -o l.obj -q --k 100", dir);
+  EXPECT_TRUE(quiet.err.empty()) << quiet.err;
+  const CliResult refused = run_cli("detect cube.ply -o lines.obj --k 100000", dir);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_EQ(count_lines(refused.err), 1) << refused.err;
+  EXPECT_NE(refused.err.find("--k must be at most 1000 (got 100000)"), std::string::npos) << refused.err;
+  expect_output_untouched();
+  write(dir / "few.xyz", "0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n");
+  EXPECT_TRUE(run_cli("detect few.xyz -o f.obj -q --k 100000", dir).err.empty());
+}
+
+// Bytes from a file quoted in a message are escaped: nothing reaches the terminal that could
+// recolour it or move the cursor; valid UTF-8 stays as it is.
+TEST_F(CliErrors, BinaryJunkInMessagesIsEscaped) {
+  write(dir / "junk.ply", "ply\nformat ascii 1.0\n\x1b[31m\x01\xff\xc3\xa9\nend_header\n");
+  const CliResult r = detect("junk.ply");
+  expect_refused(r, "junk.ply");
+  EXPECT_EQ(r.err.find('\x1b'), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\x01'), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("\\x1b[31m\\x01\\xff\xc3\xa9"), std::string::npos) << r.err;
+  expect_output_untouched();
+}
+
+TEST(Cli, EvalOfACloudWithoutSharpLabelsWarns) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate cube -o c.ply --gt c.obj --points 3000", dir).exit_code, 0);
+  const CliResult r = run_cli("eval c.ply c.obj", dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: c.ply has no 'sharp' property"), std::string::npos) << r.err;
+  const CliResult lines = run_cli("eval c.obj c.obj", dir);
+  EXPECT_TRUE(lines.err.empty()) << lines.err;
+}
+
+TEST(Cli, EvalMissingFileInTheHouseStyle) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate cube -o c.ply --gt c.obj --points 3000", dir).exit_code, 0);
+  EXPECT_EQ(run_cli("eval missing.obj c.obj", dir).err, "sharplines: error: missing.obj: file does not exist\n");
+  EXPECT_EQ(run_cli("eval c.obj gone.obj", dir).err, "sharplines: error: gone.obj: file does not exist\n");
+}
+
 TEST(Cli, GeneratedGroundTruthScoredAgainstItselfIsPerfect) {
   TempDir dir;
   ASSERT_EQ(run_cli("generate cube -o c.ply --gt c.obj", dir).exit_code, 0);

@@ -83,6 +83,86 @@ TEST(ExitCodes, NotEnoughMemoryIsBadInputNamingTheFileAndBothSizes) {
   EXPECT_GT(*sharplines::available_memory_bytes(), 0u);
 }
 
+// Exit 2 writes nothing, even when the failure comes after the work: here the last --stages
+// file cannot be written (a folder has its name), after the first five stage files, and
+// before the labels, the sheet, the lines and the report. Every output stays as it was.
+TEST(ExitCodes, LateFailureLeavesEveryOutputAsItWas) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate cube -o c.ply --gt c.obj --points 3000", dir).exit_code, 0);
+  std::filesystem::create_directories(dir / "stages" / "lines_6_G_smooth.obj");
+  std::ofstream(dir / "lines.obj") << "keep me\n";
+  const CliResult r = run_cli("detect c.ply -o lines.obj --report r.json --labels l.ply --render s.png --stages stages", dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("lines_6_G_smooth.obj"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(dir / "lines.obj"), "keep me\n");
+  for (const char* never : {"r.json", "l.ply", "s.png"}) EXPECT_FALSE(std::filesystem::exists(dir / never)) << never;
+  std::size_t in_stages = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "stages")) {
+    EXPECT_EQ(e.path().filename(), "lines_6_G_smooth.obj");
+    ++in_stages;
+  }
+  EXPECT_EQ(in_stages, 1u);
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir.path()))
+    EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+  // And the same run with a usable stages folder writes all of them.
+  std::filesystem::remove(dir / "stages" / "lines_6_G_smooth.obj");
+  const CliResult ok = run_cli("detect c.ply -o lines.obj --report r.json --labels l.ply --render s.png --stages stages -q", dir);
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  for (const char* all : {"r.json", "l.ply", "s.png", "stages/lines_6_G_smooth.obj", "stages/lines_1_G_all.obj"})
+    EXPECT_TRUE(std::filesystem::exists(dir / all)) << all;
+  EXPECT_NE(slurp(dir / "lines.obj"), "keep me\n");
+}
+
+// Every output target is checked before the work: a report, labels, sheet or ground truth
+// whose folder is missing, or whose name is a folder, fails at once and nothing is written.
+TEST(ExitCodes, EveryOutputIsCheckedBeforeTheRun) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate cube -o c.ply --gt c.obj --points 3000", dir).exit_code, 0);
+  std::filesystem::create_directory(dir / "afolder.json");
+  for (const std::string extra : {"--report nowhere/r.json", "--report afolder.json", "--labels nowhere/l.ply",
+                                  "--labels l.txt", "--render nowhere/s.png", "--stages c.obj"}) {
+    SCOPED_TRACE(extra);
+    const CliResult r = run_cli("detect c.ply -o lines.obj " + extra, dir);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "lines.obj"));
+  }
+  const CliResult seg = run_cli("segment c.ply -o labels.ply --report nowhere/r.json", dir);
+  EXPECT_EQ(seg.exit_code, 2) << seg.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "labels.ply"));
+  const CliResult gen = run_cli("generate cube -o g.ply --gt nowhere/g.obj", dir);
+  EXPECT_EQ(gen.exit_code, 2) << gen.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "g.ply"));
+}
+
+// An output that is one of the inputs is refused, whatever its name: the same path, `./`,
+// a hard link, a symbolic link; and one file given as two outputs. The input stays whole.
+TEST(ExitCodes, OutputThatIsTheInputIsRefused) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate cube -o c.ply --gt c.obj --points 3000", dir).exit_code, 0);
+  const std::string original = slurp(dir / "c.ply");
+  std::filesystem::create_hard_link(dir / "c.ply", dir / "hard.ply");
+  std::filesystem::create_symlink("c.ply", dir / "soft.ply");
+  std::filesystem::create_symlink("c.ply", dir / "pic.png");
+  std::filesystem::create_directory(dir / "sub");
+  for (const std::string args :
+       {"detect c.ply -o c.ply", "detect c.ply -o ./c.ply", "detect ./c.ply -o sub/../c.ply", "detect c.ply -o hard.ply",
+        "detect c.ply -o soft.ply", "detect c.ply -o lines.ply --labels hard.ply", "segment c.ply -o hard.ply",
+        "segment c.ply -o l.ply --report ./c.ply", "render c.ply -o pic.png"}) {
+    SCOPED_TRACE(args);
+    const CliResult r = run_cli(args, dir);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("is the input"), std::string::npos) << r.err;
+  }
+  const CliResult twice = run_cli("detect c.ply -o l.ply --labels ./l.ply", dir);
+  EXPECT_EQ(twice.exit_code, 2) << twice.err;
+  EXPECT_NE(twice.err.find("twice"), std::string::npos) << twice.err;
+  EXPECT_EQ(slurp(dir / "c.ply"), original);
+  EXPECT_FALSE(std::filesystem::exists(dir / "l.ply"));
+}
+
 // An internal failure is anything that is not the input's fault. Running out of memory under
 // a per-process limit (ulimit -v), which the MemAvailable check cannot see, is one: the
 // tool says so on one line and exits with 1, and leaves no output.

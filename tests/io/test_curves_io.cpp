@@ -1,6 +1,7 @@
 #include "io/io_test_util.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 #include "sharplines/error.hpp"
 #include "sharplines/io.hpp"
@@ -46,11 +47,48 @@ TEST(CurvesIo, ObjRoundTripIsExact) {
   EXPECT_EQ(dir.file_count(), 1u);  // no temporary file left behind
 }
 
-TEST(CurvesIo, PlyRoundTripIsExact) {
+TEST(CurvesIo, PlyRoundTripIsExactInDouble) {
   TempDir dir;
   const Curves c = sample_curves();
-  write_curves(dir / "lines.PLY", c);
+  write_curves(dir / "lines.PLY", c, {Precision::float64});
   expect_same(c, read_curves(dir / "lines.PLY"));
+}
+
+// The default (Precision::automatic): float when it moves no coordinate by more than 1e-6
+// of the extent. The sample spans 5e10, so float is enough; read back, every position is
+// within the rule, and the curves are the same.
+TEST(CurvesIo, PlyDefaultIsFloatWhenItLosesNothingAndReadsBackWithinTheRule) {
+  TempDir dir;
+  const Curves c = sample_curves();
+  write_curves(dir / "l.ply", c);
+  const std::string bytes = test::read_file(dir / "l.ply");
+  EXPECT_NE(bytes.find("property float x\nproperty float y\nproperty float z\n"), std::string::npos);
+  const Curves back = read_curves(dir / "l.ply");
+  ASSERT_EQ(back.positions.size(), c.positions.size());
+  const double extent = 5e10 * std::sqrt(1.0 + 1e-20);  // the bounding box diagonal, near enough
+  for (std::size_t i = 0; i < c.positions.size(); ++i)
+    EXPECT_LE((back.positions[i] - c.positions[i]).cwiseAbs().maxCoeff(), 1e-6 * extent) << i;
+  Curves exact = back;
+  exact.positions = c.positions;
+  expect_same(c, exact);
+}
+
+// Two curves of the same kind, the second starting where the first ends, stay two curves in
+// PLY: each edge carries its curve index.
+TEST(CurvesIo, PlyKeepsEachCurveIdentityThroughItsCurveIndex) {
+  TempDir dir;
+  Curves c;
+  c.positions = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}};
+  c.curves.push_back(Curve{{0, 1}, false, CurveKind::sharp});
+  c.curves.push_back(Curve{{1, 2, 3}, false, CurveKind::sharp});
+  write_curves(dir / "l.ply", c);
+  const std::string bytes = test::read_file(dir / "l.ply");
+  EXPECT_NE(bytes.find("property uchar kind\nproperty int curve\n"), std::string::npos);
+  EXPECT_NE(bytes.find("comment edge kind: 0 sharp, 1 border"), std::string::npos);
+  const Curves back = read_curves(dir / "l.ply");
+  ASSERT_EQ(back.curves.size(), 2u);
+  EXPECT_EQ(back.curves[0].vertices, (std::vector<std::uint32_t>{0, 1}));
+  EXPECT_EQ(back.curves[1].vertices, (std::vector<std::uint32_t>{1, 2, 3}));
 }
 
 TEST(CurvesIo, ObjLayoutHasGroupsClosingIndexAndSpacing) {
@@ -68,15 +106,17 @@ TEST(CurvesIo, ObjLayoutHasGroupsClosingIndexAndSpacing) {
 
 TEST(CurvesIo, PlyHeaderDeclaresEdgesWithKindAndSpacing) {
   TempDir dir;
-  write_curves(dir / "l.ply", sample_curves());
+  write_curves(dir / "l.ply", sample_curves(), {Precision::float64});
   const std::string bytes = test::read_file(dir / "l.ply");
   const std::string header = bytes.substr(0, bytes.find("end_header\n") + 11);
   EXPECT_NE(header.find("format binary_little_endian 1.0\n"), std::string::npos);
   EXPECT_NE(header.find("comment spacing 0.30000000000000004\n"), std::string::npos);
   EXPECT_NE(header.find("element vertex 6\nproperty double x\nproperty double y\nproperty double z\n"), std::string::npos);
   // 4 edges of the square (closing one included) + 2 + 1.
-  EXPECT_NE(header.find("element edge 7\nproperty int vertex1\nproperty int vertex2\nproperty uchar kind\n"), std::string::npos);
-  EXPECT_EQ(bytes.size(), header.size() + 6 * 24 + 7 * 9);
+  EXPECT_NE(header.find("element edge 7\nproperty int vertex1\nproperty int vertex2\nproperty uchar kind\n"
+                        "property int curve\n"),
+            std::string::npos);
+  EXPECT_EQ(bytes.size(), header.size() + 6 * 24 + 7 * 13);
 }
 
 TEST(CurvesIo, ObjReaderHandlesNegativeIndicesGroupsAndForeignGroupNames) {

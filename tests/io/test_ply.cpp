@@ -135,7 +135,7 @@ TEST(PlyWrite, RoundTripsCoordinatesAndEveryAttribute) {
     a.sharp.push_back(static_cast<std::uint8_t>(i % 5 == 0));
     a.rgb.push_back({static_cast<std::uint8_t>(i % 256), 7, 255});
   }
-  write_points_ply(dir / "out.ply", c, a);
+  write_points_ply(dir / "out.ply", c, a, {Precision::float64});
   EXPECT_EQ(dir.file_count(), 1u);
   EXPECT_EQ(read_points(dir / "out.ply").points, c.points);
   const auto prop = [&](const std::string& name) { return read_points_with_property(dir / "out.ply", name).property; };
@@ -166,10 +166,10 @@ TEST(PlyWrite, OnlyNonEmptyAttributesAreWritten) {
   PointCloud c{kPoints};
   PointAttributes a;
   a.sharp = {1, 0, 1};
-  write_points_ply(dir / "s.ply", c, a);
+  write_points_ply(dir / "s.ply", c, a);  // kPoints are exact in float: float by default
   const std::string bytes = test::read_file(dir / "s.ply");
-  EXPECT_NE(bytes.find("property double z\nproperty uchar sharp\nend_header\n"), std::string::npos);
-  EXPECT_EQ(bytes.size(), bytes.find("end_header\n") + 11 + 3 * 25);
+  EXPECT_NE(bytes.find("property float z\nproperty uchar sharp\nend_header\n"), std::string::npos);
+  EXPECT_EQ(bytes.size(), bytes.find("end_header\n") + 11 + 3 * 13);
   EXPECT_EQ(read_points_with_property(dir / "s.ply", "sharp").property, (std::vector<double>{1, 0, 1}));
 }
 
@@ -191,6 +191,57 @@ TEST(PlyWrite, MissingFolderIsInputError) {
   test::expect_input_error([&] { write_points_ply(dir / "nope" / "a.ply", PointCloud{kPoints}); },
                            "output folder does not exist");
   EXPECT_EQ(dir.file_count(), 0u);
+}
+
+// Precision::automatic's rule, on exact cases: float when rounding moves no coordinate by
+// more than 1e-6 of the bounding box diagonal.
+TEST(PlyWrite, FloatIsEnoughFollowsTheRule) {
+  EXPECT_TRUE(float_is_enough({}));
+  EXPECT_TRUE(float_is_enough(kPoints));  // exact in float
+  // A cube of side 2 at the origin: rounding error <= 2^-24 x 1 = 6e-8 < 1e-6 x 3.46.
+  EXPECT_TRUE(float_is_enough({{-1, -1, -1}, {1, 1, 1}, {0.1, 0.7, 1.0 / 3.0}}));
+  // The same at 1e7: float's step there is 1, so 0.1 moves by 0.1 > 3.46e-6.
+  EXPECT_FALSE(float_is_enough({{1e7 - 1, -1, -1}, {1e7 + 1, 1, 1}, {1e7 + 0.1, 0, 0}}));
+  // Just inside and just outside: one point at 1 + 2^-30 (float rounds it to 1, an error
+  // of 2^-30 = 9.3e-10), the extent chosen so that the allowance 1e-6 x extent straddles it.
+  const double e = std::ldexp(1.0, -30);
+  EXPECT_TRUE(float_is_enough({{1 + e, 0, 0}, {1 + e, 0, 1e-3}}));   // allows 1e-9
+  EXPECT_FALSE(float_is_enough({{1 + e, 0, 0}, {1 + e, 0, 9e-4}}));  // allows 9e-10
+  EXPECT_FALSE(float_is_enough({{1e39, 0, 0}, {0, 0, 0}}));          // beyond float's range
+  EXPECT_FALSE(float_is_enough({{0.1, 0.1, 0.1}}));                   // no extent, not exact
+  EXPECT_EQ(resolve_precision(Precision::float64, kPoints), Precision::float64);
+  EXPECT_EQ(resolve_precision(Precision::automatic, kPoints), Precision::float32);
+}
+
+// A cloud offset by 1e7 is written in double (float would move points by up to 0.5, a
+// quarter of the part); the same cloud at the origin in float; both read back within the
+// rule, and an explicit precision is obeyed.
+TEST(PlyWrite, OffsetCloudGetsDoubleAndCubeGetsFloat) {
+  TempDir dir;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  PointCloud cube, offset;
+  for (int i = 0; i < 1000; ++i) {
+    cube.points.emplace_back(u(rng), u(rng), u(rng));
+    offset.points.push_back(cube.points.back() + Vec3(1e7, -1e7, 1e7));
+  }
+  write_points_ply(dir / "cube.ply", cube);
+  write_points_ply(dir / "offset.ply", offset);
+  write_points_ply(dir / "forced.ply", offset, {}, {Precision::float32});
+  EXPECT_NE(test::read_file(dir / "cube.ply").find("property float x\n"), std::string::npos);
+  EXPECT_NE(test::read_file(dir / "offset.ply").find("property double x\n"), std::string::npos);
+  EXPECT_NE(test::read_file(dir / "forced.ply").find("property float x\n"), std::string::npos);
+  const double extent = 2 * std::sqrt(3.0);
+  const auto max_error = [](const PointCloud& a, const PointCloud& b) {
+    double m = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, (a.points[i] - b.points[i]).cwiseAbs().maxCoeff());
+    return m;
+  };
+  const double cube_error = max_error(read_points(dir / "cube.ply"), cube);
+  EXPECT_GT(cube_error, 0.0);  // float did round
+  EXPECT_LE(cube_error, 1e-6 * extent);
+  EXPECT_EQ(read_points(dir / "offset.ply").points, offset.points);
+  EXPECT_GT(max_error(read_points(dir / "forced.ply"), offset), 1e-6 * extent);  // what auto avoids
 }
 
 TEST(PlyRead, TruncatedBinaryNamesBothCounts) {
@@ -244,7 +295,7 @@ TEST(PlyRead, BadHeadersAndDataAreInputErrors) {
   test::write_file(dir / "empty.ply", "");
   test::expect_input_error([&] { read_points(dir / "empty.ply"); }, "empty file");
   test::expect_input_error([&] { read_points(dir / "missing.ply"); }, "does not exist");
-  test::expect_input_error([&] { read_points(dir / "x.foo"); }, "unknown point format '.foo' (expected .ply .xyz .txt .csv .pcd .obj)");
+  test::expect_input_error([&] { read_points(dir / "x.foo"); }, "unknown point format '.foo' (expected .ply .xyz .txt .csv .asc .pts .xyzn .xyzrgb .pcd .obj .las;");
 }
 
 // Found by fuzz_ply: in ascii a list count is read as a number, and one of 2^64 or more

@@ -101,3 +101,46 @@ TEST(TextRead, PropertyIsEmptyForText) {
   EXPECT_EQ(r.cloud.size(), 1u);
   EXPECT_TRUE(r.property.empty());
 }
+
+// CloudCompare's ASCII export with -ADD_HEADER -ADD_PTS_COUNT (AsciiFilter: a "//X,Y,Z,..."
+// header line, then the point count alone on a line, then the rows), as .asc and .txt; no
+// CloudCompare in Debian's test setup, so the fixture follows its writer.
+TEST(TextRead, CloudCompareHeaderAndCountLines) {
+  TempDir dir;
+  const std::string rows = "0.5,-1.25,2,255,0,0\n3.75,0,-4.5,0,255,0\n-6.125,7.5,8.25,0,0,255\n";
+  for (const std::string ext : {".asc", ".txt", ".xyzrgb"}) {
+    test::write_file(dir / ("cc" + ext), "//X,Y,Z,R,G,B\n3\n" + rows);
+    EXPECT_EQ(read_points(dir / ("cc" + ext)).points, kPoints) << ext;
+  }
+  test::write_file(dir / "count_first.asc", "3\n//X,Y,Z,R,G,B\n" + rows);
+  EXPECT_EQ(read_points(dir / "count_first.asc").points, kPoints);
+  // A count that does not match: a truncated export.
+  test::write_file(dir / "short.asc", "//X,Y,Z,R,G,B\n4\n" + rows);
+  test::expect_input_error([&] { read_points(dir / "short.asc"); }, "count line says 4 points, the file holds 3");
+  // A lone number after the first point is no count line.
+  test::write_file(dir / "late.asc", "0.5 -1.25 2\n3\n");
+  test::expect_input_error([&] { read_points(dir / "late.asc"); }, "line 2");
+}
+
+// Leica .pts: the count, then x y z intensity r g b; .xyzn: x y z nx ny nz.
+TEST(TextRead, PtsAndXyznTakeTheFirstThreeColumns) {
+  TempDir dir;
+  test::write_file(dir / "s.pts", "3\n0.5 -1.25 2 -1200 10 20 30\n3.75 0 -4.5 15 1 2 3\n-6.125 7.5 8.25 0 0 0 0\n");
+  EXPECT_EQ(read_points(dir / "s.pts").points, kPoints);
+  test::write_file(dir / "s.xyzn", "0.5 -1.25 2 0 0 1\n3.75 0 -4.5 0 1 0\n-6.125 7.5 8.25 1 0 0\n");
+  EXPECT_EQ(read_points(dir / "s.xyzn").points, kPoints);
+}
+
+// ReadOptions::format overrides the extension.
+TEST(TextRead, FormatOptionOverridesTheExtension) {
+  TempDir dir;
+  test::write_file(dir / "scan.dat", "0.5 -1.25 2\n3.75 0 -4.5\n-6.125 7.5 8.25\n");
+  test::expect_input_error([&] { read_points(dir / "scan.dat"); }, "unknown point format '.dat'");
+  ReadOptions options;
+  options.format = "xyz";
+  EXPECT_EQ(read_points(dir / "scan.dat", options).points, kPoints);
+  options.format = "ply";
+  test::expect_input_error([&] { read_points(dir / "scan.dat", options); }, "not a PLY file");
+  options.format = "las2";
+  test::expect_input_error([&] { read_points(dir / "scan.dat", options); }, "unknown --format 'las2'");
+}

@@ -1,0 +1,76 @@
+// Lines as VTK XML PolyData (.vtp), the file ParaView and VTK's readers open whole:
+// CloudCompare, MeshLab, VTK and meshio drop a PLY's edge element, and VTK and Open3D lose
+// OBJ groups. One polyline cell per curve (a closed curve repeats its first point at the end,
+// as VTK has no closed polyline), with cell data `kind` (0 sharp, 1 border) and `curve` (its
+// index); the spacing, when known, as field data. Ascii, so that it diffs and greps; points
+// Float32 or Float64 by the same rule as PLY (Precision).
+#include "io/io_util.hpp"
+
+namespace sharplines::io_detail {
+
+namespace {
+
+void append_float(std::string& out, double v, Precision precision) {
+  char buf[32];
+  auto [ptr, ec] = precision == Precision::float32 ? std::to_chars(buf, buf + sizeof buf, static_cast<float>(v))
+                                                   : std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, ptr);
+}
+
+}  // namespace
+
+std::string curves_vtp(const Curves& curves, Precision precision) {
+  precision = resolve_precision(precision, curves.positions);
+  std::string connectivity, offsets, kinds, ids;
+  std::uint64_t end = 0;
+  std::size_t cells = 0;
+  for (std::size_t i = 0; i < curves.curves.size(); ++i) {
+    const Curve& c = curves.curves[i];
+    if (c.vertices.empty()) continue;
+    const bool close = c.closed && c.vertices.size() > 2;
+    for (std::uint32_t v : c.vertices) {
+      append_uint(connectivity, v);
+      connectivity += ' ';
+    }
+    if (close) {
+      append_uint(connectivity, c.vertices.front());
+      connectivity += ' ';
+    }
+    end += c.vertices.size() + (close ? 1 : 0);
+    append_uint(offsets, end);
+    offsets += ' ';
+    kinds += c.kind == CurveKind::border ? "1 " : "0 ";
+    append_uint(ids, i);
+    ids += ' ';
+    ++cells;
+  }
+  const char* real = precision == Precision::float32 ? "Float32" : "Float64";
+  std::string out = "<?xml version=\"1.0\"?>\n";
+  out += "<!-- sharplines feature lines: one polyline per curve; cell data kind: 0 sharp, 1 border; "
+         "curve: the curve's index, 0-based -->\n";
+  out += "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<PolyData>\n";
+  if (curves.spacing > 0) {
+    out += "<FieldData>\n<DataArray type=\"Float64\" Name=\"spacing\" NumberOfTuples=\"1\" format=\"ascii\">";
+    append_double(out, curves.spacing);
+    out += "</DataArray>\n</FieldData>\n";
+  }
+  out += "<Piece NumberOfPoints=\"" + std::to_string(curves.positions.size()) + "\" NumberOfVerts=\"0\" NumberOfLines=\"" +
+         std::to_string(cells) + "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
+  out += "<Points>\n<DataArray type=\"" + std::string(real) + "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (const Vec3& p : curves.positions) {
+    for (int k = 0; k < 3; ++k) {
+      append_float(out, p[k], precision);
+      out += k < 2 ? ' ' : '\n';
+    }
+  }
+  out += "</DataArray>\n</Points>\n<Lines>\n";
+  out += "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n" + connectivity + "\n</DataArray>\n";
+  out += "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n" + offsets + "\n</DataArray>\n</Lines>\n";
+  out += "<CellData Scalars=\"kind\">\n";
+  out += "<DataArray type=\"UInt8\" Name=\"kind\" format=\"ascii\">\n" + kinds + "\n</DataArray>\n";
+  out += "<DataArray type=\"Int32\" Name=\"curve\" format=\"ascii\">\n" + ids + "\n</DataArray>\n";
+  out += "</CellData>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+  return out;
+}
+
+}  // namespace sharplines::io_detail
