@@ -122,4 +122,46 @@ for c in range(d.GetNumberOfCells()):
   EXPECT_GT(borders, 0u);  // the brick is an open scan: it has border loops
 }
 
+// Runs a shell command in `dir`; true when it exits with 0.
+bool run_in(const TempDir& dir, const std::string& command) {
+  return std::system(("cd '" + dir.path().string() + "' && " + command + " > tool.out 2>&1").c_str()) == 0;
+}
+
+bool have_pcl_tools() { return std::system("command -v pcl_ply2pcd > /dev/null && command -v pcl_convert_pcd_ascii_binary > /dev/null") == 0; }
+
+// PCL itself (Debian's pcl-tools, PCL 1.13; skipped where missing) reads our lines and labels
+// PLY: pcl_ply2pcd keeps the PLY's types, and x y z come out as SIZE 4 TYPE F, the layout
+// loadPLYFile<PointXYZ> maps (with double it maps nothing and returns zeros); the points
+// PCL read are ours, exactly.
+TEST(Interop, PclReadsOurLinesAndLabelsAsFloatXyz) {
+  if (!have_pcl_tools()) GTEST_SKIP() << "pcl-tools is not installed";
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate cube -o c.ply --gt gt.obj --points 4000", dir).exit_code, 0);
+  ASSERT_EQ(run_cli("detect c.ply -o l.ply --labels lab.ply -q", dir).exit_code, 0);
+  ASSERT_TRUE(run_in(dir, "pcl_ply2pcd l.ply l.pcd && pcl_ply2pcd lab.ply lab.pcd")) << slurp(dir / "tool.out");
+  for (const char* pcd : {"l.pcd", "lab.pcd"}) {
+    const std::string header = slurp(dir / pcd).substr(0, 400);
+    EXPECT_NE(header.find("FIELDS x y z"), std::string::npos) << header;
+    EXPECT_NE(header.find("SIZE 4 4 4"), std::string::npos) << header;
+    EXPECT_NE(header.find("TYPE F F F"), std::string::npos) << header;
+  }
+  const sharplines::Curves lines = sharplines::read_curves(dir / "l.ply");
+  EXPECT_EQ(sharplines::read_points(dir / "l.pcd").points, lines.positions);
+  EXPECT_EQ(sharplines::read_points(dir / "lab.pcd").points, sharplines::read_points(dir / "lab.ply").points);
+}
+
+// PCD binary_compressed as PCL writes it (pcl_convert_pcd_ascii_binary ... 2, i.e.
+// PCDWriter::writeBinaryCompressed): the same points as the PLY it came from, and the same lines.
+TEST(Interop, PclBinaryCompressedPcdIsRead) {
+  if (!have_pcl_tools()) GTEST_SKIP() << "pcl-tools is not installed";
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate lblock -o c.ply --gt gt.obj --points 5000", dir).exit_code, 0);
+  ASSERT_TRUE(run_in(dir, "pcl_ply2pcd c.ply c.pcd && pcl_convert_pcd_ascii_binary c.pcd cc.pcd 2")) << slurp(dir / "tool.out");
+  ASSERT_NE(slurp(dir / "cc.pcd").find("DATA binary_compressed\n"), std::string::npos);
+  EXPECT_EQ(sharplines::read_points(dir / "cc.pcd").points, sharplines::read_points(dir / "c.ply").points);
+  ASSERT_EQ(run_cli("detect cc.pcd -o from_pcd.obj -q", dir).exit_code, 0);
+  ASSERT_EQ(run_cli("detect c.ply -o from_ply.obj -q", dir).exit_code, 0);
+  EXPECT_EQ(slurp(dir / "from_pcd.obj"), slurp(dir / "from_ply.obj"));
+}
+
 }  // namespace
