@@ -1,6 +1,9 @@
 // read_points: picks the format reader by extension.
 #include "io/io_util.hpp"
 
+#include <algorithm>
+#include <cctype>
+
 namespace sharplines {
 
 std::string point_format_names(const char* separator) {
@@ -18,7 +21,8 @@ PointsWithProperty read_points_with_property(const std::filesystem::path& path,
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(file, "is a folder, not a point file");
   // --format names the format when the extension does not (or says something else).
-  const std::string ext = options.format.empty() ? lower_extension(path) : "." + options.format;
+  std::string ext = options.format.empty() ? lower_extension(path) : "." + options.format;
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".laz")
     throw InputError(file, "compressed LAS (LAZ) is not supported: no Debian library decodes it; decompress it "
                            "first (laszip -i IN.laz -o OUT.las, or pdal translate)");

@@ -137,7 +137,7 @@ TEST(TextRead, FormatOptionOverridesTheExtension) {
   test::write_file(dir / "scan.dat", "0.5 -1.25 2\n3.75 0 -4.5\n-6.125 7.5 8.25\n");
   test::expect_input_error([&] { read_points(dir / "scan.dat"); }, "unknown point format '.dat'");
   ReadOptions options;
-  options.format = "xyz";
+  options.format = "XYZ";  // case-insensitive, as extensions are
   EXPECT_EQ(read_points(dir / "scan.dat", options).points, kPoints);
   options.format = "ply";
   test::expect_input_error([&] { read_points(dir / "scan.dat", options); }, "not a PLY file");
