@@ -124,7 +124,7 @@ for c in range(d.GetNumberOfCells()):
 
 // Runs a shell command in `dir`; true when it exits with 0.
 bool run_in(const TempDir& dir, const std::string& command) {
-  return std::system(("cd '" + dir.path().string() + "' && " + command + " > tool.out 2>&1").c_str()) == 0;
+  return std::system(("cd '" + dir.path().string() + "' && { " + command + "; } > tool.out 2>&1").c_str()) == 0;
 }
 
 bool have_pcl_tools() { return std::system("command -v pcl_ply2pcd > /dev/null && command -v pcl_convert_pcd_ascii_binary > /dev/null") == 0; }
