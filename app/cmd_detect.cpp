@@ -3,6 +3,7 @@
 #include "progress_line.hpp"
 #include "graph_options.hpp"
 #include "labels.hpp"
+#include "memory_check.hpp"
 #include "output_paths.hpp"
 #include "step1_options.hpp"
 
@@ -29,7 +30,7 @@ namespace {
 
 struct DetectOptions {
   std::string input, output, report, labels, stages_dir, render, smooth = "snap";
-  bool stats = false, strict = false, quiet = false;
+  bool stats = false, strict = false, quiet = false, force = false;
   std::uint64_t max_points = ReadOptions{}.max_points;
   Params params;
 };
@@ -85,7 +86,9 @@ void run(const DetectOptions& o) {
     std::cerr << "sharplines: warning: " << o.input << ": dropped " << read_stats.dropped_non_finite
               << " points with NaN or infinite coordinates\n";
   check_enough_points(o.input, cloud);
-  check_memory(o.input, cloud.size(), params);
+  check_memory_or_force(o.input, cloud.size(), params,
+                        {.labels = !o.labels.empty(), .render = !o.render.empty()},
+                        o.force);
 
   PipelineResult result;
   {
@@ -126,6 +129,7 @@ void add_detect(CLI::App& app) {
   cmd->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
   cmd->add_option("--max-points", o->max_points, "Refuse clouds with more points than this (README, Limits)")
       ->capture_default_str();
+  add_force_option(cmd, o->force);
   add_step1_options(cmd, o->params);
   add_graph_options(cmd, o->params, o->smooth);
   cmd->callback([o] { run(*o); });

@@ -2,6 +2,7 @@
 // with its cluster, small flag, normal and a colour per cluster.
 #include "commands.hpp"
 #include "labels.hpp"
+#include "memory_check.hpp"
 #include "output_paths.hpp"
 #include "progress_line.hpp"
 #include "step1_options.hpp"
@@ -22,7 +23,7 @@ namespace {
 struct SegmentArgs {
   std::string input, output, report;
   Params params;
-  bool quiet = false;
+  bool quiet = false, force = false;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
@@ -43,7 +44,8 @@ void run_segment(const SegmentArgs& a) {
   report.timings.read = seconds_since(t);
   report.dropped_non_finite = stats.dropped_non_finite;
   check_enough_points(a.input, cloud);
-  check_memory(a.input, cloud.size(), a.params);
+  check_memory_or_force(a.input, cloud.size(), a.params, {.segment_only = true},
+                        a.force);
 
   Step1Result step1;
   {
@@ -73,6 +75,7 @@ void add_segment(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "Labelled points (.ply): cluster, small, normals, colours")->required();
   cmd->add_option("--report", args->report, "Run report (.json)");
   cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
+  add_force_option(cmd, args->force);
   add_step1_options(cmd, args->params);
   cmd->callback([args] { run_segment(*args); });
 }

@@ -1,0 +1,84 @@
+#include "memory_check.hpp"
+
+#include "sharplines/error.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include <sys/resource.h>
+
+namespace sharplines::app {
+
+namespace {
+
+std::optional<std::uint64_t> available_for_this_run() {
+  if (const char* fake = std::getenv("SHARPLINES_MEM_AVAILABLE")) {
+    char* end = nullptr;
+    const unsigned long long v = std::strtoull(fake, &end, 10);
+    if (end != fake && *end == '\0') return v;
+    throw InputError("SHARPLINES_MEM_AVAILABLE", "not a number of bytes: " + std::string(fake));
+  }
+  return available_memory_bytes();
+}
+
+// VmSize of /proc/self/status: the address space the process has now.
+std::optional<std::uint64_t> address_space_bytes() {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("VmSize:", 0) == 0) {
+      std::istringstream fields(line.substr(7));
+      std::uint64_t kib = 0;
+      if (fields >> kib) return kib * 1024;
+    }
+  return std::nullopt;
+}
+
+// Caps the address space at what it is now plus `available`, and one glibc arena's 64 MiB
+// reservation per worker thread (address space reserved, not memory used), never raising a
+// limit already set (ulimit -v).
+void cap_address_space(std::uint64_t available, int threads) {
+  const std::optional<std::uint64_t> now = address_space_bytes();
+  if (!now) return;
+  const unsigned workers = threads > 0 ? static_cast<unsigned>(threads) : std::max(1u, std::thread::hardware_concurrency());
+  const std::uint64_t cap = *now + available + std::uint64_t{workers} * 64 * 1024 * 1024;
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_AS, &limit) != 0) return;
+  if (limit.rlim_cur != RLIM_INFINITY && limit.rlim_cur <= cap) return;
+  limit.rlim_cur = cap;
+  ::setrlimit(RLIMIT_AS, &limit);
+}
+
+}  // namespace
+
+void add_force_option(CLI::App* cmd, bool& force) {
+  cmd->add_flag("--force", force,
+                "Run even when the memory estimate exceeds the available memory; running out then ends "
+                "with exit 1 and no output (README, Limits)");
+}
+
+void check_memory_or_force(const std::string& file, std::uint64_t points, const Params& params,
+                           const RunShape& shape, bool force) {
+  const std::optional<std::uint64_t> available = available_for_this_run();
+  RunShape with_file = shape;
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
+  if (!ec) with_file.file_bytes = bytes;
+  try {
+    check_memory(file, points, params, with_file, available, resident_bytes().value_or(0));
+  } catch (const InputError& e) {
+    if (!force) throw;
+    std::string what = e.what();
+    what = what.substr(0, what.find("; --force"));
+    std::cerr << "sharplines: warning: " << what << "; running anyway (--force)\n";
+    cap_address_space(*available, params.threads);
+  }
+}
+
+}  // namespace sharplines::app
