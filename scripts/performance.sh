@@ -183,6 +183,9 @@ cmdline="bash scripts/performance.sh"
     echo "Regenerate with \`$cmdline\` (builds in \$BUILD_DIR, default \`build\`; took the duration below on 2 shared cores, most of it 4M and 10M; \`--quick\`: 100k cube only, no peers)."
   fi
   echo
+  echo "Peak memory against the memory check's estimate, and the 100M-point cube: [MEMORY.md](MEMORY.md)"
+  echo "(\`scripts/memory_check.sh\`; kept apart because its runs take far longer than these)."
+  echo
   echo "**How to read this.** Each row is one generated cloud (binary PLY, x y z as double, points in"
   echo "random order) run through the whole \`sharplines detect IN -o OUT.obj --report R.json\`, on all"
   echo "cores. Stage columns are the report's \`timings\` in seconds (graph = steps 2-7: the six graph"

@@ -3,7 +3,6 @@
 #include "sharplines/error.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -13,36 +12,45 @@ namespace sharplines {
 
 namespace {
 
+// A stage's peak resident size: `fixed` bytes, then `per_point` bytes a point.
+struct StageCost {
+  std::uint64_t fixed, per_point;
+};
+
+// The peak of a run is that of its largest stage. Each stage's figures come from its
+// measured peaks (scripts/memory_check.sh: /usr/bin/time -v, generated cube and cylinders,
+// binary PLY, 1M and 10M points, k = 10, 20, 40; docs/MEMORY.md): the line through the 1M
+// and 10M peaks, each part rounded up, so that the estimate stays above the peak and within
+// about 10% of it from 1M points on (the 100M cube checks the slope). The fixed parts are the
+// process's own (code, libraries, thread stacks: 8 MiB on a 10k-point cloud) and what
+// glibc keeps of freed arrays below its mmap threshold (32 MiB an array at most, so that
+// share stops growing after a few million points).
+//
+// k does not enter: the k neighbours of a point live only in per-thread buffers (step1.cpp),
+// and the Delaunay 1-ring has about 6 members whatever k (the peaks at k = 10, 20, 40 are
+// within 3% of each other at 1M and 10M).
 constexpr std::uint64_t kMiB = 1024 * 1024;
-
-// The peak resident size of a run is the process's own (code, libraries, thread stacks and
-// heaps: 8 MB on a 10k-point cloud; the line through the 1M and 10M peaks meets 0 points at
-// 21 MB) plus, per point, the live arrays of the stage where they are largest. Each figure
-// below is the measured peak per point (scripts/memory_check.sh, /usr/bin/time -v, cube and
-// cylinders, binary PLY, 1M and 10M points, docs/MEMORY.md) rounded up by about 3%, so that
-// the estimate stays above the peak and within 15% of it from 1M points on.
-constexpr std::uint64_t kProcess = 24 * kMiB;
-// Reading: the file is mapped whole while it is parsed into the double cloud (24 bytes).
-constexpr std::uint64_t kCloud = 24;
-// The paper's step 1 and steps 2-7: the cloud (24), the float points in Morton order and the
-// order (16), then step 1's rings and adjacency (~28 and ~32: 6-7 neighbours a point in
-// 32-bit indices plus offsets), normals, variation and clusters (20), and the copy of one
-// array at a time into input order at the end. k does not enter: the k neighbours of a
-// point live only in per-thread buffers (step1.cpp), and the Delaunay 1-ring has about 6
-// members whatever k (measured peaks at k = 10, 20, 40 within 3% of each other).
-constexpr std::uint64_t kClean = 128;
+// Reading: the file is mapped whole while it is parsed into the double cloud.
+constexpr StageCost kReading{24 * kMiB, 24};
+// The paper's step 1 and steps 2-7: the cloud (24 bytes), the float points in Morton order
+// and the order (16), step 1's rings and adjacency (about 6 and 7 neighbours a point, 32-bit
+// indices), normals, variation and clusters (20), and the copy of one array at a time into
+// input order at the end. Measured 1M: 141 MiB, 10M: 1200 MiB (cube, k = 20), 123 bytes a point.
+constexpr StageCost kClean{24 * kMiB, 128};
 // Noisy clouds (noise.hpp): the wide fit keeps the fitted normals, variations and plane
-// centres (28) beside step 1's arrays, then the bilateral filter's second normal array.
-constexpr std::uint64_t kNoisy = 160;
-// --labels (and segment's output): after the run, the attributes (double normals, cluster,
-// flags, colour: 33) and the whole binary PLY (45) beside the cloud and step 1's products.
-constexpr std::uint64_t kLabels = 160;
-// --render: the attributes, two copies of the points and normals for the scenes and the
-// projected points of one panel, beside the cloud and step 1's products.
-constexpr std::uint64_t kRender = 224;
+// centres beside step 1's arrays, then the bilateral filter's second normal array.
+// Measured 1M: 171 MiB, 10M: 1441 MiB (cube, noise 0.3), 148 bytes a point.
+constexpr StageCost kNoisy{32 * kMiB, 152};
+// --labels (and segment's file): after the run, the attributes and the whole binary PLY.
+// Measured 1M: 169 MiB, 10M: 1206 MiB (cube), 121 bytes a point: above a few million points
+// they fit into what the pipeline gave back; below, into glibc's heap on top of what it kept.
+constexpr StageCost kLabels{56 * kMiB, 128};
+// --render: the attributes, the scenes' copies of points and normals, and one panel's
+// projected points. Measured 1M: 233 MiB.
+constexpr StageCost kRender{24 * kMiB, 224};
 
-std::uint64_t per_point(std::uint64_t points, std::uint64_t bytes) {
-  return points > (UINT64_MAX - kProcess) / bytes ? UINT64_MAX : kProcess + points * bytes;
+std::uint64_t cost(std::uint64_t points, StageCost c) {
+  return points > (UINT64_MAX - c.fixed) / c.per_point ? UINT64_MAX : c.fixed + points * c.per_point;
 }
 
 // The end of the refusal, which a forced run leaves out of its warning.
@@ -76,12 +84,12 @@ MemoryEstimate estimate_run_memory(std::uint64_t points, const Params& params, c
   auto stage = [&](std::uint64_t bytes, const char* name) {
     if (bytes > e.bytes) e = {bytes, name};
   };
-  const std::uint64_t cloud = per_point(points, kCloud);
+  const std::uint64_t cloud = cost(points, kReading);
   stage(cloud > UINT64_MAX - shape.file_bytes ? UINT64_MAX : cloud + shape.file_bytes, "reading");
-  stage(per_point(points, kClean), "step 1");
-  if (path != NoisePath::clean) stage(per_point(points, kNoisy), "noise filtering");
-  if (shape.labels || shape.segment_only) stage(per_point(points, kLabels), "writing the labelled points");
-  if (shape.render && !shape.segment_only) stage(per_point(points, kRender), "--render");
+  stage(cost(points, kClean), "step 1");
+  if (path != NoisePath::clean) stage(cost(points, kNoisy), "noise filtering");
+  if (shape.labels || shape.segment_only) stage(cost(points, kLabels), "writing the labelled points");
+  if (shape.render && !shape.segment_only) stage(cost(points, kRender), "--render");
   return e;
 }
 
@@ -138,13 +146,16 @@ void check_memory(const std::string& file, std::uint64_t points, const Params& p
     p.noise_threshold = -1;
     fits_without(shape, p, "on a clean cloud, --noise-threshold -1 (no noise filtering)");
   }
-  // The estimate is linear in the points; the process's own share stays.
-  const double per = static_cast<double>(need.bytes - kProcess) / static_cast<double>(std::max<std::uint64_t>(points, 1));
-  const double most = room > kProcess ? static_cast<double>(room - kProcess) / per : 0.0;
-  if (most >= 1.0) {
-    const double step = std::pow(10.0, std::max(0.0, std::floor(std::log10(most)) - 1));  // 2 digits, down
-    helps.push_back("a cloud subsampled to at most " +
-                    count_text(static_cast<std::uint64_t>(std::floor(most / step) * step)) + " points");
+  // The largest cloud that fits (the estimate grows with the points), to 2 digits, rounded down.
+  std::uint64_t lo = 0, hi = points;  // estimate(lo) fits (or lo = 0), estimate(hi) does not
+  while (hi - lo > 1) {
+    const std::uint64_t mid = lo + (hi - lo) / 2;
+    (estimate_run_memory(mid, params, shape).bytes <= room ? lo : hi) = mid;
+  }
+  if (lo >= 1) {
+    std::uint64_t step = 1;
+    while (lo / step >= 100) step *= 10;
+    helps.push_back("a cloud subsampled to at most " + count_text(lo / step * step) + " points");
   }
   std::string reason = count_text(points) + " points need about " + size_text(need.bytes) +
                        " of memory at the peak (" + need.stage + "), " + size_text(need.bytes - room) +

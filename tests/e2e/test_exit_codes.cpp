@@ -2,11 +2,10 @@
 // 130 interrupted. One test per path; the many kinds of bad input are in test_cli_errors.
 #include "cli.hpp"
 
-#include "sharplines/error.hpp"
-#include "sharplines/resources.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 
 using sharplines::test::CliResult;
@@ -62,25 +61,42 @@ TEST(ExitCodes, BadInputAndUsageAreTwo) {
   EXPECT_EQ(run_cli("detect c.ply -o lines.obj -q --max-points 3000", dir).exit_code, 0);
 }
 
-TEST(ExitCodes, NotEnoughMemoryIsBadInputNamingTheFileAndBothSizes) {
-  sharplines::Params params;
-  const std::uint64_t need = sharplines::estimate_pipeline_bytes(1'000'000, params);
-  EXPECT_GE(need, 1'000'000u * 188u);  // at least the measured peak per point (README, "Limits")
-  EXPECT_NO_THROW(sharplines::check_memory("a.ply", 1'000'000, params, need));
-  EXPECT_NO_THROW(sharplines::check_memory("a.ply", 1'000'000, params, std::nullopt));
-  try {
-    sharplines::check_memory("a.ply", 1'000'000, params, need - 1);
-    ADD_FAILURE() << "not refused";
-  } catch (const sharplines::InputError& e) {
-    EXPECT_EQ(e.file(), "a.ply");
-    EXPECT_NE(e.reason().find("1000000 points"), std::string::npos) << e.what();
-    EXPECT_NE(e.reason().find("available"), std::string::npos) << e.what();
+// A cloud the machine has not the memory for (SHARPLINES_MEM_AVAILABLE stands in for the
+// kernel's MemAvailable): refused before the pipeline, with what would fit; --force runs it.
+CliResult run_with_available(const char* bytes, const std::string& args, const TempDir& dir) {
+  ::setenv("SHARPLINES_MEM_AVAILABLE", bytes, 1);
+  CliResult r = run_cli(args, dir);
+  ::unsetenv("SHARPLINES_MEM_AVAILABLE");
+  return r;
+}
+
+TEST(ExitCodes, NotEnoughMemoryIsBadInputAndForceRunsAnyway) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate cube -o c.ply --gt c.obj --points 3000", dir).exit_code, 0);
+  for (const char* command : {"detect c.ply -o out.obj --labels l.ply", "segment c.ply -o out.ply"}) {
+    SCOPED_TRACE(command);
+    const CliResult refused = run_with_available("1000", command, dir);
+    EXPECT_EQ(refused.exit_code, 2) << refused.err;
+    EXPECT_EQ(count_lines(refused.err), 1) << refused.err;
+    EXPECT_EQ(refused.err.rfind("sharplines: error: c.ply: 3,000 points need about ", 0), 0u) << refused.err;
+    EXPECT_NE(refused.err.find(" more than the "), std::string::npos) << refused.err;
+    EXPECT_NE(refused.err.find("--force"), std::string::npos) << refused.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.obj") || std::filesystem::exists(dir / "out.ply"));
+    const CliResult forced = run_with_available("1000", std::string(command) + " --force -q", dir);
+    EXPECT_EQ(forced.exit_code, 0) << forced.err;
+    EXPECT_EQ(forced.err.rfind("sharplines: warning: c.ply: 3,000 points need about ", 0), 0u) << forced.err;
+    EXPECT_NE(forced.err.find("running anyway (--force)"), std::string::npos) << forced.err;
+    EXPECT_TRUE(std::filesystem::exists(dir / "out.obj") || std::filesystem::exists(dir / "out.ply"));
+    std::filesystem::remove(dir / "out.obj");
+    std::filesystem::remove(dir / "out.ply");
   }
-  // A saturating estimate: no overflow to a small number for an absurd count.
-  EXPECT_EQ(sharplines::estimate_pipeline_bytes(UINT64_MAX / 2, params), UINT64_MAX);
-  // This machine has some memory, and /proc/meminfo says how much.
-  ASSERT_TRUE(sharplines::available_memory_bytes().has_value());
-  EXPECT_GT(*sharplines::available_memory_bytes(), 0u);
+  // Enough memory: no word of it.
+  const CliResult fits = run_with_available("1000000000", "detect c.ply -o out.obj -q", dir);
+  EXPECT_EQ(fits.exit_code, 0) << fits.err;
+  EXPECT_EQ(fits.err, "");
+  const CliResult bad = run_with_available("lots", "detect c.ply -o out2.obj -q", dir);
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("SHARPLINES_MEM_AVAILABLE"), std::string::npos) << bad.err;
 }
 
 // An internal failure is anything that is not the input's fault. Running out of memory under
@@ -97,6 +113,29 @@ TEST(ExitCodes, InternalFailureIsOne) {
   EXPECT_EQ(WEXITSTATUS(status), 1) << err;
   EXPECT_EQ(err, "sharplines: internal error: out of memory\n");
   EXPECT_FALSE(std::filesystem::exists(dir / "lines.obj"));
+}
+
+// A forced run that runs out of memory ends as any other: exit 1, one line, no output. Under
+// a per-process limit (ulimit -v), and under the address-space cap --force itself sets at what
+// the machine has (here, a faked 1 byte: the 1M-point run needs about 130 MB more).
+TEST(ExitCodes, ForcedRunOutOfMemoryIsOneWithoutOutput) {
+  if (kAsan) GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space; address-space limits cannot apply";
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate cube -o c.ply --gt c.obj --points 1000000", dir).exit_code, 0);
+  for (const char* limit : {"ulimit -v 120000 && ", ""}) {
+    SCOPED_TRACE(limit);
+    const int status = run_script(dir, std::string(limit) + "SHARPLINES_MEM_AVAILABLE=1 '" SHARPLINES_CLI
+                                           "' detect c.ply -o lines.obj --labels l.ply --report r.json --threads 1"
+                                           " --force > out.txt 2> err.txt");
+    ASSERT_TRUE(WIFEXITED(status));
+    const std::string err = slurp(dir / "err.txt");
+    EXPECT_EQ(WEXITSTATUS(status), 1) << err;
+    EXPECT_EQ(count_lines(err), 2) << err;  // the warning, then
+    EXPECT_NE(err.find("\nsharplines: internal error: out of memory\n"), std::string::npos) << err;
+    for (const char* output : {"lines.obj", "l.ply", "r.json"}) EXPECT_FALSE(std::filesystem::exists(dir / output));
+    for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+      EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+  }
 }
 
 // Ctrl-C: exit 130, no temporary file left behind, and every output either as it was or
