@@ -5,10 +5,8 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
-#include <sstream>
 #include <thread>
 
 #include <sys/resource.h>
@@ -25,19 +23,6 @@ std::optional<std::uint64_t> available_for_this_run() {
     throw InputError("SHARPLINES_MEM_AVAILABLE", "not a number of bytes: " + std::string(fake));
   }
   return available_memory_bytes();
-}
-
-// VmSize of /proc/self/status: the address space the process has now.
-std::optional<std::uint64_t> address_space_bytes() {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("VmSize:", 0) == 0) {
-      std::istringstream fields(line.substr(7));
-      std::uint64_t kib = 0;
-      if (fields >> kib) return kib * 1024;
-    }
-  return std::nullopt;
 }
 
 // Caps the address space at what it is now plus `available`, and one glibc arena's 64 MiB

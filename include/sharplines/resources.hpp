@@ -41,6 +41,8 @@ std::optional<std::uint64_t> available_memory_bytes();
 
 // The process's resident size now (VmRSS of /proc/self/status), or nothing when unknown.
 std::optional<std::uint64_t> resident_bytes();
+// The process's address space now (VmSize), or nothing when unknown.
+std::optional<std::uint64_t> address_space_bytes();
 
 // Throws InputError(file, ...) when the estimate for `points` exceeds `available` (when it is
 // known) plus `held`, what the process already holds (the cloud it has read: counted in the

@@ -46,8 +46,8 @@ constexpr StageCost kNoisy{32 * kMiB, 152};
 // they fit into what the pipeline gave back; below, into glibc's heap on top of what it kept.
 constexpr StageCost kLabels{56 * kMiB, 128};
 // --render: the attributes, the scenes' copies of points and normals, and one panel's
-// projected points. Measured 1M: 233 MiB.
-constexpr StageCost kRender{24 * kMiB, 224};
+// projected points. Measured 1M: 233 MiB, 10M: 1966 MiB (cube), 202 bytes a point.
+constexpr StageCost kRender{40 * kMiB, 208};
 
 std::uint64_t cost(std::uint64_t points, StageCost c) {
   return points > (UINT64_MAX - c.fixed) / c.per_point ? UINT64_MAX : c.fixed + points * c.per_point;
@@ -107,17 +107,26 @@ std::optional<std::uint64_t> available_memory_bytes() {
   return std::nullopt;
 }
 
-std::optional<std::uint64_t> resident_bytes() {
+namespace {
+
+// A "Key:   N kB" field of /proc/self/status, in bytes.
+std::optional<std::uint64_t> own_status_bytes(const std::string& key) {
   std::ifstream in("/proc/self/status");
   std::string line;
   while (std::getline(in, line))
-    if (line.rfind("VmRSS:", 0) == 0) {
-      std::istringstream fields(line.substr(6));
+    if (line.rfind(key, 0) == 0) {
+      std::istringstream fields(line.substr(key.size()));
       std::uint64_t kib = 0;
       if (fields >> kib) return kib * 1024;
     }
   return std::nullopt;
 }
+
+}  // namespace
+
+std::optional<std::uint64_t> resident_bytes() { return own_status_bytes("VmRSS:"); }
+
+std::optional<std::uint64_t> address_space_bytes() { return own_status_bytes("VmSize:"); }
 
 void check_memory(const std::string& file, std::uint64_t points, const Params& params, const RunShape& shape) {
   check_memory(file, points, params, shape, available_memory_bytes(), resident_bytes().value_or(0));

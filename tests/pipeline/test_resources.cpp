@@ -112,6 +112,8 @@ TEST(Resources, ThisMachineSaysWhatItHas) {
   EXPECT_GT(*sharplines::available_memory_bytes(), 0u);
   ASSERT_TRUE(sharplines::resident_bytes().has_value());
   EXPECT_GT(*sharplines::resident_bytes(), 0u);
+  ASSERT_TRUE(sharplines::address_space_bytes().has_value());
+  EXPECT_GE(*sharplines::address_space_bytes(), *sharplines::resident_bytes());
 }
 
 }  // namespace
