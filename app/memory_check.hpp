@@ -15,8 +15,9 @@ namespace sharplines::app {
 // Adds --force to a command.
 void add_force_option(CLI::App* cmd, bool& force);
 
-// Before the pipeline, with the cloud of `file` read (its size is taken from the file): throws InputError (exit 2) when the run's
-// estimated peak does not fit in the memory the kernel has available. With force, warns on
+// Before the pipeline, with the cloud of `file` read (the file's size is taken from it):
+// throws InputError (exit 2) when the run's estimated peak does not fit in the memory the
+// kernel has available. With force, warns on
 // stderr instead and runs, its address space capped (RLIMIT_AS) at what it has now plus that
 // available memory: running out then ends as bad_alloc, that is exit 1, "internal error: out
 // of memory" and no output, instead of the kernel's out-of-memory killer ending this or

@@ -185,6 +185,8 @@ cmdline="bash scripts/performance.sh"
   echo
   echo "Peak memory against the memory check's estimate, and the 100M-point cube: [MEMORY.md](MEMORY.md)"
   echo "(\`scripts/memory_check.sh\`; kept apart because its runs take far longer than these)."
+  # Its 100M run, measured once there (a figure of its own, not of this script's runs).
+  grep -m1 '^\*\*100M cube\*\*' docs/MEMORY.md | sed 's/^/\n/' || true
   echo
   echo "**How to read this.** Each row is one generated cloud (binary PLY, x y z as double, points in"
   echo "random order) run through the whole \`sharplines detect IN -o OUT.obj --report R.json\`, on all"

@@ -23,11 +23,11 @@ struct RunShape {
 enum class NoisePath { clean, noisy, unknown };
 
 // The estimated peak resident size of a whole run over `points` points, and the stage it
-// peaks in. Per point, after the process's own 24 MiB: the largest of the stages' live arrays
-// (resources.cpp has each, and the measurements behind them; README, "Limits").
+// peaks in: the largest of its stages' costs, each a fixed part plus bytes a point fitted to
+// measured peaks (resources.cpp has each and its measurements; README, "Limits").
 struct MemoryEstimate {
   std::uint64_t bytes = 0;
-  const char* stage = "";  // "reading", "step 1", "noise filtering", "--labels", ...
+  const char* stage = "";  // "reading", "step 1", "noise filtering", "writing the labelled points", "--render"
 };
 MemoryEstimate estimate_run_memory(std::uint64_t points, const Params& params, const RunShape& shape,
                                    NoisePath path = NoisePath::unknown);
