@@ -6,17 +6,95 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace sharplines {
 
+namespace {
+
+// A stage's peak resident size: `fixed` bytes, then `per_point` bytes a point.
+struct StageCost {
+  std::uint64_t fixed, per_point;
+};
+
+// The peak of a run is that of its largest stage. Each stage's figures come from its
+// measured peaks (scripts/memory_check.sh: /usr/bin/time -v, generated cube and cylinders,
+// binary PLY, 1M and 10M points, k = 10, 20, 40; docs/MEMORY.md): the line through the 1M
+// and 10M peaks, each part rounded up, so that the estimate stays above the peak and within
+// about 10% of it from 1M points on (the 100M cube checks the slope). The fixed parts are the
+// process's own (code, libraries, thread stacks: 8 MiB on a 10k-point cloud) and what
+// glibc keeps of freed arrays below its mmap threshold (32 MiB an array at most, so that
+// share stops growing after a few million points).
+//
+// k does not enter: the k neighbours of a point live only in per-thread buffers (step1.cpp),
+// and the Delaunay 1-ring has about 6 members whatever k (the peaks at k = 10, 20, 40 are
+// within 3% of each other at 1M and 10M).
+constexpr std::uint64_t kMiB = 1024 * 1024;
+// Reading: the file is mapped whole while it is parsed into the double cloud.
+constexpr StageCost kReading{24 * kMiB, 24};
+// The paper's step 1 and steps 2-7: the cloud (24 bytes), the float points in Morton order
+// and the order (16), step 1's rings and adjacency (about 6 and 7 neighbours a point, 32-bit
+// indices), normals, variation and clusters (20), and the copy of one array at a time into
+// input order at the end. Measured 1M: 141 MiB, 10M: 1200 MiB (cube, k = 20), 123 bytes a point.
+constexpr StageCost kClean{24 * kMiB, 128};
+// Noisy clouds (noise.hpp): the wide fit keeps the fitted normals, variations and plane
+// centres beside step 1's arrays, then the bilateral filter's second normal array.
+// Measured 1M: 171 MiB, 10M: 1441 MiB (cube, noise 0.3), 148 bytes a point.
+constexpr StageCost kNoisy{32 * kMiB, 152};
+// --labels (and segment's file): after the run, the attributes and the whole binary PLY.
+// Measured 1M: 169 MiB, 10M: 1206 MiB (cube), 121 bytes a point: above a few million points
+// they fit into what the pipeline gave back; below, into glibc's heap on top of what it kept.
+constexpr StageCost kLabels{56 * kMiB, 128};
+// --render: the attributes, the scenes' copies of points and normals, and one panel's
+// projected points. Measured 1M: 233 MiB, 10M: 1966 MiB (cube), 202 bytes a point.
+constexpr StageCost kRender{40 * kMiB, 208};
+
+std::uint64_t cost(std::uint64_t points, StageCost c) {
+  return points > (UINT64_MAX - c.fixed) / c.per_point ? UINT64_MAX : c.fixed + points * c.per_point;
+}
+
+// The end of the refusal, which a forced run leaves out of its warning.
+constexpr const char* kForceHint = "; --force runs anyway (README, \"Limits\")";
+
+std::string size_text(std::uint64_t b) {
+  char s[32];
+  if (b >= 1024 * kMiB)
+    std::snprintf(s, sizeof s, "%.2f GiB", static_cast<double>(b) / (1024.0 * kMiB));
+  else
+    std::snprintf(s, sizeof s, "%.0f MiB", static_cast<double>(b) / kMiB);
+  return s;
+}
+
+// n with thousands separators: 85,000,000.
+std::string count_text(std::uint64_t n) {
+  std::string digits = std::to_string(n), out;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+    out += digits[i];
+  }
+  return out;
+}
+
+}  // namespace
+
+MemoryEstimate estimate_run_memory(std::uint64_t points, const Params& params, const RunShape& shape,
+                                   NoisePath path) {
+  if (params.noise_threshold < 0) path = NoisePath::clean;  // never filtered
+  MemoryEstimate e;
+  auto stage = [&](std::uint64_t bytes, const char* name) {
+    if (bytes > e.bytes) e = {bytes, name};
+  };
+  const std::uint64_t cloud = cost(points, kReading);
+  stage(cloud > UINT64_MAX - shape.file_bytes ? UINT64_MAX : cloud + shape.file_bytes, "reading");
+  stage(cost(points, kClean), "step 1");
+  if (path != NoisePath::clean) stage(cost(points, kNoisy), "noise filtering");
+  if (shape.labels || shape.segment_only) stage(cost(points, kLabels), "writing the labelled points");
+  if (shape.render && !shape.segment_only) stage(cost(points, kRender), "--render");
+  return e;
+}
+
 std::uint64_t estimate_pipeline_bytes(std::uint64_t points, const Params& params) {
-  // Per point: the double input cloud and float working copy, the k-neighbour lists, the
-  // rings and their symmetrised adjacency, normals, variation, clusters and the Morton-order
-  // scratch arrays of step 1. The measured peak resident size at k = 20 (README, "Limits";
-  // docs/PERFORMANCE.md) is well below the 224 this gives there: the margin.
-  const std::uint64_t k = static_cast<std::uint64_t>(std::max(params.k, 3));
-  const std::uint64_t per_point = 64 + 8 * k;
-  return points > UINT64_MAX / per_point ? UINT64_MAX : points * per_point;
+  return estimate_run_memory(points, params, RunShape{}).bytes;
 }
 
 std::optional<std::uint64_t> available_memory_bytes() {
@@ -29,23 +107,73 @@ std::optional<std::uint64_t> available_memory_bytes() {
   return std::nullopt;
 }
 
-void check_memory(const std::string& file, std::uint64_t points, const Params& params) {
-  check_memory(file, points, params, available_memory_bytes());
+namespace {
+
+// A "Key:   N kB" field of /proc/self/status, in bytes.
+std::optional<std::uint64_t> own_status_bytes(const std::string& key) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(key, 0) == 0) {
+      std::istringstream fields(line.substr(key.size()));
+      std::uint64_t kib = 0;
+      if (fields >> kib) return kib * 1024;
+    }
+  return std::nullopt;
 }
 
-void check_memory(const std::string& file, std::uint64_t points, const Params& params,
-                  std::optional<std::uint64_t> available) {
+}  // namespace
+
+std::optional<std::uint64_t> resident_bytes() { return own_status_bytes("VmRSS:"); }
+
+std::optional<std::uint64_t> address_space_bytes() { return own_status_bytes("VmSize:"); }
+
+void check_memory(const std::string& file, std::uint64_t points, const Params& params, const RunShape& shape) {
+  check_memory(file, points, params, shape, available_memory_bytes(), resident_bytes().value_or(0));
+}
+
+void check_memory(const std::string& file, std::uint64_t points, const Params& params, const RunShape& shape,
+                  std::optional<std::uint64_t> available, std::uint64_t held) {
   if (!available) return;
-  const std::uint64_t need = estimate_pipeline_bytes(points, params);
-  if (need <= *available) return;
-  auto gib = [](std::uint64_t b) {
-    char s[32];
-    std::snprintf(s, sizeof s, "%.2f GiB", static_cast<double>(b) / (1024.0 * 1024.0 * 1024.0));
-    return std::string(s);
+  const std::uint64_t room = *available > UINT64_MAX - held ? UINT64_MAX : *available + held;
+  const MemoryEstimate need = estimate_run_memory(points, params, shape);
+  if (need.bytes <= room) return;
+
+  // What would fit, cheapest first for the user: an option left out, then fewer points.
+  std::vector<std::string> helps;
+  auto fits_without = [&](RunShape s, Params p, const std::string& what) {
+    const std::uint64_t b = estimate_run_memory(points, p, s).bytes;
+    if (b <= room) helps.push_back(what + " (" + size_text(b) + ")");
   };
-  throw InputError(file, std::to_string(points) + " points need about " + gib(need) +
-                             " of memory, but only " + gib(*available) +
-                             " is available (use a smaller or subsampled cloud)");
+  if (shape.labels) fits_without([&] { RunShape s = shape; s.labels = false; return s; }(), params, "without --labels");
+  if (shape.render) fits_without([&] { RunShape s = shape; s.render = false; return s; }(), params, "without --render");
+  if (shape.labels && shape.render)
+    fits_without([&] { RunShape s = shape; s.labels = s.render = false; return s; }(), params,
+                 "without --labels and --render");
+  if (params.noise_threshold >= 0 && need.stage == std::string("noise filtering")) {
+    Params p = params;
+    p.noise_threshold = -1;
+    fits_without(shape, p, "on a clean cloud, --noise-threshold -1 (no noise filtering)");
+  }
+  // The largest cloud that fits (the estimate grows with the points), to 2 digits, rounded down.
+  std::uint64_t lo = 0, hi = points;  // estimate(lo) fits (or lo = 0), estimate(hi) does not
+  while (hi - lo > 1) {
+    const std::uint64_t mid = lo + (hi - lo) / 2;
+    (estimate_run_memory(mid, params, shape).bytes <= room ? lo : hi) = mid;
+  }
+  if (lo >= 1) {
+    std::uint64_t step = 1;
+    while (lo / step >= 100) step *= 10;
+    helps.push_back("a cloud subsampled to at most " + count_text(lo / step * step) + " points");
+  }
+  std::string reason = count_text(points) + " points need about " + size_text(need.bytes) +
+                       " of memory at the peak (" + need.stage + "), " + size_text(need.bytes - room) +
+                       " more than the " + size_text(room) + " this run can have (available " +
+                       size_text(*available) + ", held already " + size_text(held) + ")";
+  if (helps.empty()) reason += "; nothing smaller fits either";
+  for (std::size_t i = 0; i < helps.size(); ++i) reason += (i > 0 ? "; or " : "; would fit: ") + helps[i];
+  reason += kForceHint;
+  throw InputError(file, reason);
 }
 
 }  // namespace sharplines
