@@ -24,7 +24,7 @@ namespace sharplines::app {
 namespace {
 
 struct RenderArgs {
-  std::string input, lines, labels, output, view = "iso", size = "1280x960";
+  std::string input, lines, gt, labels, output, view = "iso", size = "1280x960";
   double point_size = 0, line_width = 3;
 };
 
@@ -155,6 +155,17 @@ Labels read_labels(const std::string& file, std::size_t points) {
   return l;
 }
 
+// Every segment of the curves (closing segments included), with its curve's kind.
+std::vector<Segment> segments_of(const Curves& curves) {
+  std::vector<Segment> out;
+  for (const Curve& c : curves.curves) {
+    const std::size_t m = c.vertices.size();
+    for (std::size_t i = 0; i + 1 < m + (c.closed && m > 2 ? 1 : 0); ++i)
+      out.push_back({curves.positions[c.vertices[i]], curves.positions[c.vertices[(i + 1) % m]], c.kind});
+  }
+  return out;
+}
+
 void run(const RenderArgs& a) {
   check_output_file(a.output, {".png"});
   RenderOptions options;
@@ -174,15 +185,20 @@ void run(const RenderArgs& a) {
     scene.colours = std::move(l.colours);
     scene.normals = std::move(l.normals);
   }
-  if (!a.lines.empty()) {
-    const Curves curves = read_curves(a.lines);
-    for (const Curve& c : curves.curves) {
-      const std::size_t m = c.vertices.size();
-      for (std::size_t i = 0; i + 1 < m + (c.closed && m > 2 ? 1 : 0); ++i)
-        scene.segments.push_back({curves.positions[c.vertices[i]], curves.positions[c.vertices[(i + 1) % m]], c.kind});
-    }
+  if (!a.lines.empty()) scene.segments = segments_of(read_curves(a.lines));
+  if (a.gt.empty()) {
+    write_png(a.output, render(scene, options));
+    return;
   }
-  write_png(a.output, render(scene, options));
+  // Two panels of half the width, one camera framed on the points: what was found beside
+  // the ground truth, so both show the same part of the same place.
+  Scene truth{scene.points, scene.normals, scene.colours, segments_of(read_curves(a.gt))};
+  options.width = std::max(16, w / 2);
+  const Camera camera = Camera::framed(scene.points, options);
+  Image found = render(scene, options, camera), expected = render(truth, options, camera);
+  draw_text(found, 6, 4, "found", {0, 0, 0});
+  draw_text(expected, 6, 4, "ground truth", {0, 0, 0});
+  write_png(a.output, tile({found, expected}, 2, options.background));
 }
 
 }  // namespace
@@ -204,6 +220,9 @@ void add_render(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("render", "Draw a cloud and its feature lines into a PNG (software renderer)");
   cmd->add_option("input", a->input, "Point file (.ply .xyz .txt .csv .pcd .obj)")->required();
   cmd->add_option("--lines", a->lines, "Lines to draw over the points (.obj or .ply); sharp red, border blue");
+  cmd->add_option("--gt", a->gt,
+                  "Ground-truth lines (.obj or .ply): a second panel beside the first, same view; "
+                  "sharp red, border blue, ambiguous orange. --size is the whole picture");
   cmd->add_option("--labels", a->labels, "Segmented points from detect/segment --labels (.ply): colour by cluster, shade by normal");
   cmd->add_option("-o,--output", a->output, "PNG to write")->required();
   cmd->add_option("--view", a->view, "iso, front, back, left, right, top, bottom, or AZ,EL in degrees (default iso)");

@@ -70,6 +70,7 @@ struct RenderOptions {
   Rgb point_colour{200, 200, 200};
   Rgb sharp_colour{220, 20, 30};
   Rgb border_colour{20, 90, 230};
+  Rgb ambiguous_colour{240, 150, 20};  // any other kind: the shallow creases of a mesh's GT
 };
 
 // The orthographic projection of a view framed on a box: screen x = (p . right - cx) *

@@ -229,7 +229,9 @@ Image render(const Scene& scene, const RenderOptions& o, const Camera& cam) {
   }
   for (std::size_t k = 0; k < coverage.size(); ++k) {
     if (coverage[k] <= 0) continue;
-    const Rgb& lc = kind[k] == static_cast<std::uint8_t>(CurveKind::border) ? o.border_colour : o.sharp_colour;
+    const Rgb& lc = kind[k] == static_cast<std::uint8_t>(CurveKind::sharp)    ? o.sharp_colour
+                    : kind[k] == static_cast<std::uint8_t>(CurveKind::border) ? o.border_colour
+                                                                               : o.ambiguous_colour;
     for (int ch = 0; ch < 3; ++ch) {
       std::uint8_t& v = image.rgb[k * 3 + ch];
       v = static_cast<std::uint8_t>(std::lround(v + (lc[ch] - v) * static_cast<double>(coverage[k])));

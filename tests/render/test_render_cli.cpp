@@ -104,6 +104,34 @@ TEST_F(RenderCli, LabelsColourThePointsByCluster) {
   EXPECT_FALSE(std::filesystem::exists(dir / "f.png"));
 }
 
+TEST_F(RenderCli, GtDrawsASecondPanelWithTheSameViewBesideTheFound) {
+  // Found: nothing; ground truth: the cube's edges. Left half grey only, right half lined.
+  ASSERT_EQ(run_cli("render cube.xyz --lines empty.obj --gt edges.obj --size 400x300 -o g.png", dir).exit_code, 0);
+  const Png g = load(dir / "g.png");
+  ASSERT_EQ(g.width, 400);
+  ASSERT_EQ(g.height, 300);
+  RenderOptions o;
+  o.width = 200, o.height = 300;
+  // Both panels framed on the points alone (not on one panel's lines), so they match.
+  const Camera cam = Camera::framed(generate_shape("cube", {.seed = 3}).cloud.points, o);
+  const Vec3 hidden(-0.5, 0.5, -0.5);
+  int lined = 0;
+  for (const auto& [a, b] : pairs) {
+    if ((corners[a] - hidden).norm() < 1e-9 || (corners[b] - hidden).norm() < 1e-9) continue;
+    const Vec3 s = cam.project(0.5 * (corners[a] + corners[b]));
+    EXPECT_EQ(g.at(200 + int(s.x()), int(s.y())), o.sharp_colour) << a << "-" << b;
+    const Rgb left = g.at(int(s.x()), int(s.y()));
+    EXPECT_TRUE(left[0] == left[1] && left[1] == left[2]) << "a line in the found panel at " << a << "-" << b;
+    ++lined;
+  }
+  EXPECT_EQ(lined, 9);
+  // A missing GT file: exit 2, its name on stderr, no picture.
+  const auto r = run_cli("render cube.xyz --gt nothing.obj -o h.png", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("nothing.obj"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir / "h.png"));
+}
+
 TEST_F(RenderCli, BadViewExitsTwoAndWritesNothing) {
   const auto r = run_cli("render cube.xyz --view sideways -o d.png", dir);
   EXPECT_EQ(r.exit_code, 2);
