@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# The whole test suite: installs what is missing, builds, runs every test through CTest.
+# The whole test suite: installs what is missing, builds, extracts the light subset of the
+# parts corpus (tests/e2e/test_corpus.cpp; about 5 MB of Debian packages), runs every test
+# through CTest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
+bash scripts/corpus.sh --ci
 ctest --test-dir build --output-on-failure -j"$(nproc)"

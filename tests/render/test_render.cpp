@@ -122,6 +122,17 @@ TEST(Render, BorderLinesHaveTheirOwnColour) {
   EXPECT_EQ(pixel_at(im, cam, Vec3(0, -0.5, 0.5)), o.border_colour);
 }
 
+TEST(Render, AmbiguousLinesHaveTheirOwnColour) {
+  Scene s = cube_scene(false);
+  s.segments.push_back({Vec3(-0.5, -0.5, 0.5), Vec3(0.5, -0.5, 0.5), CurveKind::ambiguous});
+  const RenderOptions o = options("front");
+  const Camera cam = Camera::framed(cube_corners(), o);
+  const Image im = render(s, o, cam);
+  EXPECT_EQ(pixel_at(im, cam, Vec3(0, -0.5, 0.5)), o.ambiguous_colour);
+  EXPECT_NE(o.ambiguous_colour, o.sharp_colour);
+  EXPECT_NE(o.ambiguous_colour, o.border_colour);
+}
+
 TEST(Render, NoLinesRendersThePointsAlone) {
   const RenderOptions o = options("iso");
   const Camera cam = Camera::framed(cube_corners(), o);
