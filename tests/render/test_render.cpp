@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <limits>
+#include <utility>
 #include <unistd.h>
 
 namespace sharplines {
@@ -113,23 +114,16 @@ TEST(Render, FrontCubeOutlineIsLinedAndItsCentreIsNot) {
   EXPECT_EQ(im.at(5, 5), o.background);
 }
 
-TEST(Render, BorderLinesHaveTheirOwnColour) {
-  Scene s = cube_scene(false);
-  s.segments.push_back({Vec3(-0.5, -0.5, 0.5), Vec3(0.5, -0.5, 0.5), CurveKind::border});
+TEST(Render, BorderAndAmbiguousLinesHaveTheirOwnColours) {
   const RenderOptions o = options("front");
   const Camera cam = Camera::framed(cube_corners(), o);
-  const Image im = render(s, o, cam);
-  EXPECT_EQ(pixel_at(im, cam, Vec3(0, -0.5, 0.5)), o.border_colour);
-}
-
-TEST(Render, AmbiguousLinesHaveTheirOwnColour) {
-  Scene s = cube_scene(false);
-  s.segments.push_back({Vec3(-0.5, -0.5, 0.5), Vec3(0.5, -0.5, 0.5), CurveKind::ambiguous});
-  const RenderOptions o = options("front");
-  const Camera cam = Camera::framed(cube_corners(), o);
-  const Image im = render(s, o, cam);
-  EXPECT_EQ(pixel_at(im, cam, Vec3(0, -0.5, 0.5)), o.ambiguous_colour);
-  EXPECT_NE(o.ambiguous_colour, o.sharp_colour);
+  for (const auto& [kind, colour] : {std::pair{CurveKind::border, o.border_colour},
+                                     std::pair{CurveKind::ambiguous, o.ambiguous_colour}}) {
+    Scene s = cube_scene(false);
+    s.segments.push_back({Vec3(-0.5, -0.5, 0.5), Vec3(0.5, -0.5, 0.5), kind});
+    EXPECT_EQ(pixel_at(render(s, o, cam), cam, Vec3(0, -0.5, 0.5)), colour) << to_string(kind);
+    EXPECT_NE(colour, o.sharp_colour);
+  }
   EXPECT_NE(o.ambiguous_colour, o.border_colour);
 }
 
