@@ -1,12 +1,17 @@
 #!/usr/bin/env bash
 # Regenerates docs/QUALITY.md: the method on the generated parts, scored against their exact
-# ground truth, for both smoothing methods. Takes about a minute on 2 cores.
+# ground truth, for both smoothing methods; then the real parts of the corpus (scripts/corpus.sh,
+# scripts/corpus_quality.py), with one picture per part in docs/images/corpus_*.png.
+# Takes about a minute on 2 cores for the generated parts; the corpus, 120 runs of sample,
+# detect and eval at 50k points, took 21 min (1268 s) on 2 cores shared with other jobs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh > /dev/null
+bash scripts/corpus.sh > /dev/null
+/usr/bin/python3 -c 'import numpy' 2> /dev/null || apt-get install -y -q python3-numpy > /dev/null
 table=./build/bench/quality_table
 {
-  echo "# Quality on the generated parts"
+  echo "# Quality on the generated parts and on real ones"
   echo
   echo "Regenerate with \`bash scripts/quality.sh\` (machine: $(nproc) cores, $(uname -m), $(date -u +%Y-%m-%d))."
   echo "Default parameters, no per-shape tuning. P, R, F1: curve precision, recall and F1 of the"
@@ -29,6 +34,24 @@ table=./build/bench/quality_table
   echo "## No smoothing (the lines through the cluster centres)"
   echo
   $table --smooth none --shapes cube,cylinders,lblock,cone --noise 0 --sampling uniform
+  echo
+  echo "## Real parts (the corpus)"
+  echo
+  echo "Meshes of real mechanical parts made by other people, shipped in Debian packages"
+  echo "([data/corpus/parts.tsv](../data/corpus/parts.tsv): package, version, path, licence and sha256"
+  echo "of each file; \`bash scripts/corpus.sh\` extracts and converts them). Each is sampled as it is"
+  echo "(\`sharplines sample\`, its own size and units: the method has no absolute length), then"
+  echo "\`detect\` with default parameters, then \`eval --which sharp\`. Ground truth: mesh edges of"
+  echo "dihedral angle >= 30 deg are sharp; 10-30 deg (facetted fillets and cylinders) ambiguous:"
+  echo "predicted length there counts neither way. Every distance is in s, the mean nearest-neighbour"
+  echo "distance of the clean cloud; tolerance T = 2 s; noise: Gaussian sigma in s. est. noise: the"
+  echo "noise sharplines measured (report \`measure.noise\`, in s). median: the median distance from"
+  echo "the predicted sharp lines to the nearest true crease (sharp or ambiguous). ambiguous: the"
+  echo "share of the predicted length that lies on ambiguous creases. seconds: \`detect\`, wall clock."
+  echo "Pictures (clean, uniform): the lines found (left), the ground truth (right: sharp red, border"
+  echo "blue, ambiguous orange)."
+  echo
+  /usr/bin/python3 scripts/corpus_quality.py ./build/sharplines build/corpus docs/images
 } > docs/QUALITY.md.tmp
 mv docs/QUALITY.md.tmp docs/QUALITY.md
 echo "wrote docs/QUALITY.md"
