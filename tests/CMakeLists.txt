@@ -21,16 +21,16 @@ foreach(component ${components})
       target_link_libraries(${name} PRIVATE sharplines_${component} sharplines_synth GTest::gtest_main)
       add_dependencies(${name} sharplines_cli)  # a few (render) also run the tool
     endif()
-    # SHARPLINES_CORPUS: where scripts/corpus.sh puts the parts corpus by default (the
-    # same for every build folder; the environment variable SHARPLINES_CORPUS overrides it).
     target_compile_definitions(${name} PRIVATE
       SHARPLINES_CLI="$<TARGET_FILE:sharplines_cli>"
-      SHARPLINES_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-      SHARPLINES_CORPUS="${PROJECT_SOURCE_DIR}/build/corpus")
-    # The corpus tests also carry the label corpus (ctest -L corpus).
+      SHARPLINES_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    # The corpus tests also carry the label corpus (ctest -L corpus). SHARPLINES_CORPUS: where
+    # scripts/corpus.sh puts the parts by default, the same for every build folder (the
+    # environment variable SHARPLINES_CORPUS overrides it).
     set(labels ${component})
     if(name STREQUAL "test_corpus")
       list(APPEND labels corpus)
+      target_compile_definitions(${name} PRIVATE SHARPLINES_CORPUS="${PROJECT_SOURCE_DIR}/build/corpus")
     endif()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
   endforeach()
