@@ -24,14 +24,15 @@ foreach(component ${components})
     target_compile_definitions(${name} PRIVATE
       SHARPLINES_CLI="$<TARGET_FILE:sharplines_cli>"
       SHARPLINES_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-    # The corpus tests also carry the label corpus (ctest -L corpus). SHARPLINES_CORPUS: where
-    # scripts/corpus.sh puts the parts by default, the same for every build folder (the
-    # environment variable SHARPLINES_CORPUS overrides it).
+    # test_corpus is labelled e2e-corpus: ctest -L takes a regular expression, so both -L corpus
+    # and -L e2e find it (gtest_discover_tests of CMake 3.25 cannot pass a list of labels).
+    # SHARPLINES_CORPUS: where scripts/corpus.sh puts the parts by default, the same for every
+    # build folder (the environment variable SHARPLINES_CORPUS overrides it).
     set(labels ${component})
     if(name STREQUAL "test_corpus")
-      list(APPEND labels corpus)
+      set(labels e2e-corpus)
       target_compile_definitions(${name} PRIVATE SHARPLINES_CORPUS="${PROJECT_SOURCE_DIR}/build/corpus")
     endif()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${labels})
   endforeach()
 endforeach()

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
+#include <ostream>
 #include <string>
 
 namespace sharplines {
@@ -32,6 +33,9 @@ struct Expected {
   double noise;  // the --noise of sample_options, in s
   double min_precision, min_recall;
 };
+
+// What ctest -N and a failure print for a parameter: the part and its sample options.
+void PrintTo(const Expected& x, std::ostream* os) { *os << x.part << " " << x.sample_options; }
 
 struct Scores {
   double precision = 0, recall = 0, noise = 0;  // noise: measured (report), in s
