@@ -1,6 +1,21 @@
 #!/usr/bin/env bash
-# Configures and builds sharplines (Release) in ./build, with both cores.
+# Configures and builds sharplines (Release) in ./build, with all cores.
+#   scripts/build.sh [--target T]... [CMAKE_ARGS...]
+# Without --target: everything (library, tool, tests, benchmarks); with it, only those targets
+# and what they need (scripts/example.sh builds the tool alone). The configure step always has
+# the same options, so ./build holds one configuration whatever is built first: after the
+# example, scripts/test.sh builds the rest in the same folder without reconfiguring.
+# The configure log goes to build.log (printed with its path on failure); the build shows
+# CMake's progress and every compiler message.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@" > build.log 2>&1 || { cat build.log; exit 1; }
-cmake --build build -j"$(nproc)"
+targets=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --target) [ $# -ge 2 ] || { echo "build.sh: --target needs a name" >&2; exit 2; }; targets+=(--target "$2"); shift 2 ;;
+    *) break ;;
+  esac
+done
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@" > build.log 2>&1 ||
+  { tail -40 build.log; echo "build.sh: configuring failed, whole log in $PWD/build.log" >&2; exit 1; }
+cmake --build build -j"$(nproc)" "${targets[@]}"

@@ -1,12 +1,25 @@
 #!/usr/bin/env bash
-# The main job on a bundled example: installs what is missing, builds, generates the paper's
-# cube, extracts its closed feature lines and scores them against the exact ground truth.
+# The README's first command: installs what is missing, builds the `sharplines` tool alone
+# (the tests and benchmarks are scripts/test.sh's, in the same ./build), generates the paper's
+# cube, extracts its closed feature lines, scores them against the exact ground truth and
+# draws them: the pipeline sheet of `detect --render` and a picture of the cloud with its lines.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-bash scripts/build.sh > /dev/null
+start=$SECONDS
+echo "== building the sharplines tool in build/ (only it: the tests are scripts/test.sh's)"
+bash scripts/build.sh --target sharplines_cli
+built=$((SECONDS - start))
+tool=./build/sharplines
 mkdir -p out
-./build/sharplines generate cube -o out/cube.ply --gt out/cube_gt.obj
-./build/sharplines detect out/cube.ply -o out/cube_lines.obj --report out/cube_report.json
-./build/sharplines eval out/cube_lines.obj out/cube_gt.obj
-echo "wrote out/cube.ply (cloud), out/cube_lines.obj (lines), out/cube_report.json (report)"
+echo "== the paper's cube: generate, detect, score against the exact ground truth"
+"$tool" generate cube -o out/cube.ply --gt out/cube_gt.obj
+"$tool" detect out/cube.ply -o out/cube_lines.obj --report out/cube_report.json --render out/cube_pipeline.png
+"$tool" eval out/cube_lines.obj out/cube_gt.obj | grep -E '^(precision|recall|F1|chamfer) '
+"$tool" render out/cube.ply --lines out/cube_lines.obj --view 30,25 --size 800x600 -o out/cube.png
+echo "== files"
+echo "out/cube.png           the cloud with its feature lines (look at this one)"
+echo "out/cube_pipeline.png  the method's stages: segmentation, then each graph"
+echo "out/cube_lines.obj     the lines (OBJ: v, then l per curve), out/cube_report.json the report"
+echo "out/cube.ply           the cloud, out/cube_gt.obj its exact ground-truth edges"
+echo "== done: $((SECONDS - start)) s after the packages (build $built s)"

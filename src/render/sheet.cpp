@@ -41,7 +41,11 @@ Image pipeline_sheet(const std::vector<Vec3>& points, const std::vector<Vec3>& n
     for (std::uint8_t l : stages[0].large) (l ? large : small) += 1;
   panels.push_back({"segmentation: " + std::to_string(large) + " large, " + std::to_string(small) + " small", {}, true});
   for (std::size_t i = 0; i < stages.size(); ++i) {
-    const std::string name = i < names.size() ? names[i] : "G" + std::to_string(i + 1);
+    // Built by appending, not as "G" + std::to_string(..): optimised GCC 12 flags that prepend into
+    // a temporary (operator+(const char*, string&&) -> insert) with a bogus 18-line -Wrestrict
+    // about a 2^63-byte memcpy, a known false positive (GCC bugs 105329, 105651). Appending
+    // avoids the pattern, so -Wrestrict stays on for real overlaps.
+    const std::string name = i < names.size() ? names[i] : std::string("G").append(std::to_string(i + 1));
     // G_closed and G_smooth have the same topology: one panel, both counts.
     if (name == "G_closed" && i + 1 < stages.size() && i + 1 < names.size() && names[i + 1] == "G_smooth") {
       const ClusterGraph &closed = stages[i], &smooth = stages[i + 1];
