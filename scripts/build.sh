@@ -4,7 +4,7 @@
 # Without --target: everything (library, tool, tests, benchmarks); with it, only those targets
 # and what they need (scripts/example.sh builds the tool alone). The configure step always has
 # the same options, so ./build holds one configuration whatever is built first: after the
-# example, scripts/test.sh builds the rest in the same folder without reconfiguring.
+# example, scripts/test.sh builds the rest in the same folder with the same configuration.
 # The configure log goes to build.log (printed with its path on failure); the build shows
 # CMake's progress and every compiler message.
 set -euo pipefail
