@@ -18,7 +18,7 @@ namespace sharplines::app {
 namespace {
 
 struct SampleArgs {
-  std::string mesh, output, gt, sampling = "uniform";
+  std::string mesh, output, gt, sampling = "uniform", precision = "auto";
   long long points = 50'000;
   double noise = 0.0;
   std::uint64_t seed = 1;
@@ -39,8 +39,10 @@ void run_sample(const SampleArgs& a) {
   else
     throw InputError("", "unknown --sampling '" + a.sampling + "' (expected uniform or scanner)");
   check_sample_options(o);
-  check_output_file(a.output, {".ply"});
-  if (!a.gt.empty()) check_output_file(a.gt, {".obj", ".ply"});
+  // Every output checked before the work, never the mesh itself; written all or none.
+  OutputSet outputs({a.mesh}, parse_precision(a.precision));
+  outputs.add_file(a.output, {".ply"});
+  if (!a.gt.empty()) outputs.add_file(a.gt, {".obj", ".ply"});
 
   const TriangleMesh mesh = read_mesh(a.mesh);
   MeshSample s;
@@ -61,8 +63,9 @@ void run_sample(const SampleArgs& a) {
                  "where two of their faces meet at --sharp-angle or more\n",
                  a.mesh.c_str(), s.non_manifold_edges);
 
-  write_points_ply(a.output, s.cloud);  // x y z only, as generate writes
-  if (!a.gt.empty()) write_curves(a.gt, s.ground_truth);
+  write_points_ply(a.output, s.cloud, {}, outputs.options());  // x y z only, as generate writes
+  if (!a.gt.empty()) write_curves(a.gt, s.ground_truth, outputs.options());
+  outputs.commit();
 
   auto count = [&](CurveKind k) {
     return std::count_if(s.ground_truth.curves.begin(), s.ground_truth.curves.end(),
@@ -88,6 +91,8 @@ void add_sample(CLI::App& app) {
   cmd->add_option("--noise", args->noise, "isotropic Gaussian noise, sigma per coordinate in s (mean nearest-neighbour distance)");
   cmd->add_option("--seed", args->seed, "random seed (same seed, same cloud)");
   cmd->add_option("--sampling", args->sampling, "uniform (by area), or scanner (density stripes varying 3x)");
+  cmd->add_option("--precision", args->precision, "PLY coordinates: auto (float unless it moves a point by 1e-6 of the extent), float or double")
+      ->capture_default_str();
   cmd->add_option("--sharp-angle", args->sharp_angle, "degrees: mesh edges of this dihedral angle or more are sharp")
       ->capture_default_str();
   cmd->add_option("--ambiguous-angle", args->ambiguous_angle,

@@ -142,10 +142,11 @@ TEST_F(CliErrors, MistypedCommandNamesTheClosestOne) {
   EXPECT_EQ(typo.exit_code, 2);
   EXPECT_EQ(typo.err, "sharplines: unknown command 'detetc'; did you mean 'detect'? (see --help)\n");
   EXPECT_NE(run_cli("evl a b", dir).err.find("did you mean 'eval'?"), std::string::npos);
+  EXPECT_NE(run_cli("sampel m.stl -o c.ply", dir).err.find("did you mean 'sample'?"), std::string::npos);
   const CliResult far = run_cli("frobnicate", dir);
   EXPECT_EQ(far.exit_code, 2);
   EXPECT_EQ(count_lines(far.err), 1) << far.err;
-  EXPECT_NE(far.err.find("unknown command 'frobnicate'; the commands are generate, eval"),
+  EXPECT_NE(far.err.find("unknown command 'frobnicate'; the commands are generate, sample, eval"),
             std::string::npos)
       << far.err;
   expect_output_untouched();

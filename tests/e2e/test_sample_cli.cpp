@@ -145,5 +145,22 @@ TEST(SampleCli, BadOptionsExitTwo) {
   }
 }
 
+// The outputs are checked as detect's are (app::OutputSet): never the mesh itself, nothing
+// written when one of them cannot be.
+TEST(SampleCli, OutputThatIsTheMeshOrAFolderIsRefusedAndNothingWritten) {
+  TempDir dir;
+  const std::string mesh = cube_obj(1);
+  write(dir / "cube.obj", mesh);
+  std::filesystem::create_directory(dir / "gt.obj");
+  for (const char* args : {"-o c.ply --gt ./cube.obj", "-o c.ply --gt gt.obj"}) {
+    const CliResult r = run_cli(std::string("sample cube.obj ") + args, dir);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(count_lines(r.err), 1) << args << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "c.ply")) << args;
+    std::ifstream f(dir / "cube.obj", std::ios::binary);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(f), {}), mesh) << args;
+  }
+}
+
 }  // namespace
 }  // namespace sharplines
