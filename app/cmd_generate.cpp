@@ -38,12 +38,7 @@ void run_generate(const GenerateArgs& a) {
   o.noise = a.noise;
   o.seed = a.seed;
   o.equal_radii = a.equal_radii;
-  if (a.sampling == "uniform")
-    o.sampling = Sampling::uniform;
-  else if (a.sampling == "scanner")
-    o.sampling = Sampling::scanner;
-  else
-    throw InputError("", "unknown --sampling '" + a.sampling + "' (expected uniform or scanner)");
+  o.sampling = sampling_from_name(a.sampling);
   // Check the outputs before the work, so a bad path fails fast.
   OutputSet outputs({}, parse_precision(a.precision));
   outputs.add_file(a.output, {".ply"});

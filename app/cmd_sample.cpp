@@ -32,12 +32,7 @@ void run_sample(const SampleArgs& a) {
   o.noise = a.noise;
   o.seed = a.seed;
   o.creases = {a.sharp_angle, a.ambiguous_angle};
-  if (a.sampling == "uniform")
-    o.sampling = Sampling::uniform;
-  else if (a.sampling == "scanner")
-    o.sampling = Sampling::scanner;
-  else
-    throw InputError("", "unknown --sampling '" + a.sampling + "' (expected uniform or scanner)");
+  o.sampling = sampling_from_name(a.sampling);
   check_sample_options(o);
   // Every output checked before the work, never the mesh itself; written all or none.
   OutputSet outputs({a.mesh}, parse_precision(a.precision));

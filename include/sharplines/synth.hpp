@@ -114,4 +114,8 @@ inline constexpr double kScannerPeriodAreaSpacings = 20.0;
 // (mesh_sample.hpp).
 double scanner_acceptance(const Vec3& p, double area_spacing);
 
+// "uniform" or "scanner" (the --sampling of generate and sample); InputError("", ...) naming
+// the valid names otherwise.
+Sampling sampling_from_name(const std::string& name);
+
 }  // namespace sharplines
