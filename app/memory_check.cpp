@@ -15,14 +15,18 @@ namespace sharplines::app {
 
 namespace {
 
-std::optional<std::uint64_t> available_for_this_run() {
+// The memory the run may use beyond what it holds: MemAvailable, or SHARPLINES_MEM_AVAILABLE
+// (for tests), which then stands for all the run can have, so that what the process holds
+// already (the runtime's own, several times larger under AddressSanitizer) does not change
+// a test's answer.
+std::optional<std::uint64_t> faked_available() {
   if (const char* fake = std::getenv("SHARPLINES_MEM_AVAILABLE")) {
     char* end = nullptr;
     const unsigned long long v = std::strtoull(fake, &end, 10);
     if (end != fake && *end == '\0') return v;
     throw InputError("SHARPLINES_MEM_AVAILABLE", "not a number of bytes: " + std::string(fake));
   }
-  return available_memory_bytes();
+  return std::nullopt;
 }
 
 // Caps the address space at what it is now plus `available`, and one glibc arena's 64 MiB
@@ -50,13 +54,15 @@ void add_force_option(CLI::App* cmd, bool& force) {
 
 void check_memory_or_force(const std::string& file, std::uint64_t points, const Params& params,
                            const RunShape& shape, bool force) {
-  const std::optional<std::uint64_t> available = available_for_this_run();
+  const std::optional<std::uint64_t> fake = faked_available();
+  const std::optional<std::uint64_t> available = fake ? fake : available_memory_bytes();
+  const std::uint64_t held = fake ? 0 : resident_bytes().value_or(0);
   RunShape with_file = shape;
   std::error_code ec;
   const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
   if (!ec) with_file.file_bytes = bytes;
   try {
-    check_memory(file, points, params, with_file, available, resident_bytes().value_or(0));
+    check_memory(file, points, params, with_file, available, held);
   } catch (const InputError& e) {
     if (!force) throw;
     std::string what = e.what();

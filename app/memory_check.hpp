@@ -21,7 +21,7 @@ void add_force_option(CLI::App* cmd, bool& force);
 // stderr instead and runs, its address space capped (RLIMIT_AS) at what it has now plus that
 // available memory: running out then ends as bad_alloc, that is exit 1, "internal error: out
 // of memory" and no output, instead of the kernel's out-of-memory killer ending this or
-// another process. SHARPLINES_MEM_AVAILABLE=BYTES stands in for MemAvailable (for tests).
+// another process. SHARPLINES_MEM_AVAILABLE=BYTES stands in for MemAvailable and what the process holds (for tests).
 void check_memory_or_force(const std::string& file, std::uint64_t points, const Params& params,
                            const RunShape& shape, bool force);
 
