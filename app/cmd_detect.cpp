@@ -1,11 +1,10 @@
 // `sharplines detect`: the whole method, from a point file to closed feature lines.
 #include "commands.hpp"
 #include "progress_line.hpp"
-#include "graph_options.hpp"
 #include "labels.hpp"
 #include "memory_check.hpp"
 #include "output_paths.hpp"
-#include "step1_options.hpp"
+#include "param_options.hpp"
 
 #include "sharplines/curves.hpp"
 #include "sharplines/error.hpp"
@@ -24,15 +23,15 @@ namespace sharplines::app {
 
 // The pipeline sheet of `--render` (app/cmd_render.cpp).
 void write_pipeline_sheet(const std::string& path, const PointCloud& cloud, const PipelineResult& result,
-                          const Report& report, StagedFiles& staged);
+                          StagedFiles& staged);
 
 namespace {
 
 struct DetectOptions {
-  std::string input, output, report, labels, stages_dir, render, smooth = "snap", precision = "auto", format;
+  std::string input, output, report, labels, stages_dir, render, precision = "auto", format;
   bool stats = false, strict = false, quiet = false, force = false;
   std::uint64_t max_points = ReadOptions{}.max_points;
-  Params params;
+  ParamOptions params;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -41,13 +40,13 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 // Each graph of the pipeline as a lines file, numbered in order, so a user can look at every
 // step as in the paper's Figure 3: DIR/<output stem>_1_G_all.obj ... _6_G_smooth.obj.
-void write_stage_graphs(const std::filesystem::path& dir, const PipelineResult& result, const Report& report,
+void write_stage_graphs(const std::filesystem::path& dir, const PipelineResult& result,
                         const std::filesystem::path& output, OutputSet& outputs) {
   for (std::size_t i = 0; i < result.stages.size(); ++i) {
     const std::string name = output.stem().string() + "_" + std::to_string(i + 1) + "_" +
-                             report.stages[i].name + output.extension().string();
+                             result.stages[i].name + output.extension().string();
     outputs.check_not_input(dir / name);
-    write_curves(dir / name, to_curves(result.stages[i], result.origin), outputs.options());
+    write_curves(dir / name, to_curves(result.stages[i].graph, result.origin), outputs.options());
   }
 }
 
@@ -63,9 +62,7 @@ void print_stats(const Report& report) {
 
 void run(const DetectOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  Params params = o.params;
-  params.smooth = parse_smooth_method(o.smooth);
-  params.validate();
+  const Params params = o.params.resolve();
   // Refuse unusable outputs before the work, not after it.
   OutputSet outputs({o.input}, parse_precision(o.precision));
   outputs.add_file(o.output, {".obj", ".ply", ".vtp"});
@@ -101,9 +98,9 @@ void run(const DetectOptions& o) {
   }
 
   t = std::chrono::steady_clock::now();
-  if (!o.stages_dir.empty()) write_stage_graphs(o.stages_dir, result, report, o.output, outputs);
-  if (!o.labels.empty()) write_points_ply(o.labels, cloud, segmentation_attributes(result.step1), outputs.options());
-  if (!o.render.empty()) write_pipeline_sheet(o.render, cloud, result, report, outputs.staged());
+  if (!o.stages_dir.empty()) write_stage_graphs(o.stages_dir, result, o.output, outputs);
+  if (!o.labels.empty()) write_points_ply(o.labels, cloud, segmentation_attributes(result.labels), outputs.options());
+  if (!o.render.empty()) write_pipeline_sheet(o.render, cloud, result, outputs.staged());
   write_curves(o.output, result.curves, outputs.options());
   report.timings.write = seconds_since(t);
   report.timings.total = seconds_since(t0);
@@ -138,8 +135,7 @@ void add_detect(CLI::App& app) {
   cmd->add_option("--max-points", o->max_points, "Refuse clouds with more points than this (README, Limits)")
       ->capture_default_str();
   add_force_option(cmd, o->force);
-  add_step1_options(cmd, o->params);
-  add_graph_options(cmd, o->params, o->smooth);
+  add_param_options(cmd, o->params, ParamScope::detect);
   cmd->callback([o] { run(*o); });
 }
 

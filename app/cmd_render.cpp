@@ -212,14 +212,15 @@ void run(const RenderArgs& a) {
 
 // `detect --render`: the six panels of the pipeline on one sheet (declared in cmd_detect.cpp).
 void write_pipeline_sheet(const std::string& path, const PointCloud& cloud, const PipelineResult& result,
-                          const Report& report, StagedFiles& staged) {
-  const PointAttributes a = segmentation_attributes(result.step1);
+                          StagedFiles& staged) {
+  const PointAttributes a = segmentation_attributes(result.labels);
   std::vector<std::string> names;
-  for (const StageStats& s : report.stages) names.push_back(s.name);
+  std::vector<ClusterGraph> graphs;  // the sheet's own copy (a few thousand vertices each)
+  for (const GraphStages::Stage& s : result.stages) names.push_back(s.name), graphs.push_back(s.graph);
   RenderOptions options;
   options.width = 1440;
   options.height = 810;
-  write_png(path, pipeline_sheet(cloud.points, a.normals, a.rgb, result.stages, names, result.origin, options),
+  write_png(path, pipeline_sheet(cloud.points, a.normals, a.rgb, graphs, names, result.origin, options),
             &staged);
 }
 

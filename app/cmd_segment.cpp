@@ -4,8 +4,8 @@
 #include "labels.hpp"
 #include "memory_check.hpp"
 #include "output_paths.hpp"
+#include "param_options.hpp"
 #include "progress_line.hpp"
-#include "step1_options.hpp"
 
 #include "sharplines/io.hpp"
 #include "sharplines/pipeline.hpp"
@@ -22,7 +22,7 @@ namespace {
 
 struct SegmentArgs {
   std::string input, output, report, precision = "auto", format;
-  Params params;
+  ParamOptions params;
   bool quiet = false, force = false;
 };
 
@@ -32,7 +32,7 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 
 void run_segment(const SegmentArgs& a) {
   const auto start = std::chrono::steady_clock::now();
-  a.params.validate();
+  const Params params = a.params.resolve();
   OutputSet outputs({a.input}, parse_precision(a.precision));
   outputs.add_file(a.output, {".ply"});
   if (!a.report.empty()) outputs.add_file(a.report, {".json"});
@@ -47,18 +47,18 @@ void run_segment(const SegmentArgs& a) {
   report.timings.read = seconds_since(t);
   report.dropped_non_finite = stats.dropped_non_finite;
   check_enough_points(a.input, cloud);
-  check_k(a.params, cloud.size());
-  check_memory_or_force(a.input, cloud.size(), a.params, {.segment_only = true},
+  check_k(params, cloud.size());
+  check_memory_or_force(a.input, cloud.size(), params, {.segment_only = true},
                         a.force);
 
-  Step1Result step1;
+  PointLabels labels;
   {
     ProgressLine line(a.quiet);  // cleared before anything else is printed
-    step1 = run_segmentation(cloud, a.params, report, line.callback());
+    labels = run_segmentation(cloud, params, report, line.callback());
   }
 
   t = std::chrono::steady_clock::now();
-  write_points_ply(a.output, cloud, segmentation_attributes(step1), outputs.options());
+  write_points_ply(a.output, cloud, segmentation_attributes(labels), outputs.options());
   report.timings.write = seconds_since(t);
   report.timings.total = seconds_since(start);
   if (!a.report.empty()) write_text_file(a.report, report.to_json() + "\n", &outputs.staged());
@@ -84,7 +84,7 @@ void add_segment(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
   add_force_option(cmd, args->force);
-  add_step1_options(cmd, args->params);
+  add_param_options(cmd, args->params, ParamScope::segment);
   cmd->callback([args] { run_segment(*args); });
 }
 

@@ -22,8 +22,8 @@ static std::array<std::uint8_t, 3> bright_colour(std::size_t index) {
   return {byte(r), byte(g), byte(b)};
 }
 
-PointAttributes segmentation_attributes(const Step1Result& step1) {
-  const Clustering& c = step1.clustering;
+PointAttributes segmentation_attributes(const PointLabels& labels) {
+  const Clustering& c = labels.clustering;
   const std::size_t n = c.label.size();
   double mean = 0;
   for (std::uint32_t s : c.size) mean += s;
@@ -46,9 +46,9 @@ PointAttributes segmentation_attributes(const Step1Result& step1) {
   for (std::size_t i = 0; i < n; ++i) {
     a.small[i] = cluster_small[c.label[i]];
     a.rgb[i] = cluster_colour[c.label[i]];
-    a.normals[i] = step1.normals[i].cast<double>();
+    a.normals[i] = labels.normals[i].cast<double>();
   }
-  if (step1.border.size() == n) a.border = step1.border;
+  if (labels.border.size() == n) a.border = labels.border;
   return a;
 }
 

@@ -8,7 +8,7 @@ namespace sharplines::app {
 
 // cluster id, small flag, normal, and a colour per cluster: large clusters in distinct
 // bright hues (golden-ratio steps, so neighbouring ids differ), small ones dark grey; and
-// the border flag when step1.border holds one per point (detect with border detection on).
-PointAttributes segmentation_attributes(const Step1Result& step1);
+// the border flag when labels.border holds one per point (detect with border detection on).
+PointAttributes segmentation_attributes(const PointLabels& labels);
 
 }  // namespace sharplines::app

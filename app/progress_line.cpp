@@ -36,6 +36,9 @@ void ProgressLine::update(std::string_view stage, std::size_t done, std::size_t 
   if (points && seconds > 0 && done > 0)
     std::fprintf(stderr, "\r\033[Ksharplines: %-14.*s %zu / %zu points, %s", static_cast<int>(stage.size()), stage.data(),
                  done, total, format_rate(static_cast<double>(done) / seconds).c_str());
+  else if (total == 0)  // a count without a total: the graph stages done so far
+    std::fprintf(stderr, "\r\033[Ksharplines: %-14.*s %zu %s done", static_cast<int>(stage.size()), stage.data(), done,
+                 points ? "points" : "stages");
   else
     std::fprintf(stderr, "\r\033[Ksharplines: %-14.*s %zu / %zu%s", static_cast<int>(stage.size()), stage.data(), done,
                  total, points ? " points" : " stages");

@@ -14,6 +14,7 @@
 #include "sharplines/neighbours.hpp"
 #include "sharplines/normals.hpp"
 #include "sharplines/pipeline.hpp"
+#include "sharplines/segmentation.hpp"
 
 #include "pipeline/spatial_order.hpp"
 
@@ -84,28 +85,29 @@ const WorkingPoints& cached_sorted_cube(std::size_t n) {
 void run(benchmark::State& state, const WorkingPoints& w) {
   const std::size_t n = w.size();
   Params params;
-  Report report;
+  Report::Segmentation segmentation;
   double whole = 0, pass = 0, growing = 0, peak = 0;
   for (auto _ : state) {
     reset_peak();
     const double before = status_kb("VmRSS:");
     const auto t0 = std::chrono::steady_clock::now();
     {
-      Step1Result r = run_step1(w, params, report);
+      Step1Result r = run_step1(w, params);
       benchmark::DoNotOptimize(r.clustering.label.data());
+      pass += r.timings.neighbours + r.timings.rings + r.timings.normals;
+      growing += r.timings.region_growing;
+      segmentation = segmentation_stats(r.clustering, r.rings);
     }
     whole += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     peak = std::max(peak, (status_kb("VmHWM:") - before) * 1024.0);
-    pass += report.timings.neighbours + report.timings.rings + report.timings.normals;
-    growing += report.timings.region_growing;
   }
   const double it = static_cast<double>(state.iterations());
   state.counters["step1_pts_per_s"] = static_cast<double>(n) * it / whole;
   state.counters["pass_pts_per_s"] = static_cast<double>(n) * it / pass;
   state.counters["grow_pts_per_s"] = static_cast<double>(n) * it / growing;
   state.counters["peak_B_per_pt"] = peak / static_cast<double>(n);
-  state.counters["clusters_large"] = static_cast<double>(report.segmentation.clusters_large);
-  state.counters["ring_avg"] = report.segmentation.ring_avg_size;
+  state.counters["clusters_large"] = static_cast<double>(segmentation.clusters_large);
+  state.counters["ring_avg"] = segmentation.ring_avg_size;
 }
 
 void BM_Step1(benchmark::State& state) { run(state, cached_cube(static_cast<std::size_t>(state.range(0)))); }

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
     }
   }
   Params params;
-  params.smooth = smooth == "snap" ? SmoothMethod::snap : smooth == "none" ? SmoothMethod::none : SmoothMethod::taubin;
+  params.smooth.method = smooth == "snap" ? SmoothMethod::snap : smooth == "none" ? SmoothMethod::none : SmoothMethod::taubin;
 
   std::printf("| shape | sampling | noise | est. noise | alpha | points | large | small | P | R | F1 | F1 at 1 s | chamfer | border F1 | endpoints | cycles | curves | seconds |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
@@ -86,8 +86,8 @@ int main(int argc, char** argv) {
           std::string row = "| " + shape + " | " + sampling + " | " + noise + " |";
           for (const StageStats& st : report.stages)
             row += " " + std::to_string(st.vertices) + " / " + std::to_string(st.edges) + " |";
-          stage_rows.push_back(row + " n=" + std::to_string(report.params.n) + " d=" +
-                               std::to_string(report.params.d) + " |");
+          stage_rows.push_back(row + " n=" + std::to_string(report.params.close.n) + " d=" +
+                               std::to_string(report.params.close.d) + " |");
         }
       }
   if (stages) {

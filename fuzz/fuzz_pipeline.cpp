@@ -14,11 +14,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   constexpr std::size_t header = 4, per_point = 3;
   if (size < header + 5 * per_point) return 0;
   Params params;
-  params.k = 3 + data[0] % 30;                          // 3..32, often above the point count
-  params.alpha_max_deg = 1.0 + data[1] % 60;            // 1..60 degrees
-  params.d_max = 1 + data[2] % 8;
-  params.smooth = static_cast<SmoothMethod>(data[3] % 3);
-  params.border = (data[3] >> 2) & 1;
+  params.step1.k = 3 + data[0] % 30;                          // 3..32, often above the point count
+  params.step1.alpha_max_deg = 1.0 + data[1] % 60;            // 1..60 degrees
+  params.prune.d_max = 1 + data[2] % 8;
+  params.smooth.method = static_cast<SmoothMethod>(data[3] % 3);
+  params.border.enabled = (data[3] >> 2) & 1;
   params.threads = 1;
   const double scale = (data[3] >> 3) & 1 ? 1e-3 : 1.0;  // also try a small, offset cloud
   const Vec3 offset = (data[3] >> 4) & 1 ? Vec3(1e6, -2e6, 3e5) : Vec3::Zero();

@@ -2,20 +2,11 @@
 #pragma once
 
 #include "sharplines/graph.hpp"
+#include "sharplines/params.hpp"
 
 #include <cstddef>
 
 namespace sharplines {
-
-struct CloseParams {
-  int n = 10;  // vertices searched around an endpoint (nearest, representative positions)
-  int d = 15;  // a join p-q is refused when a path of d or fewer edges already links them
-  // Known weakness of the method: an open line (a crease fading out) is deleted whole by
-  // the final pruning. With this on, a deleted piece at least min_open_length long (sum of
-  // its edge lengths, in working units) is put back and stays open. Off by default.
-  bool keep_open_lines = false;
-  double min_open_length = 0.0;
-};
 
 // What close_lines did, to measure the weakness above.
 struct CloseStats {
@@ -38,11 +29,14 @@ struct CloseStats {
 // (unless keep_open_lines puts long open pieces back).
 //
 // Inputs:  pruned  G_pruned_branches (any graph works)
-//          params  n >= 1, d >= 0, the open-line option
+//          params  n >= 1, d >= 0 (resolved: automatic_close_params gives the automatic ones),
+//                  the open-line option (params.hpp)
+//          unit    the length min_open_length is counted in, in the graph's units (the
+//                  pipeline passes the mean Delaunay edge)
 // Output:  G_closed: every vertex of degree >= 2 (without keep_open_lines), renumbered in
 //          increasing order; *stats filled when given
 // Throws std::invalid_argument when n < 1 or d < 0.
-ClusterGraph close_lines(const ClusterGraph& pruned, const CloseParams& params,
+ClusterGraph close_lines(const ClusterGraph& pruned, const CloseParams& params, double unit = 1.0,
                          CloseStats* stats = nullptr);
 
 // Automatic n and d, derived from the pruned graph (the paper set them by hand per model).
@@ -57,6 +51,7 @@ ClusterGraph close_lines(const ClusterGraph& pruned, const CloseParams& params,
 // nearest vertices of the endpoint's own line are at most about n edges away, the extra
 // d_max absorbs zigzag, and a join into its own line is refused. On a graph without edges:
 // n = 2 d_max, d = 3 d_max. (Cube reference: n = 10 or 20 with d in 5..40 all closed it.)
-CloseParams automatic_close_params(const ClusterGraph& pruned, int d_max);
+// Returns `given` with n and d set by this rule where they are 0.
+CloseParams automatic_close_params(const ClusterGraph& pruned, int d_max, CloseParams given = {});
 
 }  // namespace sharplines

@@ -17,8 +17,9 @@
 
 namespace sharplines {
 
-struct WideFitParams {
-  int support_rings = 3;   // the plane is fitted to the point and its s-ring (1: the 1-ring)
+// The wider fit as the noise stage resolves it from NoiseParams and the measured noise.
+struct WideFit {
+  int support_rings = 1;   // the plane is fitted to the point and its s-ring (1: the 1-ring)
   // Shifted fits: each point takes the wider fit, among those of its shift_rings-ring, with
   // the least surface variation whose plane passes within shift_distance of it: near a
   // crease a fit wholly on the point's own face wins over one straddling the crease.
@@ -34,19 +35,14 @@ struct WideFitParams {
 // Outputs: normals    P unit normals (replaced)
 //          variation  P surface variations of the chosen fits (replaced)
 // Throws std::invalid_argument when the sizes differ.
-void fit_wide_normals(const WorkingPoints& points, const Adjacency& adjacency, const WideFitParams& params,
+void fit_wide_normals(const WorkingPoints& points, const Adjacency& adjacency, const WideFit& fit,
                       std::vector<Eigen::Vector3f>& normals, std::vector<float>& variation);
 
-struct BilateralParams {
-  int iterations = 20;     // passes (0: none)
-  double range_deg = 20;   // angular width of the weight exp(-(angle / range)^2)
-};
-
-// Bilateral passes over the adjacency: each normal becomes the mean of its own and its
-// neighbours' normals weighted by their angle to it. Deterministic: every pass reads the
+// `iterations` bilateral passes over the adjacency: each normal becomes the mean of its own
+// and its neighbours' normals weighted by exp(-(angle / range_deg)^2), their angle to it. Deterministic: every pass reads the
 // previous pass only, whatever the thread count.
 // Throws std::invalid_argument when normals and adjacency differ in size.
-void bilateral_filter_normals(const Adjacency& adjacency, const BilateralParams& params,
+void bilateral_filter_normals(const Adjacency& adjacency, int iterations, double range_deg,
                               std::vector<Eigen::Vector3f>& normals);
 
 // The median angle, in degrees, between the normals of adjacent points, over every

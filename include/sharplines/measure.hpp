@@ -46,4 +46,8 @@ struct CloudMeasure {
 CloudMeasure measure_cloud(const WorkingPoints& points, const Adjacency& adjacency,
                            std::size_t max_samples = 20000);
 
+// Mean length of the adjacency edges (each counted once): the unit of the lengths the border
+// and smoothing stages take (params.hpp's "mean edges"); 0 without edges.
+double mean_edge_length(const WorkingPoints& points, const Adjacency& adjacency);
+
 }  // namespace sharplines

@@ -6,7 +6,7 @@
 // of 0.3 spacing along the normal, adjacent 1-ring normals differ by a median 18 degrees
 // and the 8-degree region growing shatters every face (docs/QUALITY.md, first table of the
 // issue). This stage measures the cloud (measure.hpp) and, when its noise is above
-// params.noise_threshold spacings, replaces step 1's normals by wider, filtered ones
+// params.noise.threshold spacings, replaces step 1's normals by wider, filtered ones
 // (denoise.hpp), derives the growth threshold from the normal noise that remains, and grows
 // the regions again. Clean clouds (noise at or below the threshold) are left exactly as
 // step 1 made them.
@@ -18,8 +18,8 @@
 //              variation whose plane passes within 1 (0.5) sigma of it, so that points near
 //              a crease take a fit wholly on their own face; then 20 bilateral passes with
 //              an angular width equal to the median angle between adjacent fitted normals;
-//   alpha:     clamp(6 x the median adjacent angle after filtering, 5, params.alpha_max_deg)
-//              degrees, or params.alpha_max_deg when !params.alpha_auto.
+//   alpha:     clamp(6 x the median adjacent angle after filtering, 5, params.step1.alpha_max_deg)
+//              degrees, or params.step1.alpha_max_deg when !params.noise.alpha_auto.
 #pragma once
 
 #include "sharplines/measure.hpp"
@@ -27,12 +27,18 @@
 
 namespace sharplines {
 
-// Inputs:  points    working points (P); step1: step 1's products over them
+// Step 1's products as the lines use them, and what the stage measured.
+struct NoiseAdapted {
+  Step1Result step1;        // normals, variation and clustering replaced when the cloud is noisy
+  Report::Measure measure;  // the cloud as measured, and what was done about it
+};
+
+// Inputs:  points    working points (P); step1: step 1's products over them (moved in)
 //          measured  measure_cloud of these points (or of the cloud they were taken from:
 //                    the pipeline measures once, before leaving outliers out)
-// Output:  step1.normals, variation and clustering replaced when the cloud is noisy;
-//          report.measure and report.timings.noise filled in every case.
-void adapt_step1_to_noise(const WorkingPoints& points, Step1Result& step1, const CloudMeasure& measured,
-                          const Params& params, Report& report);
+//          params    params.noise, params.step1.alpha_max_deg, params.threads
+// Output:  step1 as it came in on clean clouds; refitted, filtered and regrown on noisy ones
+NoiseAdapted adapt_step1_to_noise(const WorkingPoints& points, Step1Result step1, const CloudMeasure& measured,
+                                  const Params& params);
 
 }  // namespace sharplines

@@ -1,45 +1,114 @@
-// All parameters of the method, with the paper's names and defaults (ALGORITHM.md).
+// Every parameter of the method, each with its one default: a struct per stage (the header
+// named beside it uses it), nested in Params. param_table.hpp lists every field once, with
+// its report and --config key, its command-line option, its rule and its help: the command
+// line, the report, --config and Params::validate() all read that list.
+//
+// Lengths are never in the input's units (the method has no absolute length) but in a length
+// the cloud gives: "edge spacing" is measure.hpp's (the median Delaunay edge less noise, about
+// 2.2 s); "mean edges" is the mean Delaunay edge length of the points steps 2-7 see (about 2.2 s too).
 #pragma once
+
+#include <cstddef>
 
 namespace sharplines {
 
+// Step 1 (pipeline.hpp: ring.hpp, normals.hpp, segmentation.hpp).
+struct Step1Params {
+  int k = 20;                  // nearest neighbours the Delaunay 1-ring is built from (paper: 20)
+  double alpha_max_deg = 8.0;  // max angle between normals of adjacent points of a cluster (paper: 8)
+};
+
+// Noisy clouds (noise.hpp, denoise.hpp): when the estimated noise is above threshold x the edge
+// spacing (0.05 is about 0.11 s), normals are refitted to the support_rings-ring, filtered by
+// `iterations` bilateral passes, and (alpha_auto) alpha is derived from the normal noise left,
+// at most step1.alpha_max_deg.
+struct NoiseParams {
+  double threshold = 0.05;  // negative: never (the paper's step 1 on every cloud)
+  int support_rings = 3;    // rings of the wider plane fit
+  int iterations = 20;      // bilateral passes
+  int shift_rings = -1;     // rings searched for a shifted fit (-1: 1 below a noise of 0.2 edge spacing, about 0.44 s; 2 above)
+  bool alpha_auto = true;   // false: step1.alpha_max_deg exactly, noisy or not (--alpha sets it)
+};
+
+// Before step 2 (outliers.hpp): points that belong to no surface are left out.
+struct OutlierParams {
+  // Parts of the cloud (connected over the uncut edges) with fewer points are outliers. 0: none is.
+  int min_part = 20;
+  // Adjacency edges longer than this many times the median edge length are cut. On a
+  // surface the edges are about one spacing long (the longest of a random sample rarely
+  // exceed 3 medians); a density ratio of 64 between two regions is needed before an edge
+  // between real points is cut (in 2D, spacing grows with the square root of the density).
+  double edge_factor = 8.0;
+  // Points farther than off_surface_noise x noise + off_surface_spacing x edge spacing from
+  // the plane through their neighbours are outliers too: stray points a few spacings off the
+  // part that no edge is long enough to cut off.
+  double off_surface_noise = 3.0;
+  double off_surface_spacing = 1.5;
+};
+
+// Step 5 (prune.hpp); d_max also sets the border lines' pruning and the closing's gap rule.
+struct PruneParams {
+  int d_max = 5;  // branch depth, in edges, below which a side branch is pruned (paper: 5)
+};
+
+// Open clouds (border.hpp, border_lines.hpp, join_border.hpp), between steps 5 and 6.
+struct BorderParams {
+  bool enabled = true;     // extract the border of open scans and join it to the lines
+  double angle_deg = 90.0; // angular gap in the ring above which a point is on the border
+  int ring_depth = 3;      // the gap is measured over the ring's ring's ring (border.hpp)
+  int min_points = 10;     // connected sets of fewer border points are dropped
+  double group_radius = 1.5;  // border points within this (mean edges) of a seed form one vertex
+  // Border line ends closer than this (mean edges) are joined: the spanning tree's cut of a
+  // loop, widened by the spur ends pruning may trim (measured up to 4.4 spacings on the plane).
+  double max_gap = 8.0;
+  // The small clusters step 1 leaves along the border lie within about 2 spacings of the
+  // border points (opencube, brick); 3 and 5 measured no better, worse on the brick.
+  double clear = 2.0;  // sharp vertices this close (mean edges) to a border point are removed
+  double far = 4.0;    // ... and sharp pieces wholly within this of the border
+};
+
+// Step 6 (close.hpp). 0 means automatic (derived from the graph: close.hpp has the rule).
+struct CloseParams {
+  int n = 0;  // vertices searched around an endpoint (nearest, representative positions)
+  int d = 0;  // a join p-q is refused when a path of d or fewer edges already links them
+  // Known weakness of the method: an open line (a crease fading out) is deleted whole by the
+  // final pruning. With this on, a deleted piece at least min_open_length long (sum of its
+  // edge lengths, in mean edges) is put back and stays open. Off by default.
+  bool keep_open_lines = false;
+  double min_open_length = 0.0;
+};
+
 enum class SmoothMethod { none, taubin, snap };
 
-struct Params {
-  // Step 1.
-  int k = 20;                   // nearest neighbours the Delaunay 1-ring is built from (paper: 20)
-  double alpha_max_deg = 8.0;   // max angle between normals of adjacent points of a cluster (paper: 8)
-  // Noisy clouds (noise.hpp): when the estimated noise is above noise_threshold x the edge
-  // spacing (measure.hpp's median Delaunay edge less noise, about 2.2 s: 0.05 is about 0.11 s),
-  // normals are refitted to the normal_support-ring, filtered by normal_iterations bilateral
-  // passes, and (alpha_auto) alpha is derived from the normal noise left, at most alpha_max_deg.
-  double noise_threshold = 0.05;  // negative: never (the paper's step 1 on every cloud)
-  int normal_support = 3;
-  int normal_iterations = 20;
-  int normal_shift = -1;          // rings searched for a shifted fit (-1: 1 below a noise of 0.2 edge spacing, about 0.44 s; 2 above)
-  bool alpha_auto = true;         // false: alpha_max_deg exactly, noisy or not (--alpha sets it)
-  // Before step 2: parts of the cloud with fewer points (connected by Delaunay edges of at
-  // most 8 median edge lengths) are outliers and left out (outliers.hpp). 0: keep all.
-  int min_part = 20;
-  // Step 5.
-  int d_max = 5;                // branch depth, in edges, below which a side branch is pruned (paper: 5)
-  // Step 6. 0 means automatic (derived from the graph; see close.hpp for the rule).
-  int n = 0;                    // vertices searched around an endpoint when closing
-  int d = 0;                    // min path length, in edges, between two vertices that get joined
-  // Step 7.
+// Step 7 (smooth.hpp).
+struct SmoothParams {
   // snap: Chamfer distance to the true edges 0.14-0.26 s on the clean generated parts (uniform
   // sampling), against 0.74-0.93 s with taubin (docs/QUALITY.md), and never worse under noise.
-  SmoothMethod smooth = SmoothMethod::snap;
-  int smooth_iterations = 20;   // Taubin passes (ALGORITHM.md reference: 20)
-  double taubin_lambda = 0.5;   // Taubin shrink step
-  double taubin_mu = -0.53;     // Taubin inflate step (|mu| > lambda: no shrinking)
-  // Open clouds.
-  bool border = true;           // extract the border of open scans and join it to the lines
-  double border_angle_deg = 90; // angular gap in the ring above which a point is on the border
-  // Execution.
-  int threads = 0;              // 0: all cores; every stage. Results do not depend on it.
+  SmoothMethod method = SmoothMethod::snap;
+  int iterations = 20;    // Taubin passes (ALGORITHM.md reference: 20)
+  double lambda = 0.5;    // Taubin shrink step
+  double mu = -0.53;      // Taubin inflate step (|mu| > lambda: no shrinking)
+  // snap only:
+  double radius = 3.0;         // radius of the local plane fits, in mean edges
+  double max_move = 3.0;       // a vertex moved further than this (mean edges) falls back to Taubin
+  double min_angle_deg = 10.0; // planes closer to parallel than this fall back
+  int min_points = 6;          // points of a cluster within the radius needed for a fit
+  bool second_ring = true;     // also the large clusters beside c's small neighbours in G_all
+  int light_iterations = 2;    // Taubin passes over all line vertices after snapping
+};
 
-  // Throws InputError (with an empty file name) naming the first invalid parameter.
+struct Params {
+  Step1Params step1;
+  NoiseParams noise;
+  OutlierParams outliers;
+  PruneParams prune;
+  BorderParams border;
+  CloseParams close;
+  SmoothParams smooth;
+  int threads = 0;  // 0: all cores; every stage. Results do not depend on it.
+
+  // Throws InputError (with an empty file name) naming the first invalid parameter by its
+  // command-line option (param_table.hpp).
   void validate() const;
 };
 

@@ -10,7 +10,7 @@
 namespace sharplines {
 
 // stage: a short name ("order", "step 1", "region growing", "outliers", "noise", "border",
-// "graph"); done of total: points (graph: stages) processed so far in it.
+// "graph"); done of total: points processed so far in it (graph: stages done, total 0).
 using Progress = std::function<void(std::string_view stage, std::size_t done, std::size_t total)>;
 
 }  // namespace sharplines

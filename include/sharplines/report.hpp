@@ -1,5 +1,6 @@
 // What a run measured: counts per stage, timings, the resolved parameters. Written as JSON
-// by `--report`; every key is always present.
+// by `--report`; every key is always present. The pipeline alone fills it, from what its
+// stages return.
 #pragma once
 
 #include "sharplines/params.hpp"
@@ -24,8 +25,8 @@ struct Report {
   std::size_t duplicates = 0;   // points repeating an earlier point's coordinates exactly
   std::size_t outliers = 0;     // points of parts too small to be surface (outliers.hpp)
 
-  Params params;          // as resolved (automatic n and d filled in)
-  bool n_auto = false;
+  Params params;          // as resolved (automatic close.n and close.d filled in)
+  bool n_auto = false;    // close.n (close.d) was 0 on input and chosen by the rule of close.hpp
   bool d_auto = false;
 
   struct Segmentation {
@@ -38,7 +39,7 @@ struct Report {
   struct Measure {               // noise.hpp: the cloud as measured, and what was done about it
     // In input units. edge_spacing: the median Delaunay edge less the noise's share (about
     // 2.2 s), the length every decision of the pipeline is scaled by; noise_ratio = noise /
-    // edge_spacing, the quantity params.noise_threshold is compared with.
+    // edge_spacing, the quantity params.noise.threshold is compared with.
     double edge_spacing = 0, noise = 0, noise_ratio = 0;
     // The unit s (spacing.hpp), estimated over sampled working points, before outliers are
     // left out (measure.hpp): nn_spacing, their mean nearest-neighbour distance as they are

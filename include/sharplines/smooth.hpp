@@ -2,6 +2,7 @@
 #pragma once
 
 #include "sharplines/graph.hpp"
+#include "sharplines/params.hpp"
 #include "sharplines/types.hpp"
 
 #include <cstddef>
@@ -18,18 +19,6 @@ namespace sharplines {
 //          iterations  lambda/mu pairs (Params: 20)
 // Output:  the same graph with moved positions
 ClusterGraph smooth_taubin(const ClusterGraph& lines, double lambda, double mu, int iterations);
-
-struct SnapParams {
-  double spacing = 0.0;        // point spacing; 0: the mean length of the adjacency edges
-  double radius = 3.0;         // radius of the local plane fits, in spacings
-  double max_move = 3.0;       // a vertex moved further than this (in spacings) falls back
-  double min_angle_deg = 10.0; // planes closer to parallel than this fall back
-  int min_points = 6;          // points of a cluster within the radius needed for a fit
-  bool second_ring = true;     // also the large clusters beside c's small neighbours in G_all
-  double lambda = 0.5, mu = -0.53;  // Taubin, for the vertices that fall back
-  int iterations = 20;
-  int light_iterations = 2;    // Taubin over all line vertices after snapping
-};
 
 struct SnapStats {
   std::size_t snapped = 0;     // vertices put on the intersection of two (or three) planes
@@ -51,11 +40,14 @@ struct SnapStats {
 // Inputs:  lines       G_closed; cluster[v] is v's cluster id (>= 0 for cluster vertices)
 //          all         G_all (vertex i = cluster i, as build_cluster_graph makes it)
 //          points      working points; clustering  their labels
-//          adjacency   point adjacency (only to estimate the spacing when params.spacing is 0)
+//          spacing     the length params.radius and params.max_move are counted in (the
+//                      pipeline passes the mean Delaunay edge, measure.hpp's mean_edge_length);
+//                      0 or less: no snapping, Taubin only
+//          params      params.smooth (the Taubin fields serve the vertices that fall back)
 // Output:  the same graph with moved positions; *stats filled when given
 // Throws std::invalid_argument when `all`, `points` and `clustering` do not match.
 ClusterGraph smooth_snap(const ClusterGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
-                         const Adjacency& adjacency, const Clustering& clustering,
-                         const SnapParams& params, SnapStats* stats = nullptr);
+                         const Clustering& clustering, double spacing, const SmoothParams& params,
+                         SnapStats* stats = nullptr);
 
 }  // namespace sharplines

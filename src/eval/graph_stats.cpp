@@ -2,21 +2,14 @@
 
 #include "sharplines/error.hpp"
 
+#include "pipeline/union_find.hpp"
+
 #include <algorithm>
 #include <numeric>
 #include <string>
 #include <utility>
 
 namespace sharplines {
-
-namespace {
-
-std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t v) {
-  while (parent[v] != v) v = parent[v] = parent[parent[v]];
-  return v;
-}
-
-}  // namespace
 
 GraphStats graph_stats(const Curves& curves) {
   // Vertex ids: one per distinct position among those the curves use. Sorting the used
@@ -74,17 +67,13 @@ GraphStats graph_stats(const Curves& curves) {
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
 
-  std::vector<std::uint32_t> degree(count, 0), parent(count);
-  std::iota(parent.begin(), parent.end(), 0u);
+  std::vector<std::uint32_t> degree(count, 0);
+  detail::DisjointSets sets(count);
   std::size_t components = count;
   for (const auto& [a, b] : edges) {
     ++degree[a];
     ++degree[b];
-    const std::uint32_t ra = find(parent, a), rb = find(parent, b);
-    if (ra != rb) {
-      parent[std::max(ra, rb)] = std::min(ra, rb);
-      --components;
-    }
+    components -= sets.unite(a, b);
   }
 
   GraphStats s;

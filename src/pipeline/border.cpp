@@ -1,38 +1,16 @@
 #include "sharplines/border.hpp"
 
-#include "sharplines/mst.hpp"
-#include "sharplines/prune.hpp"
-
 #include "pipeline/parallel_error.hpp"
 #include "pipeline/ring_walk.hpp"
-#include "pipeline/vertex_tree.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <stdexcept>
 
 namespace sharplines {
 
 namespace {
-
-// True when a path of at most `depth` edges links a and b.
-bool within_path(const ClusterGraph& g, std::uint32_t a, std::uint32_t b, int depth,
-                 std::vector<std::uint32_t>& stamp, std::uint32_t mark) {
-  std::vector<std::uint32_t> frontier{a}, next;
-  stamp[a] = mark;
-  for (int k = 0; k < depth && !frontier.empty(); ++k) {
-    next.clear();
-    for (std::uint32_t v : frontier)
-      for (std::uint32_t w : g.neighbours[v]) {
-        if (w == b) return true;
-        if (stamp[w] != mark) stamp[w] = mark, next.push_back(w);
-      }
-    frontier.swap(next);
-  }
-  return false;
-}
 
 // Any orthonormal basis (u, v) of the plane normal to `normal`.
 void tangent_basis(const Eigen::Vector3f& normal, Eigen::Vector3d& u, Eigen::Vector3d& v) {
@@ -310,146 +288,6 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
       for (std::uint32_t v : piece) border[v] = 0;
   }
   return border;
-}
-
-double mean_edge_length(const WorkingPoints& points, const Adjacency& adjacency) {
-  double sum = 0.0;
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < adjacency.size() && i < points.size(); ++i)
-    for (std::uint32_t j : adjacency[i])
-      if (j < points.size() && i < j) sum += (points.p[i] - points.p[j]).cast<double>().norm(), ++count;
-  return count ? sum / static_cast<double>(count) : 0.0;
-}
-
-ClusterGraph border_lines(const WorkingPoints& points, const Adjacency& adjacency,
-                          const std::vector<std::uint8_t>& border, const BorderLineParams& params) {
-  const std::size_t n = points.size();
-  if (adjacency.size() != n || border.size() != n)
-    throw std::invalid_argument("border_lines: points, adjacency and border flags differ in size");
-  const double spacing = params.spacing > 0.0 ? params.spacing : mean_edge_length(points, adjacency);
-  const double radius = params.group_radius * spacing;
-
-  // Groups, seeded in index order.
-  constexpr std::int32_t none = -1;
-  std::vector<std::int32_t> group(n, none);
-  ClusterGraph g;
-  std::vector<std::uint32_t> members, stack;
-  for (std::uint32_t s = 0; s < n; ++s) {
-    if (!border[s] || group[s] != none) continue;
-    const std::int32_t id = static_cast<std::int32_t>(g.vertex_count());
-    members.clear();
-    stack.assign(1, s);
-    group[s] = id;
-    while (!stack.empty()) {
-      const std::uint32_t v = stack.back();
-      stack.pop_back();
-      members.push_back(v);
-      for (std::uint32_t w : adjacency[v])
-        if (border[w] && group[w] == none && (points.p[w] - points.p[s]).cast<double>().norm() <= radius)
-          group[w] = id, stack.push_back(w);
-    }
-    std::sort(members.begin(), members.end());  // sums in a fixed order
-    Vec3 centre = Vec3::Zero();
-    for (std::uint32_t v : members) centre += points.p[v].cast<double>();
-    centre /= static_cast<double>(members.size());
-    g.add_vertex(centre, static_cast<std::uint32_t>(members.size()), false, -1, CurveKind::border);
-  }
-  if (g.vertex_count() == 0) return g;
-  for (std::uint32_t v = 0; v < n; ++v) {
-    if (group[v] == none) continue;
-    for (std::uint32_t w : adjacency[v])
-      if (group[w] != none && group[w] != group[v])
-        g.add_edge(static_cast<std::uint32_t>(group[v]), static_cast<std::uint32_t>(group[w]));
-  }
-
-  ClusterGraph lines = prune_branches(mst_forest(g), std::max(params.d_max, 1));
-  std::fill(lines.kind.begin(), lines.kind.end(), CurveKind::border);
-  std::fill(lines.cluster.begin(), lines.cluster.end(), -1);
-  std::fill(lines.large.begin(), lines.large.end(), std::uint8_t{0});
-
-  // Join line ends to each other: the cut the spanning tree made in each loop, and gaps.
-  const double max_gap = params.max_gap * spacing;
-  const int depth = 2 * std::max(params.d_max, 1);
-  std::vector<std::uint32_t> ends, stamp(lines.vertex_count(), 0);
-  for (std::uint32_t v = 0; v < lines.vertex_count(); ++v)
-    if (lines.degree(v) == 1) ends.push_back(v);
-  std::uint32_t mark = 0;
-  for (std::uint32_t a : ends) {
-    if (lines.degree(a) != 1) continue;
-    std::uint32_t best = a;
-    double best_d = max_gap;
-    for (std::uint32_t b : ends) {
-      if (b == a || lines.degree(b) != 1) continue;
-      const double d = (lines.position[a] - lines.position[b]).norm();
-      if (d > best_d || (d == best_d && best != a)) continue;
-      if (within_path(lines, a, b, depth, stamp, ++mark)) continue;
-      best = b, best_d = d;
-    }
-    if (best != a) lines.add_edge(a, best);
-  }
-  return lines;
-}
-
-ClusterGraph join_border(const ClusterGraph& sharp_in, const ClusterGraph& border, const std::vector<Vec3>& border_points,
-                         const JoinBorderParams& params, std::size_t* joined) {
-  // Distance of each sharp vertex to the nearest border point.
-  const std::size_t ns = sharp_in.vertex_count();
-  std::vector<double> dist(ns, std::numeric_limits<double>::infinity());
-  if (!border_points.empty()) {
-    ClusterGraph pts;  // the border points as a vertex set, to reuse the adaptor
-    pts.position = border_points;
-    VertexCloud cloud{&pts};
-    VertexTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-    for (std::uint32_t v = 0; v < ns; ++v) {
-      std::uint32_t idx = 0;
-      double d2 = 0.0;
-      if (tree.knnSearch(sharp_in.position[v].data(), 1, &idx, &d2) == 1) dist[v] = std::sqrt(d2);
-    }
-  }
-  std::vector<std::uint8_t> keep(ns, 0);
-  for (std::uint32_t v = 0; v < ns; ++v) keep[v] = dist[v] > params.clear;
-  // Pieces left wholly near the border go too.
-  std::vector<std::uint8_t> seen(ns, 0);
-  std::vector<std::uint32_t> piece, stack;
-  for (std::uint32_t s = 0; s < ns; ++s) {
-    if (!keep[s] || seen[s]) continue;
-    piece.clear();
-    stack.assign(1, s);
-    seen[s] = 1;
-    double farthest = 0.0;
-    while (!stack.empty()) {
-      const std::uint32_t v = stack.back();
-      stack.pop_back();
-      piece.push_back(v);
-      farthest = std::max(farthest, dist[v]);
-      for (std::uint32_t w : sharp_in.neighbours[v])
-        if (keep[w] && !seen[w]) seen[w] = 1, stack.push_back(w);
-    }
-    if (farthest <= params.far)
-      for (std::uint32_t v : piece) keep[v] = 0;
-  }
-  ClusterGraph g = sharp_in.induced(keep);
-  const ClusterGraph sharp = g;
-  const auto offset = static_cast<std::uint32_t>(sharp.vertex_count());
-  for (std::uint32_t v = 0; v < border.vertex_count(); ++v)
-    g.add_vertex(border.position[v], border.size[v], false, -1, CurveKind::border);
-  for (const auto& [a, b] : border.edges()) g.add_edge(a + offset, b + offset);
-  std::size_t count = 0;
-  if (border.vertex_count() > 0) {
-    VertexCloud cloud{&border};
-    VertexTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-    for (std::uint32_t p = 0; p < offset; ++p) {
-      if (sharp.degree(p) != 1) continue;
-      std::uint32_t idx = 0;
-      double d2 = 0.0;
-      if (tree.knnSearch(sharp.position[p].data(), 1, &idx, &d2) == 1 && d2 <= params.reach * params.reach) {
-        g.add_edge(p, idx + offset);
-        ++count;
-      }
-    }
-  }
-  if (joined) *joined = count;
-  return g;
 }
 
 }  // namespace sharplines

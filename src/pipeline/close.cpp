@@ -1,5 +1,6 @@
 #include "sharplines/close.hpp"
 
+#include "pipeline/graph_search.hpp"
 #include "pipeline/vertex_tree.hpp"
 
 #include <algorithm>
@@ -48,7 +49,7 @@ std::size_t restore_long_pieces(const ClusterGraph& g, std::vector<std::uint8_t>
 
 }  // namespace
 
-ClusterGraph close_lines(const ClusterGraph& pruned, const CloseParams& params, CloseStats* stats) {
+ClusterGraph close_lines(const ClusterGraph& pruned, const CloseParams& params, double unit, CloseStats* stats) {
   if (params.n < 1 || params.d < 0) throw std::invalid_argument("close_lines: needs n >= 1 and d >= 0");
   CloseStats local;
   CloseStats& st = stats ? *stats : local;
@@ -57,7 +58,7 @@ ClusterGraph close_lines(const ClusterGraph& pruned, const CloseParams& params, 
   const std::size_t nv = g.vertex_count();
 
   if (nv > 1) {
-    VertexCloud cloud{&pruned};
+    VertexCloud cloud{&pruned.position};
     VertexTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
     const std::size_t want = std::min<std::size_t>(static_cast<std::size_t>(params.n) + 1, nv);
     std::vector<std::uint32_t> idx(want);
@@ -83,15 +84,7 @@ ClusterGraph close_lines(const ClusterGraph& pruned, const CloseParams& params, 
       if (near.size() > static_cast<std::size_t>(params.n)) near.resize(static_cast<std::size_t>(params.n));
 
       const bool case1 = std::any_of(near.begin(), near.end(), [&](const auto& e) { return g.degree(e.second) == 1; });
-      frontier.assign(1, p);
-      reached[p] = p + 1;
-      for (int depth = 0; depth < params.d && !frontier.empty(); ++depth) {
-        next.clear();
-        for (std::uint32_t v : frontier)
-          for (std::uint32_t w : g.neighbours[v])
-            if (reached[w] != p + 1) reached[w] = p + 1, next.push_back(w);
-        frontier.swap(next);
-      }
+      detail::mark_within(g, p, params.d, reached, p + 1, frontier, next);
       for (const auto& [dist2, q] : near) {
         const bool candidate = case1 ? g.degree(q) == 1 : g.degree(q) > 1;
         if (!candidate || reached[q] == p + 1) continue;
@@ -117,7 +110,7 @@ ClusterGraph close_lines(const ClusterGraph& pruned, const CloseParams& params, 
     for (std::uint32_t w : g.neighbours[v])
       if (alive[w] && --deg[w] < 2) alive[w] = 0, queue.push_back(w);
   }
-  if (params.keep_open_lines) st.kept_open_pieces = restore_long_pieces(g, alive, params.min_open_length);
+  if (params.keep_open_lines) st.kept_open_pieces = restore_long_pieces(g, alive, params.min_open_length * unit);
   for (std::uint32_t v = 0; v < nv; ++v) {
     if (alive[v]) continue;
     ++st.removed_vertices;
@@ -127,7 +120,10 @@ ClusterGraph close_lines(const ClusterGraph& pruned, const CloseParams& params, 
   return g.induced(alive);
 }
 
-CloseParams automatic_close_params(const ClusterGraph& pruned, int d_max) {
+namespace {
+
+// The rule of close.hpp: n and d only.
+CloseParams automatic_n_and_d(const ClusterGraph& pruned, int d_max) {
   d_max = std::max(d_max, 1);
   CloseParams out;
   out.n = 2 * d_max;
@@ -140,7 +136,7 @@ CloseParams automatic_close_params(const ClusterGraph& pruned, int d_max) {
   const double radius = (d_max + 1) * e;
   if (!(radius > 0.0)) return out;  // all edges of length 0: nothing to measure with
 
-  VertexCloud cloud{&pruned};
+  VertexCloud cloud{&pruned.position};
   VertexTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   std::vector<std::pair<std::uint32_t, double>> found;
   std::vector<std::size_t> counts;
@@ -156,6 +152,15 @@ CloseParams automatic_close_params(const ClusterGraph& pruned, int d_max) {
   out.n = std::clamp(ball, 2 * d_max, 8 * d_max);  // the cap bounds the cost on degenerate graphs
   out.d = out.n + d_max;
   return out;
+}
+
+}  // namespace
+
+CloseParams automatic_close_params(const ClusterGraph& pruned, int d_max, CloseParams given) {
+  const CloseParams rule = automatic_n_and_d(pruned, d_max);
+  if (given.n == 0) given.n = rule.n;
+  if (given.d == 0) given.d = rule.d;
+  return given;
 }
 
 }  // namespace sharplines

@@ -70,4 +70,13 @@ CloudMeasure measure_cloud(const WorkingPoints& points, const Adjacency& adjacen
   return m;
 }
 
+double mean_edge_length(const WorkingPoints& points, const Adjacency& adjacency) {
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < adjacency.size() && i < points.size(); ++i)
+    for (std::uint32_t j : adjacency[i])
+      if (j < points.size() && i < j) sum += (points.p[i] - points.p[j]).cast<double>().norm(), ++count;
+  return count ? sum / static_cast<double>(count) : 0.0;
+}
+
 }  // namespace sharplines

@@ -1,5 +1,7 @@
 #include "sharplines/mst.hpp"
 
+#include "pipeline/union_find.hpp"
+
 #include <algorithm>
 #include <numeric>
 #include <tuple>
@@ -7,25 +9,6 @@
 namespace sharplines {
 
 namespace {
-
-struct UnionFind {
-  std::vector<std::uint32_t> parent, rank;
-  explicit UnionFind(std::size_t n) : parent(n), rank(n, 0) {
-    std::iota(parent.begin(), parent.end(), 0u);
-  }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];  // path halving
-    return x;
-  }
-  bool unite(std::uint32_t a, std::uint32_t b) {
-    a = find(a), b = find(b);
-    if (a == b) return false;
-    if (rank[a] < rank[b]) std::swap(a, b);
-    parent[b] = a;
-    if (rank[a] == rank[b]) ++rank[a];
-    return true;
-  }
-};
 
 struct WeightedEdge {
   double w;
@@ -54,7 +37,7 @@ ClusterGraph mst_forest(const ClusterGraph& extended) {
 
   ClusterGraph forest = g;
   for (auto& n : forest.neighbours) n.clear();
-  UnionFind uf(g.vertex_count());
+  detail::DisjointSets uf(g.vertex_count());
   for (const auto& e : edges)
     if (uf.unite(e.a, e.b) && !g.large[e.a] && !g.large[e.b]) forest.add_edge(e.a, e.b);
 

@@ -10,12 +10,12 @@
 namespace sharplines {
 
 std::vector<std::uint8_t> find_outliers(const WorkingPoints& points, const Adjacency& adjacency,
-                                        const std::vector<std::uint32_t>& first_copy,
-                                        const OutlierParams& params) {
+                                        const std::vector<std::uint32_t>& first_copy, double noise,
+                                        double spacing, const OutlierParams& params) {
   const std::size_t n = points.size();
   if (adjacency.size() != n || (!first_copy.empty() && first_copy.size() != n))
     throw std::invalid_argument("find_outliers: points, adjacency and first_copy differ in size");
-  if (params.min_part == 0 || n == 0) return {};
+  if (params.min_part <= 0 || n == 0) return {};
   auto length2 = [&](std::size_t i, std::uint32_t j) { return (points.p[i] - points.p[j]).squaredNorm(); };
 
   // Median edge length from the edges of every 8th point (all of them in small clouds):
@@ -43,8 +43,8 @@ std::vector<std::uint8_t> find_outliers(const WorkingPoints& points, const Adjac
   std::vector<std::uint8_t> outlier(n, 0);
   bool any = false;
   // Off the surface: the distance to the plane fitted to the neighbours, the point left out.
-  if (params.spacing > 0) {
-    const double limit = params.off_surface_noise * params.noise + params.off_surface_spacing * params.spacing;
+  if (spacing > 0) {
+    const double limit = params.off_surface_noise * noise + params.off_surface_spacing * spacing;
 #pragma omp parallel for schedule(dynamic, 4096) reduction(|| : any)
     for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
       const auto nb = adjacency[static_cast<std::size_t>(i)];
@@ -71,7 +71,7 @@ std::vector<std::uint8_t> find_outliers(const WorkingPoints& points, const Adjac
   for (std::size_t i = 0; i < n; ++i)
     if (part_size[i] > part_size[largest]) largest = static_cast<std::uint32_t>(i);
   for (std::size_t i = 0; i < n; ++i) {
-    if (root[i] != largest && part_size[root[i]] < params.min_part) {
+    if (root[i] != largest && part_size[root[i]] < static_cast<std::size_t>(params.min_part)) {
       outlier[i] = 1;
       any = true;
     }

@@ -1,43 +1,154 @@
 #include "sharplines/params.hpp"
 
 #include "sharplines/error.hpp"
+#include "sharplines/param_table.hpp"
+
+#include "pipeline/params_json.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 namespace sharplines {
 
 namespace {
 
 template <class T>
-[[noreturn]] void invalid(const char* option, const char* rule, T got) {
+[[noreturn]] void invalid(std::string_view option, std::string_view rule, T got) {
   std::ostringstream s;
   s << option << " must be " << rule << " (got " << got << ")";
   throw InputError("", s.str());
 }
 
+bool in_range(const ParamSpec& spec, double v) {
+  if (!std::isfinite(v)) return false;
+  if (spec.min_open ? !(v > spec.min) : !(v >= spec.min)) return false;
+  return spec.max_open ? v < spec.max : v <= spec.max;
+}
+
+// "a.b" -> ("a", "b"); "threads" -> ("", "threads").
+std::pair<std::string, std::string> split_key(std::string_view key) {
+  const std::size_t dot = key.find('.');
+  if (dot == std::string_view::npos) return {"", std::string(key)};
+  return {std::string(key.substr(0, dot)), std::string(key.substr(dot + 1))};
+}
+
 }  // namespace
 
+const char* to_string(SmoothMethod method) {
+  switch (method) {
+    case SmoothMethod::none: return "none";
+    case SmoothMethod::taubin: return "taubin";
+    case SmoothMethod::snap: return "snap";
+  }
+  return "none";
+}
+
+bool smooth_method_from_string(std::string_view name, SmoothMethod& method) {
+  for (SmoothMethod m : {SmoothMethod::none, SmoothMethod::taubin, SmoothMethod::snap})
+    if (name == to_string(m)) {
+      method = m;
+      return true;
+    }
+  return false;
+}
+
 void Params::validate() const {
-  if (k < 3) invalid("--k", "at least 3", k);
-  if (!(alpha_max_deg > 0.0 && alpha_max_deg < 90.0)) invalid("--alpha", "between 0 and 90 degrees, exclusive", alpha_max_deg);
-  if (!std::isfinite(noise_threshold)) invalid("--noise-threshold", "a number (negative: never filter)", noise_threshold);
-  if (normal_support < 1 || normal_support > 5) invalid("--normal-support", "between 1 and 5 rings", normal_support);
-  if (normal_iterations < 0 || normal_iterations > 1000) invalid("--normal-iterations", "between 0 and 1000", normal_iterations);
-  if (normal_shift < -1 || normal_shift > 5) invalid("--normal-shift", "between 0 and 5 rings (-1: automatic)", normal_shift);
-  if (min_part < 0) invalid("--min-part", "at least 0 (0: keep every point)", min_part);
-  if (d_max < 1) invalid("--dmax", "at least 1", d_max);
-  if (n < 0) invalid("--n", "at least 0 (0: automatic)", n);
-  if (d < 0) invalid("--d", "at least 0 (0: automatic)", d);
-  if (smooth != SmoothMethod::none && smooth != SmoothMethod::taubin && smooth != SmoothMethod::snap)
-    invalid("--smooth", "none, taubin or snap", static_cast<int>(smooth));
-  if (smooth_iterations < 0) invalid("--smooth-iterations", "at least 0", smooth_iterations);
-  if (!std::isfinite(taubin_lambda) || !(taubin_lambda > 0.0)) invalid("--taubin-lambda", "positive", taubin_lambda);
-  if (!std::isfinite(taubin_mu) || !(taubin_mu < 0.0)) invalid("--taubin-mu", "negative", taubin_mu);
-  if (!(border_angle_deg > 0.0 && border_angle_deg < 360.0))
-    invalid("--border-angle", "between 0 and 360 degrees, exclusive", border_angle_deg);
-  if (threads < 0) invalid("--threads", "at least 0 (0: all cores)", threads);
+  for_each_param(*this, [](const ParamSpec& spec, const auto& value) {
+    using T = std::decay_t<decltype(value)>;
+    if constexpr (std::is_same_v<T, SmoothMethod>) {
+      if (value != SmoothMethod::none && value != SmoothMethod::taubin && value != SmoothMethod::snap)
+        invalid(spec.option, spec.rule, static_cast<int>(value));
+    } else if constexpr (!std::is_same_v<T, bool>) {
+      if (!in_range(spec, static_cast<double>(value))) invalid(spec.option, spec.rule, value);
+    }
+  });
+}
+
+namespace detail {
+
+nlohmann::ordered_json params_to_json(const Params& params) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for_each_param(params, [&](const ParamSpec& spec, const auto& value) {
+    const auto [group, field] = split_key(spec.key);
+    nlohmann::ordered_json& into = group.empty() ? j : j[group];
+    if constexpr (std::is_same_v<std::decay_t<decltype(value)>, SmoothMethod>)
+      into[field] = to_string(value);
+    else
+      into[field] = value;
+  });
+  return j;
+}
+
+}  // namespace detail
+
+Params params_from_json(std::string_view text, const std::string& file, Params params) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {  // parse errors, and number overflow (1e400)
+    throw InputError(file, std::string("not valid JSON (") + e.what() + ")");
+  }
+  if (!j.is_object()) throw InputError(file, "expected a JSON object of parameters");
+  // A report of an earlier run: its parameters, as they were resolved.
+  if (j.contains("parameters") && j["parameters"].is_object()) j = j["parameters"];
+
+  // Every key must be a parameter: a misspelt one would otherwise be ignored without a word.
+  for (const auto& [group, value] : j.items()) {
+    bool known = false;
+    for_each_param(params, [&](const ParamSpec& spec, const auto&) {
+      const auto [g, f] = split_key(spec.key);
+      if ((g.empty() && f == group) || (!g.empty() && g == group)) known = true;
+    });
+    if (!known) throw InputError(file, "unknown parameter '" + group + "'");
+    if (!value.is_object()) continue;
+    for (const auto& [field, v] : value.items()) {
+      (void)v;
+      bool found = false;
+      for_each_param(params, [&](const ParamSpec& spec, const auto&) {
+        if (spec.key == group + "." + field) found = true;
+      });
+      if (!found) throw InputError(file, "unknown parameter '" + group + "." + field + "'");
+    }
+  }
+
+  for_each_param(params, [&](const ParamSpec& spec, auto& value) {
+    const auto [group, field] = split_key(spec.key);
+    const nlohmann::json* node = nullptr;
+    if (group.empty()) {
+      if (j.contains(field)) node = &j[field];
+    } else if (j.contains(group) && j[group].is_object() && j[group].contains(field)) {
+      node = &j[group][field];
+    }
+    if (!node) return;
+    using T = std::decay_t<decltype(value)>;
+    const std::string where = "parameter '" + std::string(spec.key) + "' ";
+    if constexpr (std::is_same_v<T, SmoothMethod>) {
+      if (!node->is_string() || !smooth_method_from_string(node->get<std::string>(), value))
+        throw InputError(file, where + "must be " + std::string(spec.rule));
+    } else if constexpr (std::is_same_v<T, bool>) {
+      if (!node->is_boolean()) throw InputError(file, where + "must be true or false");
+      value = node->get<bool>();
+    } else {
+      if (std::is_integral_v<T> && !node->is_number_integer()) throw InputError(file, where + "must be a whole number");
+      if (!node->is_number()) throw InputError(file, where + "must be a number");
+      // Checked before narrowing: a huge integer would otherwise wrap into range.
+      const double v = node->get<double>();
+      if (std::is_integral_v<T> && !(v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max()))
+        throw InputError(file, where + "is too large");
+      if (!in_range(spec, v)) throw InputError(file, where + "must be " + std::string(spec.rule));
+      value = static_cast<T>(std::is_integral_v<T> ? node->get<std::int64_t>() : v);
+    }
+  });
+  try {
+    params.validate();
+  } catch (const InputError& e) {
+    throw InputError(file, e.reason());
+  }
+  return params;
 }
 
 }  // namespace sharplines

@@ -1,26 +1,30 @@
-// The whole method, as the paper's Algorithm 1: step 1 on the points, then five
-// transformations of the cluster graph, then the lines as curves.
+// The whole method, as the paper's Algorithm 1 (docs/ARCHITECTURE.md): step 1 on the points,
+// the cloud cleaned and measured, then five transformations of the cluster graph, then the
+// lines as curves. Each stage returns what it makes; only this file writes the report.
 #include "sharplines/pipeline.hpp"
 
 #include "sharplines/border.hpp"
+#include "sharplines/border_lines.hpp"
 #include "sharplines/close.hpp"
 #include "sharplines/cluster_graph.hpp"
 #include "sharplines/curves.hpp"
-#include "sharplines/measure.hpp"
-#include "sharplines/noise.hpp"
 #include "sharplines/extend.hpp"
+#include "sharplines/join_border.hpp"
+#include "sharplines/measure.hpp"
 #include "sharplines/mst.hpp"
+#include "sharplines/noise.hpp"
 #include "sharplines/outliers.hpp"
 #include "sharplines/prune.hpp"
+#include "sharplines/segmentation.hpp"
 #include "sharplines/smooth.hpp"
 #include "sharplines/subset.hpp"
 
 #include "pipeline/spatial_order.hpp"
 #include "pipeline/thread_count.hpp"
+#include "pipeline/union_find.hpp"
 
 #include <algorithm>
 #include <chrono>
-#include <numeric>
 
 namespace sharplines {
 namespace {
@@ -31,117 +35,210 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// Runs make(), adds its run time to `seconds`, returns what it made.
+template <class F>
+auto timed(double& seconds, F&& make) {
+  const auto t = Clock::now();
+  auto made = make();
+  seconds += seconds_since(t);
+  return made;
+}
+
 // Counts of the final line graph for the report: degree classes and independent cycles.
-void count_lines(const ClusterGraph& g, const Curves& curves, Report::Lines& out) {
-  std::vector<std::uint32_t> parent(g.vertex_count());
-  std::iota(parent.begin(), parent.end(), 0u);
-  auto find = [&](std::uint32_t v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
+Report::Lines count_lines(const ClusterGraph& g, const Curves& curves) {
+  Report::Lines out;
+  detail::DisjointSets sets(g.vertex_count());
   std::size_t vertices = 0, components = 0;
-  out.endpoints = out.junctions = 0;
   for (std::uint32_t v = 0; v < g.vertex_count(); ++v) {
     const std::size_t deg = g.degree(v);
     if (deg == 0) continue;
     ++vertices;
     out.endpoints += deg == 1;
     out.junctions += deg >= 3;
-    for (std::uint32_t w : g.neighbours[v]) {
-      const std::uint32_t a = find(v), b = find(w);
-      if (a != b) parent[a] = b;
-    }
+    for (std::uint32_t w : g.neighbours[v]) sets.unite(v, w);
   }
   for (std::uint32_t v = 0; v < g.vertex_count(); ++v)
-    if (g.degree(v) > 0 && find(v) == v) ++components;
+    if (g.degree(v) > 0 && sets.find(v) == v) ++components;
   out.cycles = g.edge_count() + components - vertices;
   out.curves = curves.curves.size();
-  out.closed_loops = 0;
-  out.border_curves = 0;
   for (const Curve& c : curves.curves) {
     out.closed_loops += c.closed;
     out.border_curves += c.kind == CurveKind::border;
   }
   out.length = curves.length();
-}
-
-// Carries what was found on the restricted points back to every point: the border flags,
-// the filtered normals, and the regrown clustering (copies take their first's cluster, each
-// outlier a cluster of its own after the others; sizes count every point, as step 1's do).
-void publish_subset(const Step1Subset& subset, Step1Result& full, bool border, bool regrown, bool filtered) {
-  const std::size_t n = full.normals.size();
-  const auto first = [&](std::size_t i) { return full.first_copy.empty() ? i : std::size_t{full.first_copy[i]}; };
-  std::vector<std::uint32_t> kept_index(n, ~0u);
-  for (std::size_t s = 0; s < subset.original.size(); ++s) kept_index[subset.original[s]] = static_cast<std::uint32_t>(s);
-  if (border) {
-    full.border.assign(n, 0);
-    if (!subset.step1.border.empty())
-      for (std::size_t i = 0; i < n; ++i) {
-        const std::uint32_t s = kept_index[first(i)];
-        if (s != ~0u) full.border[i] = subset.step1.border[s];
-      }
-  }
-  if (filtered)
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t s = kept_index[first(i)];
-      if (s != ~0u) {
-        full.normals[i] = subset.step1.normals[s];
-        full.variation[i] = subset.step1.variation[s];
-      }
-    }
-  if (!regrown) return;  // copies only: step 1's clustering stands
-  Clustering c;
-  c.label.assign(n, -1);
-  c.size.assign(subset.step1.clustering.count(), 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t s = kept_index[first(i)];
-    if (s != ~0u) {
-      c.label[i] = subset.step1.clustering.label[s];
-    } else if (first(i) == i) {
-      c.label[i] = static_cast<std::int32_t>(c.size.size());
-      c.size.push_back(0);
-    } else {
-      c.label[i] = c.label[first(i)];  // first(i) < i: labelled already
-    }
-    ++c.size[static_cast<std::size_t>(c.label[i])];
-  }
-  full.clustering = std::move(c);
+  return out;
 }
 
 // The cloud's working points in Morton order (spatial_order.hpp); order[s] is the input
-// index of sorted point s. Timed as timings.order.
-WorkingPoints in_morton_order(const PointCloud& cloud, std::vector<std::uint32_t>& order, Report& report,
-                              const Progress& progress) {
-  const auto t = Clock::now();
-  if (progress) progress("order", 0, cloud.size());
+// index of sorted point s.
+WorkingPoints in_morton_order(const PointCloud& cloud, std::vector<std::uint32_t>& order) {
   WorkingPoints input = WorkingPoints::from(cloud);
   order = detail::morton_order(input.p);
   WorkingPoints points;
   points.origin = input.origin;
   points.p = detail::gather(input.p, order);
-  report.timings.order = seconds_since(t);
-  if (progress) progress("order", cloud.size(), cloud.size());
   return points;
+}
+
+// What steps 2-7 work on: step 1's products over the points in Morton order, each position
+// once and no outlier (a restriction of them when the cloud has either), adapted to noise.
+struct Surface {
+  WorkingPoints points;         // all points, Morton order
+  Step1Result step1;            // over `points` (as step 1 made them unless noisy and unrestricted)
+  std::vector<std::uint8_t> outlier;  // over `points`; empty when none
+  bool restricted = false;      // steps 2-7 see `subset`, not `points`
+  Step1Subset subset;
+  bool regrown = false;         // subset's clustering grown anew (outliers left out, or noise)
+  bool filtered = false;        // subset's normals refitted and filtered (noise)
+
+  const WorkingPoints& kept() const { return restricted ? subset.points : points; }
+  const Step1Result& kept_step1() const { return restricted ? subset.step1 : step1; }
+};
+
+// Step 1, the outliers and the noise stage: the part of the method detect and segment share.
+Surface prepare_surface(const PointCloud& cloud, const Params& params, Report& report, const Progress& progress,
+                        std::vector<std::uint32_t>& order) {
+  const auto step = [&](std::string_view stage, std::size_t done, std::size_t total) {
+    if (progress) progress(stage, done, total);
+  };
+  const std::size_t n = cloud.size();
+  Surface s;
+  step("order", 0, n);
+  s.points = timed(report.timings.order, [&] { return in_morton_order(cloud, order); });
+  step("order", n, n);
+
+  s.step1 = run_step1(s.points, params, progress);
+  report.timings.neighbours = s.step1.timings.neighbours;
+  report.timings.rings = s.step1.timings.rings;
+  report.timings.normals = s.step1.timings.normals;
+  report.timings.region_growing = s.step1.timings.region_growing;
+  report.segmentation = segmentation_stats(s.step1.clustering, s.step1.rings);
+
+  // One measurement serves the outlier test and the noise stage (the medians it takes are
+  // not moved by the few points the outliers are).
+  step("outliers", 0, n);
+  const CloudMeasure measured = timed(report.timings.outliers, [&] {
+    const CloudMeasure m = measure_cloud(s.points, s.step1.adjacency);
+    s.outlier = find_outliers(s.points, s.step1.adjacency, s.step1.first_copy, m.noise, m.spacing, params.outliers);
+    return m;
+  });
+  const std::vector<std::uint32_t>& first_copy = s.step1.first_copy;
+  report.duplicates = report.outliers = 0;
+  for (std::size_t i = 0; i < first_copy.size(); ++i) report.duplicates += first_copy[i] != i;
+  for (std::uint8_t o : s.outlier) report.outliers += o;
+  s.restricted = report.duplicates > 0 || report.outliers > 0;
+  if (s.restricted) {
+    std::vector<std::uint8_t> keep(s.points.size(), 1);
+    for (std::size_t i = 0; i < first_copy.size(); ++i) keep[i] = first_copy[i] == i;
+    for (std::size_t i = 0; i < s.outlier.size(); ++i) keep[i] = keep[i] && !s.outlier[i];
+    // Outliers may have joined a region; copies never change one (they share its normal).
+    s.regrown = report.outliers > 0;
+    s.subset = timed(report.timings.outliers, [&] {
+      return restrict_step1(s.points, s.step1, keep, s.regrown, params.step1.alpha_max_deg);
+    });
+  }
+  step("outliers", n, n);
+
+  // Noisy clouds: wider, filtered normals and a regrown segmentation (noise.hpp).
+  const WorkingPoints& kept = s.kept();
+  Step1Result& kept_step1 = s.restricted ? s.subset.step1 : s.step1;
+  step("noise", 0, kept.size());
+  NoiseAdapted adapted = timed(report.timings.noise, [&] {
+    return adapt_step1_to_noise(kept, std::move(kept_step1), measured, params);
+  });
+  kept_step1 = std::move(adapted.step1);
+  report.measure = adapted.measure;
+  if (report.measure.filtered) {
+    report.segmentation = segmentation_stats(kept_step1.clustering, kept_step1.rings);
+    s.regrown = s.filtered = true;
+  }
+  step("noise", kept.size(), kept.size());
+  return s;
+}
+
+// The per-point labels of all points (Morton order) from the surface steps 2-7 saw: the
+// border flags (when `with_border`; over the kept points), the kept points' normals when they
+// were filtered (noise; the refits of restrict_step1 alone are not published), and their
+// clustering when regrown (copies take their first's cluster, each outlier a cluster of its
+// own after the others; sizes count every point, as step 1's do). Frees step 1's rings and
+// adjacency first (peak memory: the per-point arrays below are allocated after).
+PointLabels labels_of(Surface& s, std::vector<std::uint8_t> border, bool with_border) {
+  const std::size_t n = s.points.size();
+  s.step1.rings = s.step1.adjacency = Adjacency();
+  PointLabels out;
+  out.first_copy = std::move(s.step1.first_copy);
+  out.outlier = std::move(s.outlier);
+  if (!s.restricted) {
+    out.normals = std::move(s.step1.normals);
+    out.variation = std::move(s.step1.variation);
+    out.clustering = std::move(s.step1.clustering);
+    out.border = std::move(border);
+    return out;
+  }
+  const Step1Subset& subset = s.subset;
+  const auto first = [&](std::size_t i) { return out.first_copy.empty() ? i : std::size_t{out.first_copy[i]}; };
+  std::vector<std::uint32_t> kept_index(n, ~0u);
+  for (std::size_t k = 0; k < subset.original.size(); ++k) kept_index[subset.original[k]] = static_cast<std::uint32_t>(k);
+  if (with_border) {
+    out.border.assign(n, 0);
+    for (std::size_t i = 0; i < n && !border.empty(); ++i) {
+      const std::uint32_t k = kept_index[first(i)];
+      if (k != ~0u) out.border[i] = border[k];
+    }
+  }
+  out.normals = std::move(s.step1.normals);
+  out.variation = std::move(s.step1.variation);
+  out.clustering = std::move(s.step1.clustering);
+  if (s.filtered)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t k = kept_index[first(i)];
+      if (k != ~0u) {
+        out.normals[i] = subset.step1.normals[k];
+        out.variation[i] = subset.step1.variation[k];
+      }
+    }
+  if (s.regrown) {
+    Clustering c;
+    c.label.assign(n, -1);
+    c.size.assign(subset.step1.clustering.count(), 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t k = kept_index[first(i)];
+      if (k != ~0u) {
+        c.label[i] = subset.step1.clustering.label[k];
+      } else if (first(i) == i) {
+        c.label[i] = static_cast<std::int32_t>(c.size.size());
+        c.size.push_back(0);
+      } else {
+        c.label[i] = c.label[first(i)];  // first(i) < i: labelled already
+      }
+      ++c.size[static_cast<std::size_t>(c.label[i])];
+    }
+    out.clustering = std::move(c);
+  }
+  return out;
+}
+
+// The labels in the order of the input, timed as part of timings.order.
+PointLabels to_input_order(PointLabels sorted, const std::vector<std::uint32_t>& order, Report& report) {
+  return timed(report.timings.order, [&] { return detail::per_point_to_input_order(std::move(sorted), order); });
 }
 
 }  // namespace
 
-Step1Result run_segmentation(const PointCloud& cloud, const Params& params, Report& report,
+PointLabels run_segmentation(const PointCloud& cloud, const Params& params, Report& report,
                              const Progress& progress) {
   params.validate();
   const detail::ThreadCount thread_count(params.threads);
+  const auto t_total = Clock::now();
   report.input_points = cloud.size();
   report.params = params;
   // As run_pipeline does it, and for the same reasons: in input order, step 1 would also
   // carry its rings and adjacency back (scattered writes: 0.65 s of 5.4 s at 1M, one thread).
   std::vector<std::uint32_t> order;
-  const WorkingPoints points = in_morton_order(cloud, order, report, progress);
-  Step1Result step1 = run_step1(points, params, report, progress);
-  adapt_step1_to_noise(points, step1, measure_cloud(points, step1.adjacency), params, report);
-  const auto t_back = Clock::now();
-  step1 = detail::per_point_to_input_order(std::move(step1), order);
-  report.timings.order += seconds_since(t_back);
-  return step1;
+  Surface surface = prepare_surface(cloud, params, report, progress, order);
+  PointLabels labels = to_input_order(labels_of(surface, {}, false), order, report);
+  report.timings.total = seconds_since(t_total);
+  return labels;
 }
 
 PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Report& report,
@@ -149,145 +246,84 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   params.validate();
   const detail::ThreadCount thread_count(params.threads);  // every stage, not only step 1
   const auto t_total = Clock::now();
-  PipelineResult result;
   report.input_points = cloud.size();
   report.params = params;
+  const auto step = [&](std::string_view stage, std::size_t done, std::size_t total) {
+    if (progress) progress(stage, done, total);
+  };
 
   // Every stage runs on the points in Morton order (spatial_order.hpp): each per-point pass
   // then walks memory locally, and the lines do not depend on the order of the file. Only
   // the per-point results are carried back to input order, at the end.
-  const auto step = [&](std::string_view stage, std::size_t done, std::size_t total) {
-    if (progress) progress(stage, done, total);
-  };
-  const std::size_t n = cloud.size();
   std::vector<std::uint32_t> order;
-  const WorkingPoints points = in_morton_order(cloud, order, report, progress);
-  result.origin = points.origin;
-  result.step1 = run_step1(points, params, report, progress);
+  Surface surface = prepare_surface(cloud, params, report, progress, order);
+  const WorkingPoints& points = surface.kept();
+  const Step1Result& step1 = surface.kept_step1();
+  const double edge = mean_edge_length(points, step1.adjacency);  // params.hpp's "mean edges"
 
-  // Steps 2-7 see each position once and no outlier: on a cloud with neither (the usual
-  // case) they see step 1's products themselves; otherwise a restriction of them.
-  const auto t_clean = Clock::now();
-  step("outliers", 0, n);
-  OutlierParams outlier_params;
-  outlier_params.min_part = static_cast<std::size_t>(params.min_part);
-  // One measurement serves the outlier test and the noise stage (the medians it takes
-  // are not moved by the few points the outliers are).
-  const CloudMeasure measured = measure_cloud(points, result.step1.adjacency);
-  outlier_params.noise = measured.noise;
-  outlier_params.spacing = measured.spacing;
-  result.step1.outlier = find_outliers(points, result.step1.adjacency, result.step1.first_copy, outlier_params);
-  const std::vector<std::uint32_t>& first_copy = result.step1.first_copy;
-  const std::vector<std::uint8_t>& outlier = result.step1.outlier;
-  report.duplicates = report.outliers = 0;
-  for (std::size_t i = 0; i < first_copy.size(); ++i) report.duplicates += first_copy[i] != i;
-  for (std::uint8_t o : outlier) report.outliers += o;
-  Step1Subset subset;
-  const bool restricted = report.duplicates > 0 || report.outliers > 0;
-  if (restricted) {
-    std::vector<std::uint8_t> keep(points.size(), 1);
-    for (std::size_t i = 0; i < first_copy.size(); ++i) keep[i] = first_copy[i] == i;
-    for (std::size_t i = 0; i < outlier.size(); ++i) keep[i] = keep[i] && !outlier[i];
-    // Outliers may have joined a region; copies never change one (they share its normal).
-    subset = restrict_step1(points, result.step1, keep, report.outliers > 0, params.alpha_max_deg);
-  }
-  const WorkingPoints& surface = restricted ? subset.points : points;
-  Step1Result& step1 = restricted ? subset.step1 : result.step1;
-  report.timings.outliers = seconds_since(t_clean);
-  step("outliers", n, n);
-
-  // Noisy clouds: wider, filtered normals and a regrown segmentation (noise.hpp).
-  step("noise", 0, surface.size());
-  adapt_step1_to_noise(surface, step1, measured, params, report);
-  step("noise", surface.size(), surface.size());
-
-  const auto t_graph = Clock::now();
-  report.stages.clear();
-  auto timed = [&](const char* name, auto&& make) {
-    step("graph", result.stages.size(), 6);
-    const auto t = Clock::now();
-    result.stages.push_back(make());
-    const ClusterGraph& g = result.stages.back();
-    report.stages.push_back({name, g.vertex_count(), g.edge_count(), seconds_since(t)});
-    return &result.stages.back();
+  // Steps 2-7, each graph made from the ones before; `stage` times it and reports it.
+  PipelineResult result;
+  GraphStages& stages = result.stages;
+  double graph_seconds = 0.0;
+  const auto stage = [&](const char* name, auto&& make) -> const ClusterGraph& {
+    step("graph", stages.size(), 0);  // 0: stages count up, no total
+    double seconds = 0.0;
+    const ClusterGraph& g = stages.add(name, timed(seconds, make));
+    report.stages.push_back({name, g.vertex_count(), g.edge_count(), seconds});
+    graph_seconds += seconds;
+    return g;
   };
-  result.stages.reserve(6);  // the stage pointers below stay valid
+  report.stages.clear();
+  const ClusterGraph& all = stage("G_all", [&] { return build_cluster_graph(points, step1.adjacency, step1.clustering); });
+  const ClusterGraph& extended = stage("G_extended", [&] { return extend_graph(all); });
+  const ClusterGraph& tree = stage("G_pruned_mst", [&] { return mst_forest(extended); });
+  const ClusterGraph& pruned = stage("G_pruned_branches", [&] { return prune_branches(tree, params.prune.d_max); });
 
-  const ClusterGraph* all = timed("G_all", [&] {
-    return build_cluster_graph(surface, step1.adjacency, step1.clustering);
-  });
-  const ClusterGraph* extended = timed("G_extended", [&] { return extend_graph(*all); });
-  const ClusterGraph* tree = timed("G_pruned_mst", [&] { return mst_forest(*extended); });
-  const ClusterGraph* pruned = timed("G_pruned_branches", [&] { return prune_branches(*tree, params.d_max); });
-
-  CloseParams close = automatic_close_params(*pruned, params.d_max);
-  report.n_auto = params.n == 0;
-  report.d_auto = params.d == 0;
-  if (params.n > 0) close.n = params.n;
-  if (params.d > 0) close.d = params.d;
-  report.params.n = close.n;
-  report.params.d = close.d;
   // Open clouds: the border lines join the graph here, before step 6, so that sharp lines
   // running into the border are closed through it. A cloud without border points takes
   // exactly the path it takes with the border off.
+  std::vector<std::uint8_t> border;
   ClusterGraph with_border;
-  const ClusterGraph* to_close = pruned;
-  if (params.border) {
-    BorderParams border;
-    border.angle_deg = params.border_angle_deg;
-    step("border", 0, surface.size());
-    const auto t_border = Clock::now();
-    step1.border = detect_border(surface, step1.rings, step1.adjacency, step1.normals, step1.clustering, border);
-    report.timings.border = seconds_since(t_border);
-    step("border", surface.size(), surface.size());
-    if (std::find(step1.border.begin(), step1.border.end(), std::uint8_t{1}) != step1.border.end()) {
-      BorderLineParams bp;
-      bp.d_max = params.d_max;
-      bp.spacing = mean_edge_length(surface, step1.adjacency);
-      const ClusterGraph lines = border_lines(surface, step1.adjacency, step1.border, bp);
+  const ClusterGraph* to_close = &pruned;
+  if (params.border.enabled) {
+    step("border", 0, points.size());
+    border = timed(report.timings.border, [&] {
+      return detect_border(points, step1.rings, step1.adjacency, step1.normals, step1.clustering, params.border);
+    });
+    step("border", points.size(), points.size());
+    if (std::find(border.begin(), border.end(), std::uint8_t{1}) != border.end()) {
+      const auto t = Clock::now();
+      const ClusterGraph lines = border_lines(points, step1.adjacency, border, edge, params.prune.d_max, params.border);
       std::vector<Vec3> border_points;
-      for (std::size_t i = 0; i < surface.size(); ++i)
-        if (step1.border[i]) border_points.push_back(surface.p[i].cast<double>());
-      JoinBorderParams join;
-      join.reach = (params.d_max + 1) * bp.spacing;  // the gap rule of automatic_close_params
-      // The small clusters step 1 leaves along the border lie within about 2 spacings of the
-      // border points (opencube, brick); 3 and 5 measured no better, worse on the brick.
-      join.clear = 2.0 * bp.spacing;
-      join.far = 4.0 * bp.spacing;
-      with_border = join_border(*pruned, lines, border_points, join);
+      for (std::size_t i = 0; i < points.size(); ++i)
+        if (border[i]) border_points.push_back(points.p[i].cast<double>());
+      with_border = join_border(pruned, lines, border_points, join_border_distances(params.border, params.prune.d_max, edge));
       to_close = &with_border;
+      graph_seconds += seconds_since(t);
     }
   }
-  const ClusterGraph* closed = timed("G_closed", [&] { return close_lines(*to_close, close); });
 
-  timed("G_smooth", [&] {
-    switch (params.smooth) {
-      case SmoothMethod::none:
-        return *closed;
-      case SmoothMethod::snap: {
-        SnapParams snap;
-        snap.lambda = params.taubin_lambda;
-        snap.mu = params.taubin_mu;
-        snap.iterations = params.smooth_iterations;
-        return smooth_snap(*closed, *all, surface, step1.adjacency, step1.clustering, snap);
-      }
-      case SmoothMethod::taubin:
-        break;
+  const CloseParams close = automatic_close_params(pruned, params.prune.d_max, params.close);
+  report.n_auto = params.close.n == 0;
+  report.d_auto = params.close.d == 0;
+  report.params.close = close;
+  const ClusterGraph& closed = stage("G_closed", [&] { return close_lines(*to_close, close, edge); });
+
+  const SmoothParams& smooth = params.smooth;
+  stage("G_smooth", [&] {
+    switch (smooth.method) {
+      case SmoothMethod::none: return closed;
+      case SmoothMethod::snap: return smooth_snap(closed, all, points, step1.clustering, edge, smooth);
+      case SmoothMethod::taubin: break;
     }
-    return smooth_taubin(*closed, params.taubin_lambda, params.taubin_mu, params.smooth_iterations);
+    return smooth_taubin(closed, smooth.lambda, smooth.mu, smooth.iterations);
   });
-  report.timings.graph = seconds_since(t_graph) - report.timings.border;
-  step("graph", 6, 6);
-  if (restricted)
-    publish_subset(subset, result.step1, params.border, report.outliers > 0 || report.measure.filtered,
-                   report.measure.filtered);
+  report.timings.graph = graph_seconds;
 
-  const auto t_back = Clock::now();
-  result.step1 = detail::per_point_to_input_order(std::move(result.step1), order);
-  report.timings.order += seconds_since(t_back);
-
-  result.curves = to_curves(result.stages.back(), points.origin);
-  count_lines(result.stages.back(), result.curves, report.lines);
+  result.origin = surface.points.origin;
+  result.labels = to_input_order(labels_of(surface, std::move(border), params.border.enabled), order, report);
+  result.curves = to_curves(stages.back().graph, result.origin);
+  report.lines = count_lines(stages.back().graph, result.curves);
   report.timings.total = seconds_since(t_total);  // the command line adds reading and writing
   return result;
 }

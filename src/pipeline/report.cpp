@@ -1,45 +1,22 @@
 #include "sharplines/report.hpp"
 
+#include "pipeline/params_json.hpp"
+
 #include <nlohmann/json.hpp>
 
 namespace sharplines {
-
-namespace {
-
-const char* smooth_name(SmoothMethod m) {
-  switch (m) {
-    case SmoothMethod::none: return "none";
-    case SmoothMethod::taubin: return "taubin";
-    case SmoothMethod::snap: return "snap";
-  }
-  return "none";
-}
-
-}  // namespace
 
 std::string Report::to_json(int indent) const {
   using nlohmann::ordered_json;
   ordered_json j;
   j["input"] = {{"file", input_file}, {"points", input_points}, {"dropped_non_finite", dropped_non_finite},
                 {"duplicates", duplicates}, {"outliers", outliers}};
-  j["parameters"] = {{"k", params.k},
-                     {"alpha_max_deg", params.alpha_max_deg},
-                     {"d_max", params.d_max},
-                     {"n", params.n},
-                     {"d", params.d},
-                     {"n_auto", n_auto},
-                     {"d_auto", d_auto},
-                     {"smooth", smooth_name(params.smooth)},
-                     {"smooth_iterations", params.smooth_iterations},
-                     {"border", params.border},
-                     {"border_angle_deg", params.border_angle_deg},
-                     {"min_part", params.min_part},
-                     {"noise_threshold", params.noise_threshold},
-                     {"normal_support", params.normal_support},
-                     {"normal_iterations", params.normal_iterations},
-                     {"normal_shift", params.normal_shift},
-                     {"alpha_auto", params.alpha_auto},
-                     {"threads", params.threads}};
+  // Every parameter (param_table.hpp), nested by stage: what --config reads back.
+  j["parameters"] = detail::params_to_json(params);
+  ordered_json automatic = ordered_json::array();
+  if (n_auto) automatic.push_back("close.n");
+  if (d_auto) automatic.push_back("close.d");
+  j["automatic"] = std::move(automatic);  // parameters given as 0 and chosen by their rule
   j["segmentation"] = {{"clusters_small", segmentation.clusters_small},
                        {"clusters_large", segmentation.clusters_large},
                        {"small_avg_size", segmentation.small_avg_size},

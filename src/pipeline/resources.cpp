@@ -79,7 +79,7 @@ std::string count_text(std::uint64_t n) {
 
 MemoryEstimate estimate_run_memory(std::uint64_t points, const Params& params, const RunShape& shape,
                                    NoisePath path) {
-  if (params.noise_threshold < 0) path = NoisePath::clean;  // never filtered
+  if (params.noise.threshold < 0) path = NoisePath::clean;  // never filtered
   MemoryEstimate e;
   auto stage = [&](std::uint64_t bytes, const char* name) {
     if (bytes > e.bytes) e = {bytes, name};
@@ -150,9 +150,9 @@ void check_memory(const std::string& file, std::uint64_t points, const Params& p
   if (shape.labels && shape.render)
     fits_without([&] { RunShape s = shape; s.labels = s.render = false; return s; }(), params,
                  "without --labels and --render");
-  if (params.noise_threshold >= 0 && need.stage == std::string("noise filtering")) {
+  if (params.noise.threshold >= 0 && need.stage == std::string("noise filtering")) {
     Params p = params;
-    p.noise_threshold = -1;
+    p.noise.threshold = -1;
     fits_without(shape, p, "on a clean cloud, --noise-threshold -1 (no noise filtering)");
   }
   // The largest cloud that fits (the estimate grows with the points), to 2 digits, rounded down.

@@ -63,15 +63,6 @@ Plane fit_plane(const WorkingPoints& pts, const std::vector<std::uint32_t>& ids)
   return {n, n.dot(centre)};
 }
 
-double mean_adjacency_length(const WorkingPoints& pts, const Adjacency& adjacency) {
-  double sum = 0.0;
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < adjacency.size() && i < pts.size(); ++i)
-    for (std::uint32_t j : adjacency[i])
-      if (j < pts.size() && i < j) sum += (pts.p[i] - pts.p[j]).cast<double>().norm(), ++count;
-  return count ? sum / static_cast<double>(count) : 0.0;
-}
-
 }  // namespace
 
 ClusterGraph smooth_taubin(const ClusterGraph& lines, double lambda, double mu, int iterations) {
@@ -81,15 +72,14 @@ ClusterGraph smooth_taubin(const ClusterGraph& lines, double lambda, double mu, 
 }
 
 ClusterGraph smooth_snap(const ClusterGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
-                         const Adjacency& adjacency, const Clustering& clustering,
-                         const SnapParams& params, SnapStats* stats) {
+                         const Clustering& clustering, double spacing, const SmoothParams& params,
+                         SnapStats* stats) {
   if (clustering.label.size() != points.size() || all.vertex_count() != clustering.count())
     throw std::invalid_argument("smooth_snap: G_all, points and clustering do not match");
   SnapStats local;
   SnapStats& st = stats ? *stats : local;
   st = SnapStats{};
   ClusterGraph g = lines;
-  const double spacing = params.spacing > 0.0 ? params.spacing : mean_adjacency_length(points, adjacency);
   std::vector<std::uint8_t> fixed(g.vertex_count(), 0);
   if (!(spacing > 0.0) || points.size() == 0) {
     taubin(g, fixed, params.lambda, params.mu, params.iterations);

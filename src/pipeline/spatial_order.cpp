@@ -128,27 +128,20 @@ std::vector<Eigen::Vector3f> gather(const std::vector<Eigen::Vector3f>& p, const
   return out;
 }
 
-Step1Result per_point_to_input_order(Step1Result sorted, const std::vector<std::uint32_t>& order) {
-  sorted.rings = sorted.adjacency = Adjacency();  // first: the scatters below allocate
+PointLabels per_point_to_input_order(PointLabels sorted, const std::vector<std::uint32_t>& order) {
   if (is_identity(order)) return sorted;
-  Step1Result r;
-  r.normals = std::move(sorted.normals);
-  scatter(r.normals, order);
-  r.variation = std::move(sorted.variation);
-  scatter(r.variation, order);
-  r.clustering.size = std::move(sorted.clustering.size);
-  r.clustering.label = std::move(sorted.clustering.label);
-  scatter(r.clustering.label, order);
-  r.border = std::move(sorted.border);
-  scatter(r.border, order);
-  r.outlier = std::move(sorted.outlier);
-  scatter(r.outlier, order);
+  scatter(sorted.normals, order);
+  scatter(sorted.variation, order);
+  scatter(sorted.clustering.label, order);
+  scatter(sorted.border, order);
+  scatter(sorted.outlier, order);
   if (!sorted.first_copy.empty()) {
     // A copy's first is the lowest input index of its position: copies sort by input index.
-    r.first_copy.resize(order.size());
-    for (std::size_t s = 0; s < order.size(); ++s) r.first_copy[order[s]] = order[sorted.first_copy[s]];
+    std::vector<std::uint32_t> first(order.size());
+    for (std::size_t s = 0; s < order.size(); ++s) first[order[s]] = order[sorted.first_copy[s]];
+    sorted.first_copy = std::move(first);
   }
-  return r;
+  return sorted;
 }
 
 }  // namespace sharplines::detail

@@ -55,9 +55,9 @@ bool is_identity(const std::vector<std::uint32_t>& order);
 // The points at their sorted positions: out[s] = p[order[s]].
 std::vector<Eigen::Vector3f> gather(const std::vector<Eigen::Vector3f>& p, const std::vector<std::uint32_t>& order);
 
-// Step 1's per-point products over the sorted points carried back to input order (values
-// moved to order[s]); the rings and adjacency are dropped (see PipelineResult).
-Step1Result per_point_to_input_order(Step1Result sorted, const std::vector<std::uint32_t>& order);
+// The per-point labels of the sorted points carried back to input order (values moved to
+// order[s]): the pipeline's last step, which makes them the PointLabels it returns.
+PointLabels per_point_to_input_order(PointLabels sorted, const std::vector<std::uint32_t>& order);
 
 // The Morton code of cell coordinates (x in bit 0, y in 1, z in 2 of each triple). At level
 // L, the code of (c >> L) is the full code >> 3L: cells of every level are code prefixes.

@@ -161,7 +161,7 @@ void give_back_freed_memory() {
 
 }  // namespace
 
-Step1Result run_step1(const WorkingPoints& points, const Params& params, Report& report, const Progress& progress) {
+Step1Result run_step1(const WorkingPoints& points, const Params& params, const Progress& progress) {
   params.validate();
   const std::size_t n = points.size();
   for (std::size_t i = 0; i < n; ++i)
@@ -180,7 +180,7 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
   t = Clock::now();
   // The unique points are in Morton order: neighbours from the grid's cells (exactly the
   // KD-tree's answer; the tree itself is built only if some point needs it).
-  auto search = std::make_unique<const detail::CellNeighbours>(m.view, params.k);
+  auto search = std::make_unique<const detail::CellNeighbours>(m.view, params.step1.k);
   prepare += seconds_since(t);
 
   // The fused pass, in blocks of points (dynamic schedule: border points cost more). Every
@@ -188,7 +188,7 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
   // in 8 is timed by part, to split the pass's wall time among neighbours, rings, normals.
   t = Clock::now();
   const double tolerance = position_tolerance(m.view);
-  const int k = params.k;
+  const int k = params.step1.k;
   constexpr std::size_t block = 1024;
   const std::size_t blocks = (u_count + block - 1) / block;
   std::vector<std::vector<std::uint32_t>> block_rings(blocks);
@@ -288,7 +288,7 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
   // Region growing over the unique points (a parallel union-find: segmentation.cpp).
   t = Clock::now();
   if (progress) progress("region growing", 0, u_count);
-  Clustering clusters_m = grow_regions(adjacency_m, normals_m, variation_m, params.alpha_max_deg);
+  Clustering clusters_m = grow_regions(adjacency_m, normals_m, variation_m, params.step1.alpha_max_deg);
   if (progress) progress("region growing", u_count, u_count);
   if (m.identity) {
     r.clustering = std::move(clusters_m);
@@ -343,12 +343,10 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, Report&
   rings_time += seconds_since(t);
 
   // Neighbours and rings share one pass; each gets its measured share of it.
-  report.timings.neighbours = prepare + pass * part_knn / parts;
-  report.timings.rings = rings_time + pass * part_ring / parts;
-  report.timings.normals = normals_time + pass * part_normal / parts;
-  report.timings.region_growing = growing_time;
-
-  report.segmentation = segmentation_stats(r.clustering, r.rings);
+  r.timings.neighbours = prepare + pass * part_knn / parts;
+  r.timings.rings = rings_time + pass * part_ring / parts;
+  r.timings.normals = normals_time + pass * part_normal / parts;
+  r.timings.region_growing = growing_time;
   return r;
 }
 

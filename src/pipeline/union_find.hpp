@@ -1,14 +1,37 @@
-// Connected components over an adjacency, on every thread. Internal to src/pipeline.
+// Connected components: a serial union-find for graphs (DisjointSets), and the parallel one
+// over a point adjacency (component_roots). Internal (src/pipeline, src/eval).
 #pragma once
 
 #include "sharplines/types.hpp"
 
 #include <atomic>
 #include <cstdint>
+#include <numeric>
 #include <utility>
 #include <vector>
 
 namespace sharplines::detail {
+
+// Union by smaller root: a set's root is its smallest element, whatever the order of unions.
+class DisjointSets {
+ public:
+  explicit DisjointSets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0u); }
+  std::uint32_t find(std::uint32_t x) {
+    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];  // path halving
+    return x;
+  }
+  // Joins the sets of a and b; false when they were one already.
+  bool unite(std::uint32_t a, std::uint32_t b) {
+    a = find(a), b = find(b);
+    if (a == b) return false;
+    if (a < b) std::swap(a, b);
+    parent_[a] = b;
+    return true;
+  }
+
+ private:
+  std::vector<std::uint32_t> parent_;
+};
 
 // The components of the graph of the adjacent pairs (p, q) that `linked(p, q)` accepts,
 // each pair tested once (p < q; the adjacency is symmetric). Returns, per point, the root

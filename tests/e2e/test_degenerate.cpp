@@ -87,7 +87,7 @@ TEST(Degenerate, PlaneHasNoSharpLineOnlyItsBorder) {
     EXPECT_LE(std::max(std::abs(p.x()), std::abs(p.y())), 0.5 + 1e-9);
   }
   Params no_border;
-  no_border.border = false;
+  no_border.border.enabled = false;
   EXPECT_TRUE(detect(plane.cloud, no_border).curves.curves.empty());
 }
 
@@ -97,10 +97,10 @@ TEST(Degenerate, KLargerThanThePointCountIsClampedToAllOtherPoints) {
   std::vector<Vec3> box;
   for (int i = 0; i < 12; ++i) box.emplace_back(i % 2, (i / 2) % 2, 0.5 * (i / 4));
   Params big, all;
-  big.k = 20;
-  all.k = 11;
+  big.step1.k = 20;
+  all.step1.k = 11;
   const PipelineResult a = detect(repeat(box, 1), big), b = detect(repeat(box, 1), all);
-  EXPECT_EQ(a.step1.clustering.label, b.step1.clustering.label);
+  EXPECT_EQ(a.labels.clustering.label, b.labels.clustering.label);
   expect_same_lines(a.curves, b.curves, 1.0, Vec3::Zero(), 1.0, 0.0);
 }
 
@@ -122,7 +122,7 @@ TEST(Degenerate, ExactDuplicatesDoNotChangeTheLines) {
   EXPECT_EQ(report.outliers, 0u);
   // Every copy carries its first's cluster.
   for (std::size_t i = 0; i < doubled.size(); ++i)
-    EXPECT_EQ(with.step1.clustering.label[i], with.step1.clustering.label[with.step1.first_copy[i]]);
+    EXPECT_EQ(with.labels.clustering.label[i], with.labels.clustering.label[with.labels.first_copy[i]]);
 }
 
 TEST(Degenerate, LargeOffsetGivesTheSameLinesShifted) {
@@ -184,11 +184,11 @@ TEST(Degenerate, FarOutliersCreateNoLines) {
   Report report;
   const PipelineResult result = run_pipeline(noisy, Params{}, report);
   EXPECT_EQ(report.outliers, 40u);
-  ASSERT_EQ(result.step1.outlier.size(), noisy.size());
-  for (std::size_t i = 0; i < noisy.size(); ++i) EXPECT_EQ(result.step1.outlier[i], i >= cube.cloud.size()) << i;
+  ASSERT_EQ(result.labels.outlier.size(), noisy.size());
+  for (std::size_t i = 0; i < noisy.size(); ++i) EXPECT_EQ(result.labels.outlier[i], i >= cube.cloud.size()) << i;
   // Each outlier is a cluster of its own in the published segmentation.
   for (std::size_t i = cube.cloud.size(); i < noisy.size(); ++i)
-    EXPECT_EQ(result.step1.clustering.size[static_cast<std::size_t>(result.step1.clustering.label[i])], 1u);
+    EXPECT_EQ(result.labels.clustering.size[static_cast<std::size_t>(result.labels.clustering.label[i])], 1u);
   const Curves& found = result.curves;
   for (const Vec3& p : found.positions) EXPECT_LE(p.cwiseAbs().maxCoeff(), 0.5 + 0.1) << p.transpose();
   const EvalResult with = evaluate_curves(found, cube.ground_truth);

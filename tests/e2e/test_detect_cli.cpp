@@ -4,6 +4,8 @@
 
 #include "sharplines/io.hpp"
 
+#include "sharplines/param_table.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -50,9 +52,19 @@ TEST(DetectCli, ReportHasEveryKeyStatsPrintsTheStagesAndStagesWritesTheSixGraphs
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(slurp(dir / "r.json"));
   EXPECT_EQ(j["input"]["points"], 15206);
-  for (const char* key : {"k", "alpha_max_deg", "d_max", "n", "d", "n_auto", "d_auto"})
-    EXPECT_TRUE(j["parameters"].contains(key)) << key;
-  EXPECT_TRUE(j["parameters"]["n_auto"].get<bool>());
+  // Every parameter of param_table.hpp, nested by stage, with the automatic ones named.
+  std::size_t parameters = 0;
+  const Params defaults;
+  for_each_param(defaults, [&](const ParamSpec& spec, const auto&) {
+    const std::string key(spec.key);
+    const std::size_t dot = key.find('.');
+    const nlohmann::json& group = dot == std::string::npos ? j["parameters"] : j["parameters"][key.substr(0, dot)];
+    EXPECT_TRUE(group.contains(key.substr(dot == std::string::npos ? 0 : dot + 1))) << key;
+    ++parameters;
+  });
+  EXPECT_GE(parameters, 30u);
+  EXPECT_EQ(j["automatic"], nlohmann::json::parse(R"(["close.n", "close.d"])"));
+  EXPECT_GT(j["parameters"]["close"]["n"].get<int>(), 0);  // as resolved
   for (const char* key : {"clusters_small", "clusters_large", "small_avg_size"})
     EXPECT_TRUE(j["segmentation"].contains(key)) << key;
   EXPECT_EQ(j["segmentation"]["clusters_large"], 6);
@@ -158,6 +170,37 @@ TEST(DetectCli, HugePageRestartChangesNothingButSpeed) {
       EXPECT_EQ(counts, report0);
     }
   }
+}
+
+
+// --config: a report fed back repeats its run bit for bit (the automatic n and d as they were
+// resolved); options on the command line win over the file; a bad file is one line, exit 2.
+TEST(DetectCli, AReportFedBackAsConfigRepeatsTheRunAndOptionsWin) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate lblock -o c.ply --gt gt.obj", dir).exit_code, 0);
+  ASSERT_EQ(run_cli("detect c.ply -o a.ply --report a.json --dmax 6 --smooth taubin -q", dir).exit_code, 0);
+  const CliResult again = run_cli("detect c.ply -o b.ply --report b.json --config a.json -q", dir);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(slurp(dir / "a.ply"), slurp(dir / "b.ply"));
+  const nlohmann::json a = nlohmann::json::parse(slurp(dir / "a.json")), b = nlohmann::json::parse(slurp(dir / "b.json"));
+  EXPECT_EQ(a["parameters"], b["parameters"]);
+  EXPECT_EQ(b["parameters"]["prune"]["d_max"], 6);
+  EXPECT_EQ(b["automatic"], nlohmann::json::array());  // n and d came from the file
+
+  ASSERT_EQ(run_cli("detect c.ply -o c.ply.obj --report c.json --config a.json --dmax 4 --smooth snap -q", dir).exit_code, 0);
+  const nlohmann::json c = nlohmann::json::parse(slurp(dir / "c.json"));
+  EXPECT_EQ(c["parameters"]["prune"]["d_max"], 4);
+  EXPECT_EQ(c["parameters"]["smooth"]["method"], "snap");
+  EXPECT_EQ(c["parameters"]["close"]["n"], a["parameters"]["close"]["n"]);
+
+  std::ofstream(dir / "bad.json") << R"({"prune": {"dmax": 6}})";
+  const CliResult bad = run_cli("detect c.ply -o d.obj --config bad.json", dir);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("bad.json: unknown parameter 'prune.dmax'"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "d.obj"));
+  const CliResult missing = run_cli("segment c.ply -o e.ply --config nowhere.json", dir);
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("nowhere.json: cannot open the parameter file"), std::string::npos) << missing.err;
 }
 
 }  // namespace

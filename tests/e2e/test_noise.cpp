@@ -70,9 +70,9 @@ TEST(Noise, CleanCloudsTakeThePapersPathExactly) {
     EXPECT_FALSE(with.report.measure.filtered);
     EXPECT_EQ(with.report.measure.alpha_deg, 8.0);
     Params never;
-    never.noise_threshold = -1;
+    never.noise.threshold = -1;
     const Detection without = detect(shape, 0.0, Sampling::uniform, never);
-    EXPECT_EQ(with.result.step1.clustering.label, without.result.step1.clustering.label);
+    EXPECT_EQ(with.result.labels.clustering.label, without.result.labels.clustering.label);
     ASSERT_EQ(with.result.curves.positions.size(), without.result.curves.positions.size());
     for (std::size_t i = 0; i < with.result.curves.positions.size(); ++i)
       EXPECT_EQ(with.result.curves.positions[i], without.result.curves.positions[i]);
@@ -91,8 +91,8 @@ TEST(Noise, ScannerSamplingMatchesUniformOnCleanParts) {
 
 TEST(Noise, AlphaGivenOnTheCommandLineIsUsedAsIs) {
   Params fixed;
-  fixed.alpha_max_deg = 8.0;
-  fixed.alpha_auto = false;
+  fixed.step1.alpha_max_deg = 8.0;
+  fixed.noise.alpha_auto = false;
   const Detection r = detect("cube", 0.6, Sampling::uniform, fixed);
   EXPECT_TRUE(r.report.measure.filtered);
   EXPECT_EQ(r.report.measure.alpha_deg, 8.0);
@@ -150,12 +150,12 @@ TEST(Noise, TheSegmentationFindsTheSixFacesOfANoisyCube) {
   o.noise = 0.6;
   const SynthShape s = generate_shape("cube", o);
   const WorkingPoints points = WorkingPoints::from(s.cloud);
-  Report report;
-  Step1Result step1 = run_step1(points, Params{}, report);
+  Step1Result step1 = run_step1(points, Params{});
   std::vector<std::uint32_t> sizes = step1.clustering.size;
   std::sort(sizes.rbegin(), sizes.rend());
   EXPECT_LT(sizes[0], s.cloud.size() / 20);  // the paper's step 1 alone: no face survives
-  adapt_step1_to_noise(points, step1, measure_cloud(points, step1.adjacency), Params{}, report);
+  const CloudMeasure measured = measure_cloud(points, step1.adjacency);
+  step1 = adapt_step1_to_noise(points, std::move(step1), measured, Params{}).step1;
   sizes = step1.clustering.size;
   std::sort(sizes.rbegin(), sizes.rend());
   std::size_t six = 0;
@@ -197,8 +197,8 @@ TEST(Noise, OneThreadAndTwoGiveTheSameBits) {
   EXPECT_TRUE(ra.measure.filtered);
   EXPECT_GT(ra.outliers, 0u);
   EXPECT_GT(ra.duplicates, 0u);
-  EXPECT_EQ(a.step1.clustering.label, b.step1.clustering.label);
-  EXPECT_EQ(a.step1.border, b.step1.border);
+  EXPECT_EQ(a.labels.clustering.label, b.labels.clustering.label);
+  EXPECT_EQ(a.labels.border, b.labels.border);
   expect_same_curves(a.curves, b.curves);
 }
 
@@ -218,12 +218,12 @@ TEST(Noise, ShuffledInputGivesTheSameLinesAndLabels) {
   EXPECT_GT(ra.duplicates, 0u);
   EXPECT_EQ(ra.outliers, rb.outliers);
   expect_same_curves(a.curves, b.curves);
-  ASSERT_EQ(b.step1.clustering.label.size(), shuffled.size());
+  ASSERT_EQ(b.labels.clustering.label.size(), shuffled.size());
   std::size_t differ = 0;
   for (std::size_t j = 0; j < from.size(); ++j)
-    differ += b.step1.clustering.label[j] != a.step1.clustering.label[from[j]] ||
-              b.step1.border[j] != a.step1.border[from[j]] || b.step1.outlier[j] != a.step1.outlier[from[j]] ||
-              b.step1.normals[j] != a.step1.normals[from[j]];
+    differ += b.labels.clustering.label[j] != a.labels.clustering.label[from[j]] ||
+              b.labels.border[j] != a.labels.border[from[j]] || b.labels.outlier[j] != a.labels.outlier[from[j]] ||
+              b.labels.normals[j] != a.labels.normals[from[j]];
   EXPECT_EQ(differ, 0u);
 }
 

@@ -121,7 +121,7 @@ TEST(OpenScans, NoisyOpenScansStayClosedAndKeepTheirBorder) {
 
 TEST(OpenScans, ClosedSolidsHaveNoBorderAndUnchangedLines) {
   Params off;
-  off.border = false;
+  off.border.enabled = false;
   for (const char* name : {"cube", "cylinders", "lblock", "cone"}) {
     SynthOptions options;
     options.points = 10000;
@@ -129,11 +129,11 @@ TEST(OpenScans, ClosedSolidsHaveNoBorderAndUnchangedLines) {
     Report with_report, without_report;
     const PipelineResult with = run_pipeline(shape.cloud, Params{}, with_report);
     const PipelineResult without = run_pipeline(shape.cloud, off, without_report);
-    ASSERT_EQ(with.step1.border.size(), shape.cloud.size()) << name;
+    ASSERT_EQ(with.labels.border.size(), shape.cloud.size()) << name;
     std::size_t border_points = 0;
-    for (std::uint8_t b : with.step1.border) border_points += b;
+    for (std::uint8_t b : with.labels.border) border_points += b;
     EXPECT_EQ(border_points, 0u) << name;
-    EXPECT_TRUE(without.step1.border.empty()) << name;
+    EXPECT_TRUE(without.labels.border.empty()) << name;
     EXPECT_EQ(with_report.lines.border_curves, 0u) << name;
     EXPECT_EQ(with.curves.positions, without.curves.positions) << name;
     ASSERT_EQ(with.curves.curves.size(), without.curves.curves.size()) << name;

@@ -16,8 +16,7 @@ struct WithStep1 {
 inline WithStep1 with_step1(WorkingPoints points) {
   WithStep1 c;
   c.points = std::move(points);
-  Report report;
-  c.step1 = run_step1(c.points, Params{}, report);
+  c.step1 = run_step1(c.points, Params{});
   return c;
 }
 

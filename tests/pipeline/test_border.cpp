@@ -1,4 +1,7 @@
 #include "sharplines/border.hpp"
+#include "sharplines/border_lines.hpp"
+#include "sharplines/join_border.hpp"
+#include "sharplines/measure.hpp"
 
 #include "pipeline/ring_walk.hpp"
 #include "pipeline/step1_fixture.hpp"
@@ -244,7 +247,7 @@ TEST(BorderLines, PlaneBorderIsOneClosedLoop) {
     options.points = 8000;
     const SynthShape plane = generate_shape("plane", options);
     const Scan s = step1_of(plane.cloud);
-    const ClusterGraph lines = border_lines(s.points, s.step1.adjacency, border_of(s), BorderLineParams{});
+    const ClusterGraph lines = border_lines(s.points, s.step1.adjacency, border_of(s), mean_edge_length(s.points, s.step1.adjacency), 5, BorderParams{});
     ASSERT_GT(lines.vertex_count(), 0u);
     for (std::uint32_t v = 0; v < lines.vertex_count(); ++v) {
       EXPECT_EQ(lines.degree(v), 2u) << "vertex " << v;
@@ -259,7 +262,7 @@ TEST(BorderLines, PlaneBorderIsOneClosedLoop) {
 TEST(BorderLines, NoBorderPointsNoLines) {
   const Scan s = step1_of(generate_shape("plane", SynthOptions{.points = 500}).cloud);
   const std::vector<std::uint8_t> none(s.points.size(), 0);
-  EXPECT_EQ(border_lines(s.points, s.step1.adjacency, none, BorderLineParams{}).vertex_count(), 0u);
+  EXPECT_EQ(border_lines(s.points, s.step1.adjacency, none, mean_edge_length(s.points, s.step1.adjacency), 5, BorderParams{}).vertex_count(), 0u);
 }
 
 TEST(JoinBorder, SharpEndsJoinTheNearestBorderVertexAndDoublesAreCleared) {
@@ -286,7 +289,7 @@ TEST(JoinBorder, SharpEndsJoinTheNearestBorderVertexAndDoublesAreCleared) {
     sharp.add_vertex(Vec3(3 + i, 0.5, 0), 1);
     if (i > 0) sharp.add_edge(static_cast<std::uint32_t>(7 + i), static_cast<std::uint32_t>(8 + i));
   }
-  JoinBorderParams params;
+  JoinBorderDistances params;
   params.reach = 2.0;
   params.clear = 0.6;  // removes the bottom double (0.5 from the border)...
   params.far = 1.0;

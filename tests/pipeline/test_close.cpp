@@ -48,7 +48,7 @@ TEST(CloseLines, JoinsTheTwoEndsOfAGap) {
   ClusterGraph g;
   polyline(g, square_ring(), false);  // the last step, (0,1)-(0,0), is missing
   CloseStats st;
-  const ClusterGraph c = close_lines(g, {4, 5}, &st);
+  const ClusterGraph c = close_lines(g, {4, 5}, 1.0, &st);
   ASSERT_EQ(c.vertex_count(), 40u);
   EXPECT_EQ(c.edge_count(), 40u);
   EXPECT_TRUE(c.has_edge(0, 39));
@@ -66,7 +66,7 @@ TEST(CloseLines, JoinsAnEndToALineWhenNoEndIsNear) {
   for (int y = 1; y <= 9; ++y) bar.emplace_back(5, y, 0);
   polyline(g, bar, false);  // 40..48, ends 1 away from (5,0) = 5 and (5,10) = 25
   CloseStats st;
-  const ClusterGraph c = close_lines(g, {3, 2}, &st);
+  const ClusterGraph c = close_lines(g, {3, 2}, 1.0, &st);
   ASSERT_EQ(c.vertex_count(), 49u);
   EXPECT_EQ(c.edge_count(), 40u + 8u + 2u);
   EXPECT_TRUE(c.has_edge(40, 5));
@@ -80,13 +80,13 @@ TEST(CloseLines, RefusesAShortCycleAndThenPrunesTheLine) {
   ClusterGraph g;
   polyline(g, c_shape(0), false);
   CloseStats st;
-  const ClusterGraph refused = close_lines(g, {3, 7}, &st);  // the path has 7 edges: <= d
+  const ClusterGraph refused = close_lines(g, {3, 7}, 1.0, &st);  // the path has 7 edges: <= d
   EXPECT_EQ(refused.vertex_count(), 0u);
   EXPECT_EQ(st.open_endpoints, 2u);
   EXPECT_EQ(st.removed_vertices, 8u);
   EXPECT_DOUBLE_EQ(st.removed_length, 7.0);
 
-  const ClusterGraph joined = close_lines(g, {3, 6}, &st);  // 7 > d: a cycle of 8
+  const ClusterGraph joined = close_lines(g, {3, 6}, 1.0, &st);  // 7 > d: a cycle of 8
   EXPECT_EQ(joined.vertex_count(), 8u);
   EXPECT_EQ(joined.edge_count(), 8u);
   EXPECT_TRUE(joined.has_edge(0, 7));
@@ -110,7 +110,7 @@ TEST(CloseLines, NoFallBackFromEndpointToLine) {
   polyline(h, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}, {5, 0, 0}}, false);
   polyline(h, ring, true);
   CloseStats st;
-  const ClusterGraph d = close_lines(h, {2, 3}, &st);
+  const ClusterGraph d = close_lines(h, {2, 3}, 1.0, &st);
   EXPECT_EQ(st.joined_lines, 1u);  // (0,0) joins the ring; (5,0) stays open and is pruned
   EXPECT_EQ(d.vertex_count(), 12u);
 }
@@ -127,10 +127,10 @@ TEST(CloseLines, KeepsLongOpenLinesOnRequest) {
   p.keep_open_lines = true;
   p.min_open_length = 27.0;
   CloseStats st;
-  EXPECT_EQ(close_lines(g, p, &st).vertex_count(), 49u);
+  EXPECT_EQ(close_lines(g, p, 1.0, &st).vertex_count(), 49u);
   EXPECT_EQ(st.kept_open_pieces, 1u);
   p.min_open_length = 27.5;
-  EXPECT_EQ(close_lines(g, p, &st).vertex_count(), 40u);
+  EXPECT_EQ(close_lines(g, p, 1.0, &st).vertex_count(), 40u);
   EXPECT_DOUBLE_EQ(st.removed_length, 27.0);
 }
 

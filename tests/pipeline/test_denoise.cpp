@@ -38,8 +38,7 @@ Dihedral dihedral(float h, float sigma, unsigned seed) {
       d.true_normal.push_back(V3(1, 0, 0));
       d.crease_distance.push_back(a);
     }
-  Report report;
-  d.step1 = run_step1(d.points, Params{}, report);
+  d.step1 = run_step1(d.points, Params{});
   return d;
 }
 
@@ -59,20 +58,14 @@ double fraction_within(const Dihedral& d, const std::vector<V3>& normals, float 
 std::vector<V3> wide_normals(const Dihedral& d, int shift_rings = 0, double shift_distance = 0) {
   std::vector<V3> normals;
   std::vector<float> variation;
-  WideFitParams p;
-  p.support_rings = 3;
-  p.shift_rings = shift_rings;
-  p.shift_distance = shift_distance;
-  fit_wide_normals(d.points, d.step1.adjacency, p, normals, variation);
+  const WideFit fit{.support_rings = 3, .shift_rings = shift_rings, .shift_distance = shift_distance};
+  fit_wide_normals(d.points, d.step1.adjacency, fit, normals, variation);
   return normals;
 }
 
 // 20 bilateral passes over `normals` with the given width.
 std::vector<V3> bilateral(const Dihedral& d, std::vector<V3> normals, double range_deg) {
-  BilateralParams p;
-  p.iterations = 20;
-  p.range_deg = range_deg;
-  bilateral_filter_normals(d.step1.adjacency, p, normals);
+  bilateral_filter_normals(d.step1.adjacency, 20, range_deg, normals);
   return normals;
 }
 
@@ -111,12 +104,11 @@ TEST(Denoise, ACleanPlaneKeepsItsNormals) {
   WorkingPoints w;
   for (int i = 0; i < 40; ++i)
     for (int j = 0; j < 40; ++j) w.p.push_back(V3(static_cast<float>(i) * 0.1f + 0.01f * static_cast<float>(j % 3), static_cast<float>(j) * 0.1f, 0));
-  Report report;
-  const Step1Result s = run_step1(w, Params{}, report);
+  const Step1Result s = run_step1(w, Params{});
   std::vector<V3> normals;
   std::vector<float> variation;
-  fit_wide_normals(w, s.adjacency, WideFitParams{}, normals, variation);
-  bilateral_filter_normals(s.adjacency, BilateralParams{}, normals);
+  fit_wide_normals(w, s.adjacency, WideFit{.support_rings = 3}, normals, variation);
+  bilateral_filter_normals(s.adjacency, 20, 20.0, normals);
   for (const V3& n : normals) EXPECT_NEAR(std::abs(n.z()), 1.0f, 1e-5f);
 }
 
@@ -125,9 +117,9 @@ TEST(Denoise, MismatchedSizesThrow) {
   w.p = {V3(0, 0, 0)};
   std::vector<V3> normals;
   std::vector<float> variation;
-  EXPECT_THROW(fit_wide_normals(w, Adjacency{}, WideFitParams{}, normals, variation), std::invalid_argument);
+  EXPECT_THROW(fit_wide_normals(w, Adjacency{}, WideFit{}, normals, variation), std::invalid_argument);
   normals.resize(1);
-  EXPECT_THROW(bilateral_filter_normals(Adjacency{}, BilateralParams{}, normals), std::invalid_argument);
+  EXPECT_THROW(bilateral_filter_normals(Adjacency{}, 20, 20.0, normals), std::invalid_argument);
 }
 
 TEST(Denoise, ShiftedFitsKeepPointsNearACreaseOnTheirOwnFace) {

@@ -33,8 +33,7 @@ Plane noisy_plane(double h, double sigma, unsigned seed, int n = 120) {
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
       p.points.p.push_back(static_cast<float>(h) * ((i + jitter(rng)) * u + (j + jitter(rng)) * v) + noise(rng) * normal);
-  Report report;
-  p.step1 = run_step1(p.points, Params{}, report);
+  p.step1 = run_step1(p.points, Params{});
   return p;
 }
 
@@ -99,8 +98,7 @@ TEST(Measure, NearestNeighbourSpacingIsTheExactOneAndSIgnoresTheNoise) {
       SCOPED_TRACE(std::string(shape) + " noise " + std::to_string(noise));
       const SynthShape s = generate_shape(shape, {.points = 12'000, .noise = noise});
       const WorkingPoints w = WorkingPoints::from(s.cloud);
-      Report report;
-      const Step1Result r = run_step1(w, Params{}, report);
+      const Step1Result r = run_step1(w, Params{});
       const CloudMeasure m = measure_cloud(w, r.adjacency);
       EXPECT_NEAR(m.nn_spacing / mean_nearest_neighbour_distance(s.cloud.points), 1.0, 0.01);
       EXPECT_NEAR(m.s / s.spacing, 1.0, 0.03);

@@ -28,8 +28,9 @@ std::vector<V3> grid(int n, float h, const V3& at, std::mt19937& rng) {
 using Cloud = test::WithStep1;
 using test::with_step1;
 
-std::vector<std::uint8_t> outliers_of(const Cloud& c, OutlierParams params = {}) {
-  return find_outliers(c.points, c.step1.adjacency, c.step1.first_copy, params);
+// Noise and spacing 0 unless given: the off-surface test off.
+std::vector<std::uint8_t> outliers_of(const Cloud& c, OutlierParams params = {}, double noise = 0, double spacing = 0) {
+  return find_outliers(c.points, c.step1.adjacency, c.step1.first_copy, noise, spacing, params);
 }
 
 std::size_t count(const std::vector<std::uint8_t>& flags) {
@@ -130,7 +131,7 @@ TEST(Outliers, DoNotDependOnThePointOrder) {
 TEST(Outliers, MismatchedSizesThrow) {
   WorkingPoints w;
   w.p = {V3(0, 0, 0), V3(1, 0, 0)};
-  EXPECT_THROW(find_outliers(w, Adjacency{}, {}), std::invalid_argument);
+  EXPECT_THROW(find_outliers(w, Adjacency{}, {}, 0, 0), std::invalid_argument);
 }
 
 TEST(Outliers, PointsAFewSpacingsOffTheSurfaceAreFlaggedWhenTheSpacingIsKnown) {
@@ -140,11 +141,9 @@ TEST(Outliers, PointsAFewSpacingsOffTheSurfaceAreFlaggedWhenTheSpacingIsKnown) {
   for (int i = 0; i < 5; ++i) p.push_back(V3(0.1f + 0.08f * static_cast<float>(i), 0.3f, 0.03f + 0.01f * static_cast<float>(i)));
   const Cloud c = with_step1(p);
   EXPECT_TRUE(outliers_of(c).empty());  // connected by edges of 3 to 7 spacings: no cut
-  OutlierParams known;
-  known.spacing = 0.01;
-  const auto flags = outliers_of(c, known);
+  const auto flags = outliers_of(c, {}, 0.0, 0.01);  // the spacing known
   ASSERT_EQ(flags.size(), p.size());
   for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(flags[i], i >= surface ? 1 : 0) << i;
-  known.noise = 0.02;  // 3 x noise + 1.5 x spacing = 7.5 spacings: within the noise's reach
-  EXPECT_TRUE(outliers_of(c, known).empty());
+  // 3 x noise + 1.5 x spacing = 7.5 spacings: within the noise's reach
+  EXPECT_TRUE(outliers_of(c, {}, 0.02, 0.01).empty());
 }

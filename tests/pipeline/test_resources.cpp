@@ -42,7 +42,7 @@ TEST(Resources, EstimateFollowsTheStagesTheRunHas) {
   // Before the noise is measured the check takes the larger; a cloud never filtered, the clean.
   EXPECT_EQ(estimate_run_memory(10 * kMillion, params, {}).bytes, noisy.bytes);
   Params never = params;
-  never.noise_threshold = -1;
+  never.noise.threshold = -1;
   EXPECT_EQ(estimate_run_memory(10 * kMillion, never, {}).bytes, clean);
   // Options only add their stage; the largest stage is the peak.
   const RunShape labels{.labels = true}, render{.render = true};
@@ -80,7 +80,7 @@ TEST(Resources, RefusalSaysByHowMuchAndWhatWouldFit) {
   const RunShape shape{.labels = true, .render = true};
   const std::uint64_t points = 100 * kMillion;
   Params clean_params = params;
-  clean_params.noise_threshold = -1;
+  clean_params.noise.threshold = -1;
   // Room for the clean run without the options, not for the noisy one or any option.
   const std::uint64_t room = estimate_run_memory(points, clean_params, {}).bytes;
   const std::string why = refusal(points, params, shape, room);

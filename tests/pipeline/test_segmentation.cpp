@@ -155,8 +155,7 @@ TEST(GrowRegions, UnionFindEqualsBreadthFirstGrowthOnShapes) {
       SynthOptions o;
       o.noise = noise;
       const WorkingPoints w = WorkingPoints::from(generate_shape(name, o).cloud);
-      Report report;
-      const Step1Result r = run_step1(w, Params{}, report);
+      const Step1Result r = run_step1(w, Params{});
       for (double alpha : {2.0, 8.0, 30.0}) expect_same_growth(r.adjacency, r.normals, r.variation, alpha, name);
       std::vector<float> coarse(r.variation);  // many equal seeds: ties go by index
       for (float& v : coarse) v = std::round(v * 20.0f) / 20.0f;

@@ -134,10 +134,9 @@ Wedge make_wedge(double h, bool second_face) {
 TEST(SmoothSnap, VerticesNearTwoPlanesLandOnTheirIntersection) {
   const double h = 0.1;
   const Wedge w = make_wedge(h, true);
-  SnapParams p;
-  p.spacing = h;
+  SmoothParams p;
   SnapStats st;
-  const ClusterGraph s = smooth_snap(w.line, w.all, w.points, Adjacency{}, w.clustering, p, &st);
+  const ClusterGraph s = smooth_snap(w.line, w.all, w.points, w.clustering, h, p, &st);
   EXPECT_EQ(st.snapped, 20u);
   EXPECT_EQ(st.fell_back, 0u);
   for (std::uint32_t v = 0; v < s.vertex_count(); ++v) {
@@ -150,14 +149,13 @@ TEST(SmoothSnap, VerticesNearTwoPlanesLandOnTheirIntersection) {
 TEST(SmoothSnap, NearlyParallelFacesFallBackToTaubin) {
   const double h = 0.1;
   const Wedge w = make_wedge(h, false);  // the two faces are the same plane
-  SnapParams p;
-  p.spacing = h;
+  SmoothParams p;
   SnapStats st;
-  const ClusterGraph s = smooth_snap(w.line, w.all, w.points, Adjacency{}, w.clustering, p, &st);
+  const ClusterGraph s = smooth_snap(w.line, w.all, w.points, w.clustering, h, p, &st);
   EXPECT_EQ(st.snapped, 0u);
   EXPECT_EQ(st.fell_back, 20u);
   EXPECT_EQ(s.position, smooth_taubin(smooth_taubin(w.line, 0.5, -0.53, 20), 0.5, -0.53, 2).position);
-  EXPECT_THROW(smooth_snap(w.line, w.all, WorkingPoints{}, Adjacency{}, w.clustering, p), std::invalid_argument);
+  EXPECT_THROW(smooth_snap(w.line, w.all, WorkingPoints{}, w.clustering, h, p), std::invalid_argument);
 }
 
 TEST(SmoothSnap, PointsInMortonOrderGiveTheSameLinesAsAnyOther) {
@@ -173,12 +171,11 @@ TEST(SmoothSnap, PointsInMortonOrderGiveTheSameLinesAsAnyOther) {
   ASSERT_TRUE(detail::MortonRanges(sorted.points.p).valid());
   ASSERT_FALSE(detail::MortonRanges(w.points.p).valid());
   for (const double radius : {1.0, 3.0, 7.5}) {
-    SnapParams p;
-    p.spacing = h;
+    SmoothParams p;
     p.radius = radius;
     SnapStats a, b;
-    const ClusterGraph by_tree = smooth_snap(w.line, w.all, w.points, Adjacency{}, w.clustering, p, &a);
-    const ClusterGraph by_ranges = smooth_snap(w.line, w.all, sorted.points, Adjacency{}, sorted.clustering, p, &b);
+    const ClusterGraph by_tree = smooth_snap(w.line, w.all, w.points, w.clustering, h, p, &a);
+    const ClusterGraph by_ranges = smooth_snap(w.line, w.all, sorted.points, sorted.clustering, h, p, &b);
     EXPECT_EQ(a.snapped, b.snapped);
     EXPECT_EQ(a.fell_back, b.fell_back);
     // The same points fitted, summed in another order: equal up to rounding.

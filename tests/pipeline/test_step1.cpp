@@ -4,6 +4,7 @@
 #include "sharplines/neighbours.hpp"
 #include "sharplines/normals.hpp"
 #include "sharplines/ring.hpp"
+#include "sharplines/segmentation.hpp"
 #include "sharplines/synth.hpp"
 
 #include <gtest/gtest.h>
@@ -28,13 +29,10 @@ WorkingPoints working(std::vector<V3> p) {
   return w;
 }
 
-Step1Result step1(const WorkingPoints& w, int threads = 0, Report* out = nullptr) {
+Step1Result step1(const WorkingPoints& w, int threads = 0) {
   Params params;
   params.threads = threads;
-  Report report;
-  Step1Result r = run_step1(w, params, report);
-  if (out) *out = report;
-  return r;
+  return run_step1(w, params);
 }
 
 // A grid of nx x ny points, spacing h, rotated into a general plane through `at`.
@@ -187,8 +185,9 @@ TEST(Step1, TwoPlanesAtRightAnglesGiveTwoLargeClusters) {
 }
 
 TEST(Step1, CubeGivesSixFacesAndTinyEdgeClusters) {
+  const Step1Result r = step1(shape("cube"));
   Report report;
-  const Step1Result r = step1(shape("cube"), 0, &report);
+  report.segmentation = segmentation_stats(r.clustering, r.rings);
   EXPECT_EQ(r.clustering.label.size(), 15206u);
   EXPECT_EQ(report.segmentation.clusters_large, 6u);
   EXPECT_LT(report.segmentation.small_avg_size, 1.5);
@@ -209,15 +208,14 @@ TEST(Step1, CylindersAndLBlockGiveOneLargeClusterPerFace) {
 }
 
 TEST(Step1, ReportsTimingsAndRejectsBadParameters) {
-  Report report;
-  step1(shape("sphere"), 0, &report);
-  EXPECT_GT(report.timings.neighbours, 0.0);
-  EXPECT_GT(report.timings.rings, 0.0);
-  EXPECT_GT(report.timings.normals, 0.0);
-  EXPECT_GT(report.timings.region_growing, 0.0);
+  const Step1Result timed = step1(shape("sphere"));
+  EXPECT_GT(timed.timings.neighbours, 0.0);
+  EXPECT_GT(timed.timings.rings, 0.0);
+  EXPECT_GT(timed.timings.normals, 0.0);
+  EXPECT_GT(timed.timings.region_growing, 0.0);
   Params bad;
-  bad.k = 2;
-  EXPECT_THROW(run_step1(working({V3(0, 0, 0)}), bad, report), InputError);
+  bad.step1.k = 2;
+  EXPECT_THROW(run_step1(working({V3(0, 0, 0)}), bad), InputError);
   EXPECT_TRUE(step1(working({})).clustering.label.empty());
   const Step1Result two = step1(working({V3(0, 0, 0), V3(1, 0, 0)}));
   EXPECT_EQ(two.rings[0].size(), 1u);
@@ -232,18 +230,18 @@ TEST(Step1, SegmentationInMortonOrderEqualsStep1InInputOrder) {
   std::shuffle(cloud.points.begin(), cloud.points.end(), rng);
   for (std::size_t i = 0; i < 50; ++i) cloud.points.push_back(cloud.points[i * 7]);  // copies, after their firsts
   const WorkingPoints w = WorkingPoints::from(cloud);
-  Report step1_report, segmentation_report;
-  const Step1Result a = run_step1(w, Params{}, step1_report);
-  const Step1Result b = run_segmentation(cloud, Params{}, segmentation_report);
+  Report segmentation_report;
+  const Step1Result a = run_step1(w, Params{});
+  const PointLabels b = run_segmentation(cloud, Params{}, segmentation_report);
   EXPECT_EQ(b.clustering.label, a.clustering.label);
   EXPECT_EQ(b.clustering.size, a.clustering.size);
   EXPECT_EQ(b.first_copy, a.first_copy);
   ASSERT_EQ(b.normals.size(), a.normals.size());
   EXPECT_EQ(std::memcmp(a.normals.data(), b.normals.data(), a.normals.size() * sizeof(V3)), 0);
   EXPECT_EQ(std::memcmp(a.variation.data(), b.variation.data(), a.variation.size() * sizeof(float)), 0);
-  EXPECT_TRUE(b.rings.indices.empty());
-  EXPECT_EQ(segmentation_report.segmentation.clusters_large, step1_report.segmentation.clusters_large);
-  EXPECT_EQ(segmentation_report.segmentation.clusters_small, step1_report.segmentation.clusters_small);
-  EXPECT_EQ(segmentation_report.segmentation.ring_avg_size, step1_report.segmentation.ring_avg_size);
+  const Report::Segmentation direct = segmentation_stats(a.clustering, a.rings);
+  EXPECT_EQ(segmentation_report.segmentation.clusters_large, direct.clusters_large);
+  EXPECT_EQ(segmentation_report.segmentation.clusters_small, direct.clusters_small);
+  EXPECT_EQ(segmentation_report.segmentation.ring_avg_size, direct.ring_avg_size);
   EXPECT_GT(segmentation_report.timings.order, 0.0);
 }

@@ -1,0 +1,158 @@
+// The one list of every parameter of Params: its key (the report's "parameters" object and
+// --config use it, "<stage>.<field>"), its command-line option, the values it may take, and
+// its help. The command line (app/param_options.cpp), Report::to_json, read_params_json and
+// Params::validate() all walk this list, so a new parameter is one line here beside its field.
+#pragma once
+
+#include "sharplines/params.hpp"
+
+#include <limits>
+#include <string>
+#include <string_view>
+
+namespace sharplines {
+
+// Which commands take a parameter: segment runs step 1, the outliers and the noise stage
+// (ParamScope::segment: both commands); detect runs all (ParamScope::detect: detect only).
+enum class ParamScope { segment, detect };
+
+struct ParamSpec {
+  std::string_view key;     // "step1.k"; the part before the dot is the nested struct
+  std::string_view option;  // "--k"; booleans also take "--no-" + the rest
+  ParamScope scope;
+  // Numbers: the value must lie in [min, max], an end excluded when its flag says so; `rule`
+  // says it in words for the error ("at least 3"). Booleans and names ignore these.
+  double min, max;
+  bool min_open, max_open;
+  std::string_view rule;
+  std::string_view help;
+};
+
+// Calls f(spec, field) for every parameter, in report order; field is a reference to the int,
+// double, bool or SmoothMethod member of `params` (const when params is).
+template <class P, class F>
+void for_each_param(P& p, F&& f) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  constexpr ParamScope segment = ParamScope::segment, detect = ParamScope::detect;
+  f(ParamSpec{"step1.k", "--k", segment, 3, inf, false, false, "at least 3",
+              "Nearest neighbours the Delaunay 1-ring is built from (paper: 20)"},
+    p.step1.k);
+  f(ParamSpec{"step1.alpha_max_deg", "--alpha", segment, 0, 90, true, true, "between 0 and 90 degrees, exclusive",
+              "Max angle, in degrees, between normals of adjacent points of one cluster (paper: 8; on noisy clouds "
+              "derived from the normal noise, at most this, unless --alpha is given: then used as is)"},
+    p.step1.alpha_max_deg);
+  f(ParamSpec{"noise.threshold", "--noise-threshold", segment, -inf, inf, true, true, "a number (negative: never filter)",
+              "Noise, in units of the median Delaunay edge less noise (report measure.edge_spacing, about 2.2 s; "
+              "0.05 is about 0.11 s), above which normals are refitted and filtered (negative: never)"},
+    p.noise.threshold);
+  f(ParamSpec{"noise.support_rings", "--normal-support", segment, 1, 5, false, false, "between 1 and 5 rings",
+              "Rings of the wider normal fit on noisy clouds"},
+    p.noise.support_rings);
+  f(ParamSpec{"noise.iterations", "--normal-iterations", segment, 0, 1000, false, false, "between 0 and 1000",
+              "Bilateral normal passes on noisy clouds"},
+    p.noise.iterations);
+  f(ParamSpec{"noise.shift_rings", "--normal-shift", segment, -1, 5, false, false, "between 0 and 5 rings (-1: automatic)",
+              "Rings searched for a shifted normal fit on noisy clouds (-1: automatic, 0: none)"},
+    p.noise.shift_rings);
+  f(ParamSpec{"noise.alpha_auto", "--alpha-auto", segment, 0, 0, false, false, "",
+              "On noisy clouds, derive alpha from the normal noise (at most --alpha); --alpha turns it off"},
+    p.noise.alpha_auto);
+  f(ParamSpec{"outliers.min_part", "--min-part", segment, 0, inf, false, false, "at least 0 (0: keep every point)",
+              "Parts of the cloud with fewer points are outliers, left out of the lines (0: keep all)"},
+    p.outliers.min_part);
+  f(ParamSpec{"outliers.edge_factor", "--outlier-edge-factor", segment, 1, inf, true, false, "above 1",
+              "Delaunay edges longer than this many median edges are cut before counting parts"},
+    p.outliers.edge_factor);
+  f(ParamSpec{"outliers.off_surface_noise", "--outlier-off-noise", segment, 0, inf, false, false, "at least 0",
+              "Points farther than this x noise + --outlier-off-spacing x spacing from their neighbours' plane are outliers"},
+    p.outliers.off_surface_noise);
+  f(ParamSpec{"outliers.off_surface_spacing", "--outlier-off-spacing", segment, 0, inf, false, false, "at least 0",
+              "See --outlier-off-noise (edge spacings)"},
+    p.outliers.off_surface_spacing);
+  f(ParamSpec{"prune.d_max", "--dmax", detect, 1, inf, false, false, "at least 1",
+              "Branch depth below which side branches are pruned (step 5)"},
+    p.prune.d_max);
+  f(ParamSpec{"border.enabled", "--border", detect, 0, 0, false, false, "",
+              "Extract the border of open scans and join the sharp lines to it (--no-border: do not)"},
+    p.border.enabled);
+  f(ParamSpec{"border.angle_deg", "--border-angle", detect, 0, 360, true, true, "between 0 and 360 degrees, exclusive",
+              "Largest angular gap (degrees) between a point's projected neighbours above which it is on the border"},
+    p.border.angle_deg);
+  f(ParamSpec{"border.ring_depth", "--border-ring-depth", detect, 1, 6, false, false, "between 1 and 6 rings",
+              "Rings whose points the border gap is measured over"},
+    p.border.ring_depth);
+  f(ParamSpec{"border.min_points", "--border-min-points", detect, 1, inf, false, false, "at least 1",
+              "Connected sets of fewer border points are dropped"},
+    p.border.min_points);
+  f(ParamSpec{"border.group_radius", "--border-group-radius", detect, 0, inf, true, false, "positive",
+              "Border points within this (mean edges) of a seed form one line vertex"},
+    p.border.group_radius);
+  f(ParamSpec{"border.max_gap", "--border-max-gap", detect, 0, inf, false, false, "at least 0",
+              "Border line ends closer than this (mean edges) are joined"},
+    p.border.max_gap);
+  f(ParamSpec{"border.clear", "--border-clear", detect, 0, inf, false, false, "at least 0",
+              "Sharp line vertices this close (mean edges) to a border point are removed"},
+    p.border.clear);
+  f(ParamSpec{"border.far", "--border-far", detect, 0, inf, false, false, "at least 0",
+              "Sharp line pieces wholly within this (mean edges) of the border are removed"},
+    p.border.far);
+  f(ParamSpec{"close.n", "--n", detect, 0, inf, false, false, "at least 0 (0: automatic)",
+              "Vertices searched around an endpoint when closing (0: automatic)"},
+    p.close.n);
+  f(ParamSpec{"close.d", "--d", detect, 0, inf, false, false, "at least 0 (0: automatic)",
+              "Min path length, in edges, between vertices that get joined (0: automatic)"},
+    p.close.d);
+  f(ParamSpec{"close.keep_open_lines", "--keep-open-lines", detect, 0, 0, false, false, "",
+              "Keep open pieces at least --min-open-length long that the closing would delete"},
+    p.close.keep_open_lines);
+  f(ParamSpec{"close.min_open_length", "--min-open-length", detect, 0, inf, false, false, "at least 0",
+              "With --keep-open-lines: the shortest open piece kept (mean edges)"},
+    p.close.min_open_length);
+  f(ParamSpec{"smooth.method", "--smooth", detect, 0, 0, false, false, "none, taubin or snap",
+              "Line smoothing: none, taubin, or snap (onto the fitted faces' intersection)"},
+    p.smooth.method);
+  f(ParamSpec{"smooth.iterations", "--smooth-iterations", detect, 0, inf, false, false, "at least 0",
+              "Taubin iterations"},
+    p.smooth.iterations);
+  f(ParamSpec{"smooth.lambda", "--taubin-lambda", detect, 0, inf, true, true, "positive", "Taubin shrink step"},
+    p.smooth.lambda);
+  f(ParamSpec{"smooth.mu", "--taubin-mu", detect, -inf, 0, true, true, "negative",
+              "Taubin inflate step (|mu| > lambda: no shrinking)"},
+    p.smooth.mu);
+  f(ParamSpec{"smooth.radius", "--snap-radius", detect, 0, inf, true, false, "positive",
+              "Radius of the local plane fits of snap (mean edges)"},
+    p.smooth.radius);
+  f(ParamSpec{"smooth.max_move", "--snap-max-move", detect, 0, inf, true, false, "positive",
+              "A vertex snap would move further (mean edges) is left to Taubin"},
+    p.smooth.max_move);
+  f(ParamSpec{"smooth.min_angle_deg", "--snap-min-angle", detect, 0, 90, false, true, "between 0 and 90 degrees",
+              "Faces closer to parallel than this (degrees) are not snapped onto"},
+    p.smooth.min_angle_deg);
+  f(ParamSpec{"smooth.min_points", "--snap-min-points", detect, 3, inf, false, false, "at least 3",
+              "Points of a face within the radius needed for a plane fit"},
+    p.smooth.min_points);
+  f(ParamSpec{"smooth.second_ring", "--snap-second-ring", detect, 0, 0, false, false, "",
+              "Snap also onto the large clusters beside a vertex's small neighbours"},
+    p.smooth.second_ring);
+  f(ParamSpec{"smooth.light_iterations", "--snap-light-iterations", detect, 0, inf, false, false, "at least 0",
+              "Taubin passes over every line vertex after snapping"},
+    p.smooth.light_iterations);
+  f(ParamSpec{"threads", "--threads", segment, 0, inf, false, false, "at least 0 (0: all cores)",
+              "Worker threads (0: all cores); results do not depend on it"},
+    p.threads);
+}
+
+// Params from JSON text (`--config`): either an object of parameters in the keys above, nested
+// as the report's "parameters" ({"step1": {"k": 20}, "threads": 0}), or a whole report of an
+// earlier run, whose "parameters" are taken, so that a report fed back reproduces its run (the
+// automatic n and d as they were resolved). Keys left out keep their value in `base`.
+// Throws InputError(file, ...) on invalid JSON, an unknown key, a value of the wrong type, or
+// a value out of its range.
+Params params_from_json(std::string_view text, const std::string& file, Params base = {});
+
+// "none", "taubin", "snap".
+const char* to_string(SmoothMethod method);
+// The method of that name; false when there is none.
+bool smooth_method_from_string(std::string_view name, SmoothMethod& method);
+
+}  // namespace sharplines
