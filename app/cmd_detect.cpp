@@ -46,7 +46,7 @@ void write_stage_graphs(const std::filesystem::path& dir, const PipelineResult& 
     const std::string name = output.stem().string() + "_" + std::to_string(i + 1) + "_" +
                              result.stages[i].name + output.extension().string();
     outputs.check_not_input(dir / name);
-    write_curves(dir / name, to_curves(result.stages[i].graph, result.origin), outputs.options());
+    write_curves(dir / name, to_curves(result.stages[i].graph(), result.origin), outputs.options());
   }
 }
 

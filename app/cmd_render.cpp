@@ -216,7 +216,7 @@ void write_pipeline_sheet(const std::string& path, const PointCloud& cloud, cons
   const PointAttributes a = segmentation_attributes(result.labels);
   std::vector<std::string> names;
   std::vector<ClusterGraph> graphs;  // the sheet's own copy (a few thousand vertices each)
-  for (const GraphStages::Stage& s : result.stages) names.push_back(s.name), graphs.push_back(s.graph);
+  for (const GraphStages::Stage& s : result.stages) names.push_back(s.name), graphs.push_back(s.graph());
   RenderOptions options;
   options.width = 1440;
   options.height = 810;

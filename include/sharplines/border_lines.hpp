@@ -28,7 +28,7 @@ namespace sharplines {
 // Output:  a graph whose vertices are all of kind border (cluster -1, large 0, size = points
 //          in the group); empty when there are no border points
 // Throws std::invalid_argument when the sizes differ.
-ClusterGraph border_lines(const WorkingPoints& points, const Adjacency& adjacency,
+LineGraph border_lines(const WorkingPoints& points, const Adjacency& adjacency,
                           const std::vector<std::uint8_t>& border, double spacing, int d_max,
                           const BorderParams& params);
 

@@ -36,7 +36,7 @@ struct CloseStats {
 // Output:  G_closed: every vertex of degree >= 2 (without keep_open_lines), renumbered in
 //          increasing order; *stats filled when given
 // Throws std::invalid_argument when n < 1 or d < 0.
-ClusterGraph close_lines(const ClusterGraph& pruned, const CloseParams& params, double unit = 1.0,
+LineGraph close_lines(const LineGraph& pruned, const CloseParams& params, double unit = 1.0,
                          CloseStats* stats = nullptr);
 
 // Automatic n and d, derived from the pruned graph (the paper set them by hand per model).
@@ -52,6 +52,6 @@ ClusterGraph close_lines(const ClusterGraph& pruned, const CloseParams& params, 
 // d_max absorbs zigzag, and a join into its own line is refused. On a graph without edges:
 // n = 2 d_max, d = 3 d_max. (Cube reference: n = 10 or 20 with d in 5..40 all closed it.)
 // Returns `given` with n and d set by this rule where they are 0.
-CloseParams automatic_close_params(const ClusterGraph& pruned, int d_max, CloseParams given = {});
+CloseParams automatic_close_params(const LineGraph& pruned, int d_max, CloseParams given = {});
 
 }  // namespace sharplines

@@ -44,4 +44,16 @@ struct ClusterGraph {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges() const;
 };
 
+// The graph of steps 4 to 7 (G_pruned_mst .. G_smooth) and of the border lines: lines over
+// vertices that are small clusters of G_all (cluster[v] indexes G_all's vertices, which are
+// the Clustering's clusters, as smooth_snap relies on) or added vertices (cluster -1: border
+// groups). ClusterGraph's layout; a distinct type so that a line stage cannot be handed the
+// cluster graph (G_all, G_extended) by mistake. A LineGraph can be read as a ClusterGraph
+// (to_curves, the pictures); the converse is explicit.
+struct LineGraph : ClusterGraph {
+  LineGraph() = default;
+  explicit LineGraph(ClusterGraph g) : ClusterGraph(std::move(g)) {}
+  LineGraph induced(const std::vector<std::uint8_t>& keep) const { return LineGraph(ClusterGraph::induced(keep)); }
+};
+
 }  // namespace sharplines

@@ -35,7 +35,7 @@ JoinBorderDistances join_border_distances(const BorderParams& params, int d_max,
 //          distances      as above, in working units
 // Output:  the union graph, ready for close_lines: the kept sharp vertices (in their order),
 //          then the border vertices (in theirs); *joined counts the joins when given
-ClusterGraph join_border(const ClusterGraph& sharp, const ClusterGraph& border, const std::vector<Vec3>& border_points,
+LineGraph join_border(const LineGraph& sharp, const LineGraph& border, const std::vector<Vec3>& border_points,
                          const JoinBorderDistances& distances, std::size_t* joined = nullptr);
 
 }  // namespace sharplines

@@ -15,6 +15,6 @@ namespace sharplines {
 // Inputs:  extended  G_extended (extend_graph)
 // Output:  G_pruned_mst: a forest over the small clusters, renumbered in increasing order
 //          of their id in `extended` (positions, sizes, cluster ids carried over)
-ClusterGraph mst_forest(const ClusterGraph& extended);
+LineGraph mst_forest(const ClusterGraph& extended);
 
 }  // namespace sharplines

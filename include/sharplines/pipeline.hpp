@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <deque>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace sharplines {
@@ -56,15 +57,22 @@ PointLabels run_segmentation(const PointCloud& cloud, const Params& params, Repo
                              const Progress& progress = {});
 
 // The graphs of steps 2-7 in the order they were made (G_all .. G_smooth), each with its
-// name. A deque: a reference to a stage stays valid while later ones are added.
+// name: cluster graphs, then line graphs. A deque: a reference to a stage stays valid while
+// later ones are added.
 class GraphStages {
  public:
   struct Stage {
     std::string name;
-    ClusterGraph graph;
+    std::variant<ClusterGraph, LineGraph> made;
+    // Either kind, read as vertices and edges.
+    const ClusterGraph& graph() const {
+      return std::visit([](const auto& g) -> const ClusterGraph& { return g; }, made);
+    }
   };
-  const ClusterGraph& add(std::string name, ClusterGraph graph) {
-    return list_.emplace_back(Stage{std::move(name), std::move(graph)}).graph;
+  // Appends a stage; returns the graph as stored, of the type it was made as.
+  template <class Graph>
+  const Graph& add(std::string name, Graph graph) {
+    return std::get<Graph>(list_.emplace_back(Stage{std::move(name), std::move(graph)}).made);
   }
   std::size_t size() const { return list_.size(); }
   bool empty() const { return list_.empty(); }

@@ -22,6 +22,6 @@ namespace sharplines {
 // Output:  G_pruned_branches: the forest without the removed vertices, renumbered in
 //          increasing order
 // Throws std::invalid_argument when `forest` has a cycle or d_max < 1.
-ClusterGraph prune_branches(const ClusterGraph& forest, int d_max);
+LineGraph prune_branches(const LineGraph& forest, int d_max);
 
 }  // namespace sharplines

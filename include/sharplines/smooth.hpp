@@ -18,7 +18,7 @@ namespace sharplines {
 //          lambda, mu  step factors (Params: 0.5, -0.53)
 //          iterations  lambda/mu pairs (Params: 20)
 // Output:  the same graph with moved positions
-ClusterGraph smooth_taubin(const ClusterGraph& lines, double lambda, double mu, int iterations);
+LineGraph smooth_taubin(const LineGraph& lines, double lambda, double mu, int iterations);
 
 struct SnapStats {
   std::size_t snapped = 0;     // vertices put on the intersection of two (or three) planes
@@ -46,7 +46,7 @@ struct SnapStats {
 //          params      params.smooth (the Taubin fields serve the vertices that fall back)
 // Output:  the same graph with moved positions; *stats filled when given
 // Throws std::invalid_argument when `all`, `points` and `clustering` do not match.
-ClusterGraph smooth_snap(const ClusterGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
+LineGraph smooth_snap(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
                          const Clustering& clustering, double spacing, const SmoothParams& params,
                          SnapStats* stats = nullptr);
 

@@ -10,7 +10,7 @@
 
 namespace sharplines {
 
-ClusterGraph border_lines(const WorkingPoints& points, const Adjacency& adjacency,
+LineGraph border_lines(const WorkingPoints& points, const Adjacency& adjacency,
                           const std::vector<std::uint8_t>& border, double spacing, int d_max,
                           const BorderParams& params) {
   const std::size_t n = points.size();
@@ -43,7 +43,7 @@ ClusterGraph border_lines(const WorkingPoints& points, const Adjacency& adjacenc
     centre /= static_cast<double>(members.size());
     g.add_vertex(centre, static_cast<std::uint32_t>(members.size()), false, -1, CurveKind::border);
   }
-  if (g.vertex_count() == 0) return g;
+  if (g.vertex_count() == 0) return LineGraph(std::move(g));
   for (std::uint32_t v = 0; v < n; ++v) {
     if (group[v] == none) continue;
     for (std::uint32_t w : adjacency[v])
@@ -51,7 +51,7 @@ ClusterGraph border_lines(const WorkingPoints& points, const Adjacency& adjacenc
         g.add_edge(static_cast<std::uint32_t>(group[v]), static_cast<std::uint32_t>(group[w]));
   }
 
-  ClusterGraph lines = prune_branches(mst_forest(g), std::max(d_max, 1));
+  LineGraph lines = prune_branches(mst_forest(g), std::max(d_max, 1));
   std::fill(lines.kind.begin(), lines.kind.end(), CurveKind::border);
   std::fill(lines.cluster.begin(), lines.cluster.end(), -1);
   std::fill(lines.large.begin(), lines.large.end(), std::uint8_t{0});

@@ -49,12 +49,12 @@ std::size_t restore_long_pieces(const ClusterGraph& g, std::vector<std::uint8_t>
 
 }  // namespace
 
-ClusterGraph close_lines(const ClusterGraph& pruned, const CloseParams& params, double unit, CloseStats* stats) {
+LineGraph close_lines(const LineGraph& pruned, const CloseParams& params, double unit, CloseStats* stats) {
   if (params.n < 1 || params.d < 0) throw std::invalid_argument("close_lines: needs n >= 1 and d >= 0");
   CloseStats local;
   CloseStats& st = stats ? *stats : local;
   st = CloseStats{};
-  ClusterGraph g = pruned;
+  LineGraph g = pruned;
   const std::size_t nv = g.vertex_count();
 
   if (nv > 1) {
@@ -156,7 +156,7 @@ CloseParams automatic_n_and_d(const ClusterGraph& pruned, int d_max) {
 
 }  // namespace
 
-CloseParams automatic_close_params(const ClusterGraph& pruned, int d_max, CloseParams given) {
+CloseParams automatic_close_params(const LineGraph& pruned, int d_max, CloseParams given) {
   const CloseParams rule = automatic_n_and_d(pruned, d_max);
   if (given.n == 0) given.n = rule.n;
   if (given.d == 0) given.d = rule.d;

@@ -12,7 +12,7 @@ JoinBorderDistances join_border_distances(const BorderParams& params, int d_max,
   return {.reach = (d_max + 1) * spacing, .clear = params.clear * spacing, .far = params.far * spacing};
 }
 
-ClusterGraph join_border(const ClusterGraph& sharp_in, const ClusterGraph& border, const std::vector<Vec3>& border_points,
+LineGraph join_border(const LineGraph& sharp_in, const LineGraph& border, const std::vector<Vec3>& border_points,
                          const JoinBorderDistances& params, std::size_t* joined) {
   // Distance of each sharp vertex to the nearest border point.
   const std::size_t ns = sharp_in.vertex_count();
@@ -48,8 +48,8 @@ ClusterGraph join_border(const ClusterGraph& sharp_in, const ClusterGraph& borde
     if (farthest <= params.far)
       for (std::uint32_t v : piece) keep[v] = 0;
   }
-  ClusterGraph g = sharp_in.induced(keep);
-  const ClusterGraph sharp = g;
+  LineGraph g = sharp_in.induced(keep);
+  const LineGraph sharp = g;
   const auto offset = static_cast<std::uint32_t>(sharp.vertex_count());
   for (std::uint32_t v = 0; v < border.vertex_count(); ++v)
     g.add_vertex(border.position[v], border.size[v], false, -1, CurveKind::border);

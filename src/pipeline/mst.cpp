@@ -17,7 +17,7 @@ struct WeightedEdge {
 
 }  // namespace
 
-ClusterGraph mst_forest(const ClusterGraph& extended) {
+LineGraph mst_forest(const ClusterGraph& extended) {
   const ClusterGraph& g = extended;
   std::vector<WeightedEdge> edges;
   edges.reserve(g.edge_count());
@@ -35,7 +35,7 @@ ClusterGraph mst_forest(const ClusterGraph& extended) {
     return std::tie(x.w, x.a, x.b) < std::tie(y.w, y.a, y.b);
   });
 
-  ClusterGraph forest = g;
+  LineGraph forest(g);
   for (auto& n : forest.neighbours) n.clear();
   detail::DisjointSets uf(g.vertex_count());
   for (const auto& e : edges)

@@ -265,10 +265,10 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   PipelineResult result;
   GraphStages& stages = result.stages;
   double graph_seconds = 0.0;
-  const auto stage = [&](const char* name, auto&& make) -> const ClusterGraph& {
+  const auto stage = [&](const char* name, auto&& make) -> const auto& {
     step("graph", stages.size(), 0);  // 0: stages count up, no total
     double seconds = 0.0;
-    const ClusterGraph& g = stages.add(name, timed(seconds, make));
+    const auto& g = stages.add(name, timed(seconds, make));
     report.stages.push_back({name, g.vertex_count(), g.edge_count(), seconds});
     graph_seconds += seconds;
     return g;
@@ -276,15 +276,15 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   report.stages.clear();
   const ClusterGraph& all = stage("G_all", [&] { return build_cluster_graph(points, step1.adjacency, step1.clustering); });
   const ClusterGraph& extended = stage("G_extended", [&] { return extend_graph(all); });
-  const ClusterGraph& tree = stage("G_pruned_mst", [&] { return mst_forest(extended); });
-  const ClusterGraph& pruned = stage("G_pruned_branches", [&] { return prune_branches(tree, params.prune.d_max); });
+  const LineGraph& tree = stage("G_pruned_mst", [&] { return mst_forest(extended); });
+  const LineGraph& pruned = stage("G_pruned_branches", [&] { return prune_branches(tree, params.prune.d_max); });
 
   // Open clouds: the border lines join the graph here, before step 6, so that sharp lines
   // running into the border are closed through it. A cloud without border points takes
   // exactly the path it takes with the border off.
   std::vector<std::uint8_t> border;
-  ClusterGraph with_border;
-  const ClusterGraph* to_close = &pruned;
+  LineGraph with_border;
+  const LineGraph* to_close = &pruned;
   if (params.border.enabled) {
     step("border", 0, points.size());
     border = timed(report.timings.border, [&] {
@@ -293,7 +293,7 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
     step("border", points.size(), points.size());
     if (std::find(border.begin(), border.end(), std::uint8_t{1}) != border.end()) {
       const auto t = Clock::now();
-      const ClusterGraph lines = border_lines(points, step1.adjacency, border, edge, params.prune.d_max, params.border);
+      const LineGraph lines = border_lines(points, step1.adjacency, border, edge, params.prune.d_max, params.border);
       std::vector<Vec3> border_points;
       for (std::size_t i = 0; i < points.size(); ++i)
         if (border[i]) border_points.push_back(points.p[i].cast<double>());
@@ -307,7 +307,7 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   report.n_auto = params.close.n == 0;
   report.d_auto = params.close.d == 0;
   report.params.close = close;
-  const ClusterGraph& closed = stage("G_closed", [&] { return close_lines(*to_close, close, edge); });
+  const LineGraph& closed = stage("G_closed", [&] { return close_lines(*to_close, close, edge); });
 
   const SmoothParams& smooth = params.smooth;
   stage("G_smooth", [&] {
@@ -322,8 +322,8 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
 
   result.origin = surface.points.origin;
   result.labels = to_input_order(labels_of(surface, std::move(border), params.border.enabled), order, report);
-  result.curves = to_curves(stages.back().graph, result.origin);
-  report.lines = count_lines(stages.back().graph, result.curves);
+  result.curves = to_curves(stages.back().graph(), result.origin);
+  report.lines = count_lines(stages.back().graph(), result.curves);
   report.timings.total = seconds_since(t_total);  // the command line adds reading and writing
   return result;
 }

@@ -86,9 +86,9 @@ std::size_t visit_branch(const ClusterGraph& g, std::vector<std::uint8_t>& alive
 
 }  // namespace
 
-ClusterGraph prune_branches(const ClusterGraph& forest, int d_max) {
+LineGraph prune_branches(const LineGraph& forest, int d_max) {
   if (d_max < 1) throw std::invalid_argument("prune_branches: d_max must be at least 1");
-  const ClusterGraph& g = forest;
+  const LineGraph& g = forest;
   const std::size_t n = g.vertex_count();
   const auto long_depth = static_cast<std::uint32_t>(d_max);
   std::vector<std::size_t> slot(n + 1, 0);

@@ -65,13 +65,13 @@ Plane fit_plane(const WorkingPoints& pts, const std::vector<std::uint32_t>& ids)
 
 }  // namespace
 
-ClusterGraph smooth_taubin(const ClusterGraph& lines, double lambda, double mu, int iterations) {
-  ClusterGraph g = lines;
+LineGraph smooth_taubin(const LineGraph& lines, double lambda, double mu, int iterations) {
+  LineGraph g = lines;
   taubin(g, std::vector<std::uint8_t>(g.vertex_count(), 0), lambda, mu, iterations);
   return g;
 }
 
-ClusterGraph smooth_snap(const ClusterGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
+LineGraph smooth_snap(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
                          const Clustering& clustering, double spacing, const SmoothParams& params,
                          SnapStats* stats) {
   if (clustering.label.size() != points.size() || all.vertex_count() != clustering.count())
@@ -79,7 +79,7 @@ ClusterGraph smooth_snap(const ClusterGraph& lines, const ClusterGraph& all, con
   SnapStats local;
   SnapStats& st = stats ? *stats : local;
   st = SnapStats{};
-  ClusterGraph g = lines;
+  LineGraph g = lines;
   std::vector<std::uint8_t> fixed(g.vertex_count(), 0);
   if (!(spacing > 0.0) || points.size() == 0) {
     taubin(g, fixed, params.lambda, params.mu, params.iterations);

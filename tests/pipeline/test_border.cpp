@@ -269,7 +269,7 @@ TEST(JoinBorder, SharpEndsJoinTheNearestBorderVertexAndDoublesAreCleared) {
   // Border: the square loop through (0..10, 0..10) in unit steps. Sharp: a path from
   // (5,5) up to (5,8.5), its end 1.5 from the border vertex (5,10); and a short path along
   // the bottom side at y = 0.5 (a double of the border).
-  ClusterGraph border;
+  LineGraph border;
   std::vector<Vec3> border_points;
   auto add = [&](double x, double y) {
     border.add_vertex(Vec3(x, y, 0), 1, false, -1, CurveKind::border);
@@ -280,7 +280,7 @@ TEST(JoinBorder, SharpEndsJoinTheNearestBorderVertexAndDoublesAreCleared) {
   for (int i = 0; i < 10; ++i) add(10 - i, 10);
   for (int i = 0; i < 10; ++i) add(0, 10 - i);
   for (std::uint32_t v = 0; v < 40; ++v) border.add_edge(v, (v + 1) % 40);
-  ClusterGraph sharp;
+  LineGraph sharp;
   for (int i = 0; i < 8; ++i) {
     sharp.add_vertex(Vec3(5, 5 + 0.5 * i, 0), 1);
     if (i > 0) sharp.add_edge(static_cast<std::uint32_t>(i - 1), static_cast<std::uint32_t>(i));

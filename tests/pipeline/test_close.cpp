@@ -20,7 +20,7 @@ std::vector<Vec3> square_ring() {
 }
 
 // A polyline through pts (appended to g); closed adds the last-first edge.
-std::uint32_t polyline(ClusterGraph& g, const std::vector<Vec3>& pts, bool closed) {
+std::uint32_t polyline(LineGraph& g, const std::vector<Vec3>& pts, bool closed) {
   const auto first = static_cast<std::uint32_t>(g.vertex_count());
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const std::uint32_t v = g.add_vertex(pts[i], 1);
@@ -30,7 +30,7 @@ std::uint32_t polyline(ClusterGraph& g, const std::vector<Vec3>& pts, bool close
   return first;
 }
 
-std::size_t min_degree(const ClusterGraph& g) {
+std::size_t min_degree(const LineGraph& g) {
   std::size_t m = ~std::size_t{0};
   for (std::uint32_t v = 0; v < g.vertex_count(); ++v) m = std::min(m, g.degree(v));
   return m;
@@ -45,10 +45,10 @@ std::vector<Vec3> c_shape(double x0) {
 }  // namespace
 
 TEST(CloseLines, JoinsTheTwoEndsOfAGap) {
-  ClusterGraph g;
+  LineGraph g;
   polyline(g, square_ring(), false);  // the last step, (0,1)-(0,0), is missing
   CloseStats st;
-  const ClusterGraph c = close_lines(g, {4, 5}, 1.0, &st);
+  const LineGraph c = close_lines(g, {4, 5}, 1.0, &st);
   ASSERT_EQ(c.vertex_count(), 40u);
   EXPECT_EQ(c.edge_count(), 40u);
   EXPECT_TRUE(c.has_edge(0, 39));
@@ -60,13 +60,13 @@ TEST(CloseLines, JoinsTheTwoEndsOfAGap) {
 }
 
 TEST(CloseLines, JoinsAnEndToALineWhenNoEndIsNear) {
-  ClusterGraph g;
+  LineGraph g;
   polyline(g, square_ring(), true);  // 0..39
   std::vector<Vec3> bar;
   for (int y = 1; y <= 9; ++y) bar.emplace_back(5, y, 0);
   polyline(g, bar, false);  // 40..48, ends 1 away from (5,0) = 5 and (5,10) = 25
   CloseStats st;
-  const ClusterGraph c = close_lines(g, {3, 2}, 1.0, &st);
+  const LineGraph c = close_lines(g, {3, 2}, 1.0, &st);
   ASSERT_EQ(c.vertex_count(), 49u);
   EXPECT_EQ(c.edge_count(), 40u + 8u + 2u);
   EXPECT_TRUE(c.has_edge(40, 5));
@@ -77,23 +77,23 @@ TEST(CloseLines, JoinsAnEndToALineWhenNoEndIsNear) {
 }
 
 TEST(CloseLines, RefusesAShortCycleAndThenPrunesTheLine) {
-  ClusterGraph g;
+  LineGraph g;
   polyline(g, c_shape(0), false);
   CloseStats st;
-  const ClusterGraph refused = close_lines(g, {3, 7}, 1.0, &st);  // the path has 7 edges: <= d
+  const LineGraph refused = close_lines(g, {3, 7}, 1.0, &st);  // the path has 7 edges: <= d
   EXPECT_EQ(refused.vertex_count(), 0u);
   EXPECT_EQ(st.open_endpoints, 2u);
   EXPECT_EQ(st.removed_vertices, 8u);
   EXPECT_DOUBLE_EQ(st.removed_length, 7.0);
 
-  const ClusterGraph joined = close_lines(g, {3, 6}, 1.0, &st);  // 7 > d: a cycle of 8
+  const LineGraph joined = close_lines(g, {3, 6}, 1.0, &st);  // 7 > d: a cycle of 8
   EXPECT_EQ(joined.vertex_count(), 8u);
   EXPECT_EQ(joined.edge_count(), 8u);
   EXPECT_TRUE(joined.has_edge(0, 7));
 }
 
 TEST(CloseLines, NoFallBackFromEndpointToLine) {
-  ClusterGraph g;
+  LineGraph g;
   polyline(g, c_shape(0), false);  // 0..7; ends (0,0) and (0,1)
   std::vector<Vec3> ring;
   for (int i = 0; i < 12; ++i) {
@@ -102,21 +102,21 @@ TEST(CloseLines, NoFallBackFromEndpointToLine) {
   }
   polyline(g, ring, true);  // 8..19; vertex 8 at (-1.5, 0.5), 1.58 from both ends
   // Each end sees the other end first (refused: 7 edges <= d) and must not take the ring.
-  const ClusterGraph c = close_lines(g, {3, 10});
+  const LineGraph c = close_lines(g, {3, 10});
   EXPECT_EQ(c.vertex_count(), 12u);
   EXPECT_EQ(c.edge_count(), 12u);
   // With the C too far for a refused endpoint to be in N, case 2 joins the ring.
-  ClusterGraph h;
+  LineGraph h;
   polyline(h, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}, {5, 0, 0}}, false);
   polyline(h, ring, true);
   CloseStats st;
-  const ClusterGraph d = close_lines(h, {2, 3}, 1.0, &st);
+  const LineGraph d = close_lines(h, {2, 3}, 1.0, &st);
   EXPECT_EQ(st.joined_lines, 1u);  // (0,0) joins the ring; (5,0) stays open and is pruned
   EXPECT_EQ(d.vertex_count(), 12u);
 }
 
 TEST(CloseLines, KeepsLongOpenLinesOnRequest) {
-  ClusterGraph g;
+  LineGraph g;
   polyline(g, square_ring(), true);
   std::vector<Vec3> tail;
   for (int i = 1; i <= 9; ++i) tail.emplace_back(10 + 3 * i, 0, 0);  // 3 apart, never joined
@@ -138,19 +138,19 @@ TEST(CloseLines, RandomGraphsEndWithMinimumDegreeTwo) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0.0, 20.0);
   for (int round = 0; round < 10; ++round) {
-    ClusterGraph g;
+    LineGraph g;
     for (int i = 0; i < 200; ++i) g.add_vertex(Vec3(u(rng), u(rng), 0), 1);
     for (int k = 0; k < 180; ++k) g.add_edge(static_cast<std::uint32_t>(rng() % 200), static_cast<std::uint32_t>(rng() % 200));
-    const ClusterGraph c = close_lines(g, {8, 4});
+    const LineGraph c = close_lines(g, {8, 4});
     if (c.vertex_count() > 0) {
       EXPECT_GE(min_degree(c), 2u);
     }
   }
-  EXPECT_THROW(close_lines(ClusterGraph{}, {0, 3}), std::invalid_argument);
+  EXPECT_THROW(close_lines(LineGraph{}, {0, 3}), std::invalid_argument);
 }
 
 TEST(AutomaticCloseParams, StraightLineOfUnitSteps) {
-  ClusterGraph g;
+  LineGraph g;
   std::vector<Vec3> line;
   for (int i = 0; i < 100; ++i) line.emplace_back(i, 0, 0);
   polyline(g, line, false);
@@ -164,7 +164,7 @@ TEST(AutomaticCloseParams, StraightLineOfUnitSteps) {
 }
 
 TEST(AutomaticCloseParams, TwoCloseLinesRaiseN) {
-  ClusterGraph g;
+  LineGraph g;
   std::vector<Vec3> a, b;
   for (int i = 0; i < 100; ++i) a.emplace_back(i, 0, 0), b.emplace_back(i, 0.5, 0);
   polyline(g, a, false);
@@ -173,13 +173,13 @@ TEST(AutomaticCloseParams, TwoCloseLinesRaiseN) {
   const CloseParams p = automatic_close_params(g, 5);
   EXPECT_EQ(p.n, 21);
   EXPECT_EQ(p.d, 26);
-  const CloseParams none = automatic_close_params(ClusterGraph{}, 5);
+  const CloseParams none = automatic_close_params(LineGraph{}, 5);
   EXPECT_EQ(none.n, 10);
   EXPECT_EQ(none.d, 15);
 }
 
 TEST(AutomaticCloseParams, NIsCappedAtEightDMax) {
-  ClusterGraph g;
+  LineGraph g;
   for (int k = 0; k < 10; ++k) {
     std::vector<Vec3> line;
     for (int i = 0; i < 100; ++i) line.emplace_back(i, 0.1 * k, 0);

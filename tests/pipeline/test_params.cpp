@@ -91,7 +91,10 @@ TEST(Params, EveryParameterIsInTheReportAndAReportFedBackGivesTheSameParameters)
   for_each_param(back, [&](const ParamSpec& spec, const auto& value) {
     for_each_param(p, [&](const ParamSpec& other, const auto& expected) {
       if constexpr (std::is_same_v<std::decay_t<decltype(value)>, std::decay_t<decltype(expected)>>)
-        if (other.key == spec.key) EXPECT_TRUE(value == expected) << spec.key, ++compared;
+        if (other.key == spec.key) {
+          EXPECT_TRUE(value == expected) << spec.key;
+          ++compared;
+        }
     });
   });
   EXPECT_EQ(compared, std::size_t{35});

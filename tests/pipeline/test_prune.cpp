@@ -11,12 +11,12 @@ using namespace sharplines;
 namespace {
 
 // Vertex i sits at (i, 0, 0), so a vertex of the result tells which input vertex it was.
-std::uint32_t add(ClusterGraph& g) {
+std::uint32_t add(LineGraph& g) {
   return g.add_vertex(Vec3(static_cast<double>(g.vertex_count()), 0, 0), 1);
 }
 
 // Appends an arm of `length` new vertices hanging from `from`; returns its last vertex.
-std::uint32_t arm(ClusterGraph& g, std::uint32_t from, int length) {
+std::uint32_t arm(LineGraph& g, std::uint32_t from, int length) {
   for (int i = 0; i < length; ++i) {
     const std::uint32_t v = add(g);
     g.add_edge(from, v);
@@ -25,13 +25,13 @@ std::uint32_t arm(ClusterGraph& g, std::uint32_t from, int length) {
   return from;
 }
 
-std::vector<int> origins(const ClusterGraph& g) {
+std::vector<int> origins(const LineGraph& g) {
   std::vector<int> out;
   for (const auto& p : g.position) out.push_back(static_cast<int>(p.x()));
   return out;
 }
 
-bool is_path(const ClusterGraph& g) {
+bool is_path(const LineGraph& g) {
   std::size_t ends = 0;
   for (std::uint32_t v = 0; v < g.vertex_count(); ++v) {
     if (g.degree(v) > 2) return false;
@@ -41,7 +41,7 @@ bool is_path(const ClusterGraph& g) {
 }
 
 // The rule written out directly: depths and sizes by search on the current graph.
-ClusterGraph naive_prune(const ClusterGraph& g, int d_max) {
+LineGraph naive_prune(const LineGraph& g, int d_max) {
   const std::size_t n = g.vertex_count();
   std::vector<std::uint8_t> alive(n, 1);
   auto walk = [&](std::uint32_t p, std::uint32_t q, bool remove, std::size_t& size) {
@@ -97,29 +97,29 @@ ClusterGraph naive_prune(const ClusterGraph& g, int d_max) {
 }  // namespace
 
 TEST(PruneBranches, KeepsDeepestShortBranchWhenOnlyOneIsLong) {
-  ClusterGraph g;
+  LineGraph g;
   const std::uint32_t c = add(g);
   arm(g, c, 5);  // long: vertices 1..5
   arm(g, c, 2);  // short, depth 2: vertices 6, 7
   arm(g, c, 1);  // short, depth 1: vertex 8
-  const ClusterGraph p = prune_branches(g, 5);
+  const LineGraph p = prune_branches(g, 5);
   EXPECT_EQ(origins(p), (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7}));
   EXPECT_TRUE(is_path(p));
 }
 
 TEST(PruneBranches, RemovesShortBranchBetweenTwoLongOnes) {
-  ClusterGraph g;
+  LineGraph g;
   const std::uint32_t c = add(g);
   arm(g, c, 5);  // 1..5
   arm(g, c, 3);  // 6..8, removed
   arm(g, c, 6);  // 9..14
-  const ClusterGraph p = prune_branches(g, 5);
+  const LineGraph p = prune_branches(g, 5);
   EXPECT_EQ(origins(p), (std::vector<int>{0, 1, 2, 3, 4, 5, 9, 10, 11, 12, 13, 14}));
   EXPECT_TRUE(is_path(p));
 }
 
 TEST(PruneBranches, TiesGoToTheLargerBranchThenTheLowerId) {
-  ClusterGraph g;
+  LineGraph g;
   const std::uint32_t c = add(g);      // 0, visited first
   arm(g, c, 5);                        // 1..5 long
   arm(g, c, 2);                        // 6, 7: depth 2, 2 vertices
@@ -127,52 +127,52 @@ TEST(PruneBranches, TiesGoToTheLargerBranchThenTheLowerId) {
   arm(g, b1, 1);                       // 9
   arm(g, b1, 1);                       // 10
   // At 0 the larger of the two depth-2 branches (8) wins; at 8, 9 and 10 tie: 9 stays.
-  const ClusterGraph p = prune_branches(g, 5);
+  const LineGraph p = prune_branches(g, 5);
   EXPECT_EQ(origins(p), (std::vector<int>{0, 1, 2, 3, 4, 5, 8, 9}));
   EXPECT_TRUE(is_path(p));
 }
 
 TEST(PruneBranches, PathIsUnchanged) {
-  ClusterGraph g;
+  LineGraph g;
   arm(g, add(g), 9);
-  const ClusterGraph p = prune_branches(g, 5);
+  const LineGraph p = prune_branches(g, 5);
   EXPECT_EQ(p.edges(), g.edges());
   EXPECT_EQ(p.position, g.position);
 }
 
 TEST(PruneBranches, CombLosesItsTeeth) {
-  ClusterGraph g;
+  LineGraph g;
   std::vector<std::uint32_t> spine{add(g)};
   for (int i = 1; i < 12; ++i) spine.push_back(arm(g, spine.back(), 1));  // 0..11
   for (int i = 3; i <= 8; ++i) arm(g, spine[static_cast<std::size_t>(i)], 1);  // teeth 12..17
-  const ClusterGraph p = prune_branches(g, 5);
+  const LineGraph p = prune_branches(g, 5);
   EXPECT_EQ(p.vertex_count(), 12u);
   EXPECT_TRUE(is_path(p));
   EXPECT_EQ(origins(p), (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11}));
 }
 
 TEST(PruneBranches, ToothDeeperThanTheSpineEndReplacesIt) {
-  ClusterGraph g;
+  LineGraph g;
   std::vector<std::uint32_t> spine{add(g)};
   for (int i = 1; i < 12; ++i) spine.push_back(arm(g, spine.back(), 1));  // 0..11
   arm(g, spine[1], 2);  // 12, 13: at vertex 1, depth 2 beats the spine's end (vertex 0, depth 1)
-  const ClusterGraph p = prune_branches(g, 5);
+  const LineGraph p = prune_branches(g, 5);
   EXPECT_EQ(origins(p), (std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13}));
   EXPECT_TRUE(is_path(p));
 }
 
 TEST(PruneBranches, RejectsCyclesAndBadDepth) {
-  ClusterGraph g;
+  LineGraph g;
   for (int i = 0; i < 3; ++i) add(g);
   g.add_edge(0, 1), g.add_edge(1, 2), g.add_edge(2, 0);
   EXPECT_THROW(prune_branches(g, 5), std::invalid_argument);
-  EXPECT_THROW(prune_branches(ClusterGraph{}, 0), std::invalid_argument);
+  EXPECT_THROW(prune_branches(LineGraph{}, 0), std::invalid_argument);
 }
 
 TEST(PruneBranches, RandomForestsMatchTheRuleWrittenOut) {
   for (unsigned seed = 1; seed <= 30; ++seed) {
     std::mt19937 rng(seed);
-    ClusterGraph g;
+    LineGraph g;
     const int n = 150 + static_cast<int>(rng() % 150);
     for (int i = 0; i < n; ++i) {
       const std::uint32_t v = add(g);
@@ -183,13 +183,13 @@ TEST(PruneBranches, RandomForestsMatchTheRuleWrittenOut) {
     std::vector<std::uint32_t> perm(g.vertex_count());
     for (std::uint32_t i = 0; i < perm.size(); ++i) perm[i] = i;
     std::shuffle(perm.begin(), perm.end(), rng);
-    ClusterGraph h;
+    LineGraph h;
     for (std::uint32_t i = 0; i < perm.size(); ++i) h.add_vertex(g.position[perm[i]], 1);
     std::vector<std::uint32_t> inv(perm.size());
     for (std::uint32_t i = 0; i < perm.size(); ++i) inv[perm[i]] = i;
     for (auto [a, b] : g.edges()) h.add_edge(inv[a], inv[b]);
     for (int d_max : {2, 3, 5}) {
-      const ClusterGraph got = prune_branches(h, d_max), want = naive_prune(h, d_max);
+      const LineGraph got = prune_branches(h, d_max), want = naive_prune(h, d_max);
       ASSERT_EQ(got.position, want.position) << "seed " << seed << " d_max " << d_max;
       ASSERT_EQ(got.edges(), want.edges()) << "seed " << seed << " d_max " << d_max;
     }

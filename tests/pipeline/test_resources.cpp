@@ -55,7 +55,7 @@ TEST(Resources, EstimateFollowsTheStagesTheRunHas) {
   EXPECT_GT(reading.bytes, 10'000 * kMillion);
   // k does not enter (the peaks at k = 10, 20, 40 are within 3%: docs/MEMORY.md).
   Params k40 = params;
-  k40.k = 40;
+  k40.step1.k = 40;
   EXPECT_EQ(estimate_run_memory(10 * kMillion, k40, {}).bytes, estimate_run_memory(10 * kMillion, params, {}).bytes);
   // Linear in the points, and saturating instead of wrapping round.
   const std::uint64_t one = estimate_run_memory(kMillion, params, {}).bytes;

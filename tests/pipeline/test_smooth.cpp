@@ -14,8 +14,8 @@ namespace {
 
 constexpr double pi = 3.141592653589793;
 
-ClusterGraph polyline(const std::vector<Vec3>& pts, bool closed) {
-  ClusterGraph g;
+LineGraph polyline(const std::vector<Vec3>& pts, bool closed) {
+  LineGraph g;
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const std::uint32_t v = g.add_vertex(pts[i], 1);
     if (i > 0) g.add_edge(v - 1, v);
@@ -61,7 +61,7 @@ TEST(SmoothTaubin, NoisyCircleDoesNotShrink) {
     const double a = 2 * pi * i / n, r = 1.0 + noise(rng);
     pts.emplace_back(r * std::cos(a), r * std::sin(a), 0.0);
   }
-  const ClusterGraph g = polyline(pts, true);
+  const LineGraph g = polyline(pts, true);
   const ClusterGraph s = smooth_taubin(g, 0.5, -0.53, 20);
   EXPECT_NEAR(mean_radius(s), 1.0, 0.01);
   EXPECT_LT(radius_spread(s), 0.5 * radius_spread(g));  // the noise is smoothed out
@@ -69,7 +69,7 @@ TEST(SmoothTaubin, NoisyCircleDoesNotShrink) {
 
 TEST(SmoothTaubin, JunctionsDoNotMove) {
   // A theta: junctions 0 and 1 joined by three bent paths.
-  ClusterGraph g;
+  LineGraph g;
   g.add_vertex(Vec3(0, 0, 0), 1);
   g.add_vertex(Vec3(10, 0, 0), 1);
   for (double y : {-3.0, 0.5, 4.0}) {
@@ -95,7 +95,8 @@ namespace {
 struct Wedge {
   WorkingPoints points;
   Clustering clustering;
-  ClusterGraph all, line;
+  ClusterGraph all;
+  LineGraph line;
 };
 
 Wedge make_wedge(double h, bool second_face) {

@@ -110,7 +110,7 @@ TEST(SpatialOrder, BoxQueriesFindExactlyThePointsInTheBox) {
 TEST(SpatialOrder, PerPointResultsGoBackToInputOrder) {
   const std::vector<Eigen::Vector3f> raw = random_points(100, 4);
   const std::vector<std::uint32_t> order = morton_order(raw);
-  Step1Result sorted;
+  PointLabels sorted;
   sorted.normals = gather(raw, order);  // any per-point value: the point itself
   sorted.variation.resize(100);
   sorted.clustering.label.resize(100);
@@ -125,10 +125,8 @@ TEST(SpatialOrder, PerPointResultsGoBackToInputOrder) {
     sorted.first_copy[s] = static_cast<std::uint32_t>(s - s % 2);  // pairs of "copies"
   }
   sorted.clustering.size.assign(7, 1);
-  sorted.rings.offsets.assign(101, 0);
-  const Step1Result r = per_point_to_input_order(sorted, order);
+  const PointLabels r = per_point_to_input_order(sorted, order);
   EXPECT_EQ(r.normals, raw);
-  EXPECT_EQ(r.rings.size(), 0u);  // lists stay in the pipeline's order: not returned
   for (std::size_t s = 0; s < 100; ++s) {
     const std::uint32_t i = order[s];
     EXPECT_EQ(r.variation[i], static_cast<float>(i));
