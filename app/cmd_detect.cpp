@@ -25,11 +25,15 @@ namespace sharplines::app {
 // The pipeline sheet of `--render` (app/cmd_render.cpp).
 void write_pipeline_sheet(const std::string& path, const PointCloud& cloud, const PipelineResult& result,
                           const Report& report, StagedFiles& staged);
+// The viewer page of `--html` (app/cmd_view.cpp).
+void check_html_view_available(const std::string& option);
+void write_html_view(const std::string& path, const PointCloud& cloud, const PipelineResult& result,
+                     const Report& report, StagedFiles& staged);
 
 namespace {
 
 struct DetectOptions {
-  std::string input, output, report, labels, stages_dir, render, smooth = "snap", precision = "auto", format;
+  std::string input, output, report, labels, stages_dir, render, html, smooth = "snap", precision = "auto", format;
   bool stats = false, strict = false, quiet = false, force = false;
   std::uint64_t max_points = ReadOptions{}.max_points;
   Params params;
@@ -73,6 +77,7 @@ void run(const DetectOptions& o) {
   if (!o.labels.empty()) outputs.add_file(o.labels, {".ply"});
   if (!o.stages_dir.empty()) outputs.add_folder(o.stages_dir);
   if (!o.render.empty()) outputs.add_file(o.render, {".png"});
+  if (!o.html.empty()) outputs.add_file(o.html, {".html", ".htm"}), check_html_view_available("--html");
 
   Report report;
   report.input_file = o.input;
@@ -108,6 +113,7 @@ void run(const DetectOptions& o) {
   report.timings.write = seconds_since(t);
   report.timings.total = seconds_since(t0);
   if (!o.report.empty()) write_text_file(o.report, report.to_json() + "\n", &outputs.staged());
+  if (!o.html.empty()) write_html_view(o.html, cloud, result, report, outputs.staged());
   outputs.commit();
 
   if (o.stats) print_stats(report);
@@ -130,6 +136,7 @@ void add_detect(CLI::App& app) {
   cmd->add_option("--labels", o->labels, "Write the segmented points (.ply: cluster, small, normal, colour)");
   cmd->add_option("--stages", o->stages_dir, "Write each graph of the pipeline as a lines file into this folder (created if missing)");
   cmd->add_option("--render", o->render, "Draw the pipeline's six panels (segmentation, G_all .. G_smooth) into this PNG");
+  cmd->add_option("--html", o->html, "Write the interactive viewer page (.html: cloud, lines, stages, report; sharplines view)");
   cmd->add_option("--precision", o->precision, "PLY coordinates: auto (float unless it moves a point by 1e-6 of the extent), float or double")
       ->capture_default_str();
   cmd->add_flag("--stats", o->stats, "Print vertices, edges and seconds per stage on stderr (the paper's Table 2)");
