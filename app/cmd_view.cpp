@@ -31,6 +31,15 @@ void check_html_view_available(const std::string& option) {
                                  "); rebuild with npm and the npm registry reachable");
 }
 
+// The edges of g between small clusters, each a curve of two vertices.
+Curves small_edges(const ClusterGraph& g, const Vec3& origin) {
+  Curves c;
+  for (const Vec3& p : g.position) c.positions.push_back(p + origin);
+  for (const auto& [a, b] : g.edges())
+    if (!g.large[a] && !g.large[b]) c.curves.push_back({{a, b}, false, CurveKind::sharp});
+  return c;
+}
+
 // `detect --html` (declared in cmd_detect.cpp): the cloud with its clusters, normals, lines,
 // every stage and the report, from the run itself.
 void write_html_view(const std::string& path, const PointCloud& cloud, const PipelineResult& result,
@@ -42,8 +51,15 @@ void write_html_view(const std::string& path, const PointCloud& cloud, const Pip
   in.small = a.small;
   in.normals = a.normals;
   in.lines = &result.curves;
-  for (std::size_t i = 0; i < result.stages.size() && i < report.stages.size(); ++i)
-    in.stages.push_back({report.stages[i].name, to_curves(result.stages[i], result.origin)});
+  for (std::size_t i = 0; i < result.stages.size() && i < report.stages.size(); ++i) {
+    const std::string& name = report.stages[i].name;
+    // As on the --render sheet: G_all and G_extended by their edges between small clusters
+    // only (the spokes to the large ones would hide the part).
+    if (name == "G_all" || name == "G_extended")
+      in.stages.push_back({name + " (small-small)", small_edges(result.stages[i], result.origin)});
+    else
+      in.stages.push_back({name, to_curves(result.stages[i], result.origin)});
+  }
   in.report_json = report.to_json();
   in.title = std::filesystem::path(report.input_file).filename().string();
   write_text_file(path, html_view(in), &staged);

@@ -36,3 +36,10 @@ foreach(component ${components})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${labels})
   endforeach()
 endforeach()
+
+# The viewer page in a real browser (tests/browser/run.sh: Debian's chromium, headless, driven
+# by puppeteer-core from npm): skipped, with a line saying why, when chromium, node, npm or the
+# page's three.js is missing.
+add_test(NAME browser.view_cube
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh $<TARGET_FILE:sharplines_cli> ${CMAKE_CURRENT_BINARY_DIR}/browser)
+set_tests_properties(browser.view_cube PROPERTIES LABELS browser SKIP_RETURN_CODE 77)

@@ -123,6 +123,7 @@ const lineMaterial = (width) => new THREE.ShaderMaterial({
       vColour = colour;
     }`,
   fragmentShader: `varying vec3 vColour; void main() { gl_FragColor = vec4(vColour, 1.0); }`,
+  side: THREE.DoubleSide,  // a quad faces either way, as the segment runs
 });
 // segs: Float32Array of endpoint pairs. Four vertices a segment (two at each end).
 function lineMesh(segs, width) {
