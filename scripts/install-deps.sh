@@ -4,11 +4,14 @@
 set -euo pipefail
 packages=(g++ cmake make pkg-config libeigen3-dev libnanoflann-dev libcli11-dev nlohmann-json3-dev
           libstb-dev liblzf-dev libgtest-dev libbenchmark-dev libomp-dev
-          clang libclang-rt-14-dev)  # clang: the libFuzzer targets (scripts/fuzz.sh)
+          clang libclang-rt-14-dev   # clang: the libFuzzer targets (scripts/fuzz.sh)
+          nodejs chromium)           # the viewer page: npm fetches three.js at build time; browser tests
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# npm comes with some builds of nodejs (NodeSource's); Debian's nodejs needs its npm package.
+command -v npm > /dev/null || missing+=(npm)
 if [ ${#missing[@]} -gt 0 ]; then
   echo "installing: ${missing[*]}"
   SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
