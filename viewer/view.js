@@ -408,6 +408,7 @@ window.addEventListener('keydown', (e) => {
   e.preventDefault();
 });
 
+const tBuilt = performance.now();
 // ---- start -------------------------------------------------------------------------------
 colourPoints();
 colourLines();
@@ -428,4 +429,7 @@ requestAnimationFrame(() => requestAnimationFrame(() => {
   window.sharplines.ready = frames > 0;
   window.sharplines.secondsToReady = (performance.now() - t0) / 1000;
   window.sharplines.secondsSinceNavigation = performance.now() / 1000;
+  // Where the time went, in seconds since navigation: three.js loaded and this script
+  // started, the scene built (data decoded), the first frame drawn.
+  window.sharplines.timings = { scriptStart: t0 / 1000, sceneBuilt: tBuilt / 1000, firstFrame: performance.now() / 1000 };
 }));

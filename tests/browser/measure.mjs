@@ -1,0 +1,30 @@
+// Time to interactive of a viewer page in headless chromium (README, "Viewer"):
+//   node measure.mjs PAGE.html [SCREENSHOT.png]
+// prints the seconds from navigation to the first frame drawn (window.sharplines.ready) and
+// to the end of the load event, and the page's size. Run from tests/browser's node_modules.
+import { statSync } from 'node:fs';
+import { pathToFileURL } from 'node:url';
+import path from 'node:path';
+import puppeteer from 'puppeteer-core';
+
+const [pagePath, shot] = process.argv.slice(2);
+const browser = await puppeteer.launch({
+  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+  headless: true,
+  args: ['--headless=new', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+  defaultViewport: { width: 1280, height: 800 },
+});
+const page = await browser.newPage();
+const errors = [];
+page.on('pageerror', (e) => errors.push(e.message));
+page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+const t0 = Date.now();
+await page.goto(pathToFileURL(path.resolve(pagePath)).href, { timeout: 0 });
+await page.waitForFunction(() => window.sharplines && window.sharplines.ready, { timeout: 0, polling: 20 });
+const wall = (Date.now() - t0) / 1000;
+const ready = await page.evaluate(() => window.sharplines.secondsSinceNavigation);
+const timings = await page.evaluate(() => window.sharplines.timings);
+if (shot) await page.screenshot({ path: shot });
+console.log(`${path.basename(pagePath)}: ${(statSync(pagePath).size / 1e6).toFixed(1)} MB, first frame ${ready.toFixed(2)} s after navigation ` +
+            `(${wall.toFixed(2)} s from goto; ${JSON.stringify(timings)}), ${errors.length} errors${errors.length ? ': ' + errors.join('; ') : ''}`);
+await browser.close();
