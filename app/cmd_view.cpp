@@ -61,6 +61,7 @@ void write_html_view(const std::string& path, const PointCloud& cloud, const Pip
       in.stages.push_back({name, to_curves(result.stages[i], result.origin)});
   }
   in.report_json = report.to_json();
+  in.spacing = report.measure.s;
   in.title = std::filesystem::path(report.input_file).filename().string();
   write_text_file(path, html_view(in), &staged);
 }
@@ -153,7 +154,11 @@ void run(const ViewArgs& a) {
     std::stringstream text;
     text << f.rdbuf();
     try {
-      in.report_json = nlohmann::json::parse(text.str()).dump();
+      const nlohmann::json report = nlohmann::json::parse(text.str());
+      in.report_json = report.dump();
+      const nlohmann::json* s = report.is_object() && report.contains("measure") && report["measure"].is_object() &&
+                                        report["measure"].contains("s") ? &report["measure"]["s"] : nullptr;
+      if (s && s->is_number()) in.spacing = s->get<double>();
     } catch (const nlohmann::json::parse_error& e) {
       throw InputError(a.report, std::string("is not JSON (") + e.what() + ")");
     }

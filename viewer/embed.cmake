@@ -36,6 +36,9 @@ if(three_status STREQUAL "" AND EXISTS "${three_file}" AND EXISTS "${orbit_file}
 elseif(three_status STREQUAL "")
   set(three_status "npm ci did not give three's build/three.module.min.js")
 endif()
+# The reason goes into a C++ string literal.
+string(REPLACE "\\" "/" three_status "${three_status}")
+string(REPLACE "\"" "'" three_status "${three_status}")
 if(NOT three_status STREQUAL "")
   message(WARNING "sharplines viewer: ${three_status}; `sharplines view` and `detect --html` will refuse to run")
 endif()
@@ -82,10 +85,9 @@ const ViewerAssets& viewer_assets() {
                                    join(orbit_pieces), ]=])
 string(APPEND cpp "\"${version}\", \"${three_status}\"};\n  return assets;\n}\n\n}  // namespace sharplines::detail\n")
 
-# Rewritten only when it changes, so that a rebuild recompiles nothing.
-if(EXISTS "${OUT}")
-  file(READ "${OUT}" old)
-endif()
-if(NOT "${old}" STREQUAL "${cpp}")
-  file(WRITE "${OUT}" "${cpp}")
+file(WRITE "${OUT}" "${cpp}")
+# npm there but failing (no network): dated 1970, so that the next build tries again (the
+# object, newer, is not rebuilt while the text stays the same).
+if(NPM AND NOT three_status STREQUAL "")
+  execute_process(COMMAND touch -d @0 "${OUT}")
 endif()

@@ -40,7 +40,7 @@ struct CurveFacts {
 //          cluster  per point, its cluster id (empty: faces and bend unknown)
 //          small    per point, 1 in a small cluster (left out of the faces), or empty
 //          lines    the curves
-//          spacing  s, the mean nearest-neighbour distance (0: measured here)
+//          spacing  s, the mean nearest-neighbour distance (0: measured here on a sample)
 // Output:  one CurveFacts per curve, in order.
 std::vector<CurveFacts> curve_facts(std::span<const Vec3> points, std::span<const std::int32_t> cluster,
                                     std::span<const std::uint8_t> small, const Curves& lines, double spacing);
@@ -54,6 +54,7 @@ struct HtmlViewInput {
   std::vector<NamedCurves> stages;         // G_all .. G_smooth, or empty
   std::string report_json;                 // detect's report (valid JSON text), or empty
   std::string title;
+  double spacing = 0;                      // s when known (the report's measure.s), else 0: measured
   // Above this many points a deterministic subsample of about this many is embedded (the
   // page says how many of how many); 1M points make a page of about 15 MB.
   std::size_t max_shown = 3'000'000;

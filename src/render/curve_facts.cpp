@@ -1,7 +1,6 @@
 // Per-curve facts for the viewer page (html_view.hpp): which two faces a curve separates and
 // how sharply they meet, from the clusters of step 1 around it.
 #include "sharplines/html_view.hpp"
-#include "sharplines/spacing.hpp"
 
 #include <nanoflann.hpp>
 
@@ -46,12 +45,27 @@ std::vector<CurveFacts> curve_facts(std::span<const Vec3> points, std::span<cons
     f.bend_deg = std::numeric_limits<double>::quiet_NaN();
   }
   if (cluster.size() != points.size() || points.size() < 2 || lines.curves.empty()) return out;
-  if (!(spacing > 0)) spacing = mean_nearest_neighbour_distance(points);
-  if (!(spacing > 0)) return out;
-
   PointsAdaptor adaptor{points};
   KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   tree.buildIndex();
+  if (!(spacing > 0)) {
+    // s unknown: the mean nearest-neighbour distance over an even sample of 2000 points, from
+    // this tree (mean_nearest_neighbour_distance, over every point and with a tree of its
+    // own, was about 1.4 CPU-seconds of the page's cost on 1M points, by perf).
+    const std::size_t step = std::max<std::size_t>(1, points.size() / 2000);
+    double sum = 0;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < points.size(); i += step, ++count) {
+      std::uint32_t index[2];
+      double dist2[2] = {0, 0};
+      nanoflann::KNNResultSet<double, std::uint32_t> result(2);
+      result.init(index, dist2);
+      tree.findNeighbors(result, points[i].data(), nanoflann::SearchParams(32, 0.0, true));
+      sum += std::sqrt(dist2[1]);
+    }
+    spacing = sum / static_cast<double>(count);
+  }
+  if (!(spacing > 0)) return out;
   const double r = ball_radius_s * spacing;
   const nanoflann::SearchParams unsorted(32, 0.0f, false);
   std::vector<std::pair<std::uint32_t, double>> found;

@@ -174,7 +174,7 @@ std::string html_view(const HtmlViewInput& in) {
     lines["curve"] = base64(curve_of);
     lines["spacing"] = in.lines->spacing;
     json facts = json::array();
-    for (const CurveFacts& f : curve_facts(in.points, in.cluster, in.small, *in.lines, in.lines->spacing)) {
+    for (const CurveFacts& f : curve_facts(in.points, in.cluster, in.small, *in.lines, in.spacing > 0 ? in.spacing : in.lines->spacing)) {
       json j = {{"kind", to_string(f.kind)}, {"length", f.length}, {"vertices", f.vertices}, {"closed", f.closed}};
       if (f.faces[0] >= 0) j["faces"] = json::array({f.faces[0]});
       if (f.faces[1] >= 0) j["faces"].push_back(f.faces[1]);
