@@ -12,6 +12,7 @@ const get = (obj, ...keys) => keys.reduce((o, k) => (o != null && typeof o === '
 
 function bytes(b64) {
   if (!b64) return new Uint8Array(0);
+  if (Uint8Array.fromBase64) return Uint8Array.fromBase64(b64);  // native where the browser has it
   const s = atob(b64);
   const out = new Uint8Array(s.length);
   for (let i = 0; i < s.length; ++i) out[i] = s.charCodeAt(i);
@@ -429,7 +430,8 @@ requestAnimationFrame(() => requestAnimationFrame(() => {
   window.sharplines.ready = frames > 0;
   window.sharplines.secondsToReady = (performance.now() - t0) / 1000;
   window.sharplines.secondsSinceNavigation = performance.now() / 1000;
-  // Where the time went, in seconds since navigation: three.js loaded and this script
-  // started, the scene built (data decoded), the first frame drawn.
-  window.sharplines.timings = { scriptStart: t0 / 1000, sceneBuilt: tBuilt / 1000, firstFrame: performance.now() / 1000 };
+  // Where the time went, in seconds since navigation: the HTML parsed, three.js loaded and
+  // this script started, the scene built (data decoded), the first frame drawn.
+  const nav = performance.getEntriesByType('navigation')[0];
+  window.sharplines.timings = { htmlParsed: nav ? nav.domInteractive / 1000 : null, scriptStart: t0 / 1000, sceneBuilt: tBuilt / 1000, firstFrame: performance.now() / 1000 };
 }));
