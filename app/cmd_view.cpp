@@ -68,6 +68,32 @@ void write_html_view(const std::string& path, const PointCloud& cloud, const Pip
 
 namespace {
 
+// G_all or G_extended read from a file, less the spokes to the large clusters, as on the
+// --render sheet: the files do not say which vertices are large clusters, but each is a hub
+// (the cube's six have degree 211-232 in G_all, the small clusters 11 at most; the hinge's
+// 13 large 106-1193, the small 13 at most), so the `large` vertices of highest degree go.
+Curves without_hubs(const Curves& graph, std::size_t large) {
+  std::vector<std::size_t> degree(graph.positions.size(), 0);
+  for (const Curve& c : graph.curves)
+    for (std::size_t i = 0; i + 1 < c.vertices.size() + (c.closed ? 1 : 0); ++i)
+      ++degree[c.vertices[i]], ++degree[c.vertices[(i + 1) % c.vertices.size()]];
+  std::vector<std::uint32_t> order(graph.positions.size());
+  for (std::size_t v = 0; v < order.size(); ++v) order[v] = static_cast<std::uint32_t>(v);
+  large = std::min(large, order.size());
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(large), order.end(),
+                    [&](std::uint32_t a, std::uint32_t b) { return degree[a] != degree[b] ? degree[a] > degree[b] : a < b; });
+  std::vector<std::uint8_t> hub(graph.positions.size(), 0);
+  for (std::size_t k = 0; k < large; ++k) hub[order[k]] = 1;
+  Curves out;
+  out.positions = graph.positions;
+  for (const Curve& c : graph.curves)
+    for (std::size_t i = 0; i + 1 < c.vertices.size() + (c.closed ? 1 : 0); ++i) {
+      const std::uint32_t a = c.vertices[i], b = c.vertices[(i + 1) % c.vertices.size()];
+      if (!hub[a] && !hub[b]) out.curves.push_back({{a, b}, false, c.kind});
+    }
+  return out;
+}
+
 struct ViewArgs {
   std::string input, lines, labels, report, stages, output, title;
   std::size_t max_shown = HtmlViewInput{}.max_shown;
@@ -146,8 +172,20 @@ void run(const ViewArgs& a) {
     lines = read_curves(a.lines);
     in.lines = &lines;
   }
+  // Large clusters: those with points none of which is small (--labels).
+  std::size_t large = 0;
+  if (small.size() == cluster.size() && !cluster.empty()) {
+    std::map<std::int32_t, bool> is_large;
+    for (std::size_t i = 0; i < cluster.size(); ++i) is_large.try_emplace(cluster[i], !small[i]);
+    for (const auto& [id, l] : is_large) large += l;
+  }
   if (!a.stages.empty())
-    for (const auto& [name, file] : stage_files(a.stages, a.lines)) in.stages.push_back({name, read_curves(file)});
+    for (const auto& [name, file] : stage_files(a.stages, a.lines)) {
+      if ((name == "G_all" || name == "G_extended") && large > 0)
+        in.stages.push_back({name + " (small-small)", without_hubs(read_curves(file), large)});
+      else
+        in.stages.push_back({name, read_curves(file)});
+    }
   if (!a.report.empty()) {
     std::ifstream f(a.report, std::ios::binary);
     if (!f) throw InputError(a.report, "cannot be read");

@@ -6,6 +6,7 @@
 #include "sharplines/html_view.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -43,6 +44,18 @@ TEST_F(ViewCli, DetectHtmlAndViewOfDetectsFilesHoldTheSameCurvesAndStages) {
   ASSERT_EQ(run_cli("detect cube.ply -o l.obj --labels lab.ply --report r.json --stages st --html d.html -q", dir).exit_code, 0);
   const auto r = run_cli("view cube.ply --lines l.obj --labels lab.ply --report r.json --stages st -o v.html", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The stages as detect has them and as view rebuilds them from the files (G_all and
+  // G_extended less the spokes to the large clusters): the same edges.
+  auto stages = [&](const char* page) {
+    const std::string html = slurp(dir / page), open = "<script id=\"sharplines-data\" type=\"application/json\">";
+    const std::size_t a = html.find(open), b = html.find("</script>", a);
+    const nlohmann::json data = nlohmann::json::parse(html.substr(a + open.size(), b - a - open.size()));
+    std::vector<std::pair<std::string, std::size_t>> out;
+    for (const auto& s : data["stages"]) out.push_back({s["name"], s["segments"].get<std::string>().size()});
+    return out;
+  };
+  EXPECT_EQ(stages("d.html"), stages("v.html"));
+  EXPECT_EQ(stages("v.html").at(0).first, "G_all (small-small)");
   for (const char* page : {"d.html", "v.html"}) {
     const std::string html = slurp(dir / page);
     EXPECT_NE(html.find("\"kind\":\"sharp\""), std::string::npos) << page;
