@@ -8,3 +8,5 @@ bash scripts/install-deps.sh
 bash scripts/build.sh
 bash scripts/corpus.sh --ci
 ctest --test-dir build --output-on-failure -j"$(nproc)"
+# Skipped tests say why (the browser tests without chromium, node or npm's packages).
+grep -h "^SKIP: " build/Testing/Temporary/LastTest.log | sort -u || true
