@@ -33,6 +33,7 @@ camera.up.set(0, 0, 1);
 const controls = new OrbitControls(camera, renderer.domElement);
 controls.enableDamping = false;
 controls.screenSpacePanning = true;
+controls.zoomToCursor = true;  // the wheel zooms into the place under the mouse (a corner)
 
 const P = data.points || {};
 const lo = P.lo || [0, 0, 0], hi = P.hi || [0, 0, 0];
@@ -250,7 +251,14 @@ function requestRender() {
     ++frames;
   });
 }
-controls.addEventListener('change', requestRender);
+// Clipping planes follow the zoom, so that a close look at a corner is not cut by the near plane.
+controls.addEventListener('change', () => {
+  const d = camera.position.distanceTo(controls.target);
+  camera.near = Math.max(d / 100, extent * 1e-6);
+  camera.far = d + 4 * extent;
+  camera.updateProjectionMatrix();
+  requestRender();
+});
 window.addEventListener('resize', resize);
 
 // ---- picking -----------------------------------------------------------------------------
