@@ -13,6 +13,7 @@ if(NPM)
   configure_file("${SRC}/package.json" "${WORK}/package.json" COPYONLY)
   configure_file("${SRC}/package-lock.json" "${WORK}/package-lock.json" COPYONLY)
   execute_process(COMMAND "${NPM}" ci --ignore-scripts --no-audit --no-fund --fetch-retries=1
+                          --fetch-timeout=30000 --fetch-retry-maxtimeout=10000
                   WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE npm_result OUTPUT_VARIABLE npm_out ERROR_VARIABLE npm_err)
   if(NOT npm_result EQUAL 0)
     string(REGEX REPLACE "\n.*" "" npm_first "${npm_err}")
