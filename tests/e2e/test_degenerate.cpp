@@ -215,3 +215,35 @@ TEST(Degenerate, HugeHeaderCountsWithTinyFilesAreRefused) {
 }
 
 }  // namespace
+
+// segment is the front half of detect: on a cloud with copies, far outliers and noise, its
+// labels are detect's (normals, clusters, outlier and copy flags), bit for bit.
+TEST(Degenerate, SegmentLabelsAreDetectsOnACloudWithCopiesOutliersAndNoise) {
+  for (const double noise : {0.0, 0.3}) {
+    SCOPED_TRACE(noise);
+    SynthOptions o;
+    o.points = 4000;
+    o.noise = noise;
+    PointCloud cloud = generate_shape("cube", o).cloud;
+    const std::size_t n = cloud.size();
+    for (std::size_t i = 0; i < 40; ++i) cloud.points.push_back(cloud.points[i * 97]);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int i = 0; i < 20; ++i)  // far and apart: each an outlier (as in FarOutliersCreateNoLines)
+      cloud.points.push_back(Vec3(u(rng), u(rng), u(rng)).normalized() * (5.0 + 10.0 * std::abs(u(rng))));
+    Report detect_report, segment_report;
+    const PipelineResult detected = run_pipeline(cloud, Params{}, detect_report);
+    const PointLabels segmented = run_segmentation(cloud, Params{}, segment_report);
+    ASSERT_GT(detect_report.outliers, 0u);
+    EXPECT_EQ(segment_report.outliers, detect_report.outliers);
+    EXPECT_EQ(segment_report.duplicates, 40u);
+    EXPECT_EQ(segmented.clustering.label, detected.labels.clustering.label);
+    EXPECT_EQ(segmented.clustering.size, detected.labels.clustering.size);
+    EXPECT_EQ(segmented.normals, detected.labels.normals);
+    EXPECT_EQ(segmented.outlier, detected.labels.outlier);
+    EXPECT_EQ(segmented.first_copy, detected.labels.first_copy);
+    EXPECT_TRUE(segmented.border.empty());
+    EXPECT_EQ(segment_report.segmentation.clusters_large, detect_report.segmentation.clusters_large);
+    EXPECT_EQ(detected.labels.normals.size(), n + 60);
+  }
+}
