@@ -259,12 +259,12 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   Surface surface = prepare_surface(cloud, params, report, progress, order);
   const WorkingPoints& points = surface.kept();
   const Step1Result& step1 = surface.kept_step1();
-  const double edge = mean_edge_length(points, step1.adjacency);  // params.hpp's "mean edges"
 
   // Steps 2-7, each graph made from the ones before; `stage` times it and reports it.
   PipelineResult result;
   GraphStages& stages = result.stages;
   double graph_seconds = 0.0;
+  const double edge = timed(graph_seconds, [&] { return mean_edge_length(points, step1.adjacency); });  // "mean edges"
   const auto stage = [&](const char* name, auto&& make) -> const auto& {
     step("graph", stages.size(), 0);  // 0: stages count up, no total
     double seconds = 0.0;
