@@ -1,6 +1,6 @@
 #include "sharplines/spacing.hpp"
 
-#include <nanoflann.hpp>
+#include "core/point_tree.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -8,26 +8,11 @@
 
 namespace sharplines {
 
-namespace {
-
-struct PointsAdaptor {
-  std::span<const Vec3> pts;
-  std::size_t kdtree_get_point_count() const { return pts.size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t d) const { return pts[i][static_cast<int>(d)]; }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const { return false; }
-};
-
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>,
-                                                   PointsAdaptor, 3, std::uint32_t>;
-
-}  // namespace
-
 double mean_nearest_neighbour_distance(std::span<const Vec3> points) {
   const std::size_t n = points.size();
   if (n < 2) return 0.0;
   PointsAdaptor adaptor{points};
-  KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  PointTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   tree.buildIndex();
   std::vector<double> nearest(n);
   // Queried in the tree's leaf order, so that consecutive queries walk the same nodes and

@@ -1,7 +1,7 @@
 #include "sharplines/close.hpp"
 
 #include "pipeline/graph_search.hpp"
-#include "pipeline/vertex_tree.hpp"
+#include "core/point_tree.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -58,8 +58,8 @@ LineGraph close_lines(const LineGraph& pruned, const CloseParams& params, double
   const std::size_t nv = g.vertex_count();
 
   if (nv > 1) {
-    VertexCloud cloud{&pruned.position};
-    VertexTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+    PointsAdaptor cloud{pruned.position};
+    PointTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
     const std::size_t want = std::min<std::size_t>(static_cast<std::size_t>(params.n) + 1, nv);
     std::vector<std::uint32_t> idx(want);
     std::vector<double> d2(want);
@@ -136,8 +136,8 @@ CloseParams automatic_n_and_d(const ClusterGraph& pruned, int d_max) {
   const double radius = (d_max + 1) * e;
   if (!(radius > 0.0)) return out;  // all edges of length 0: nothing to measure with
 
-  VertexCloud cloud{&pruned.position};
-  VertexTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  PointsAdaptor cloud{pruned.position};
+  PointTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   std::vector<std::pair<std::uint32_t, double>> found;
   std::vector<std::size_t> counts;
   const nanoflann::SearchParams unsorted(32, 0.0f, false);

@@ -1,6 +1,6 @@
 #include "sharplines/join_border.hpp"
 
-#include "pipeline/vertex_tree.hpp"
+#include "core/point_tree.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,8 +18,8 @@ LineGraph join_border(const LineGraph& sharp_in, const LineGraph& border, const 
   const std::size_t ns = sharp_in.vertex_count();
   std::vector<double> dist(ns, std::numeric_limits<double>::infinity());
   if (!border_points.empty()) {
-    VertexCloud cloud{&border_points};
-    VertexTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+    PointsAdaptor cloud{border_points};
+    PointTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
     for (std::uint32_t v = 0; v < ns; ++v) {
       std::uint32_t idx = 0;
       double d2 = 0.0;
@@ -56,8 +56,8 @@ LineGraph join_border(const LineGraph& sharp_in, const LineGraph& border, const 
   for (const auto& [a, b] : border.edges()) g.add_edge(a + offset, b + offset);
   std::size_t count = 0;
   if (border.vertex_count() > 0) {
-    VertexCloud cloud{&border.position};
-    VertexTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+    PointsAdaptor cloud{border.position};
+    PointTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
     for (std::uint32_t p = 0; p < offset; ++p) {
       if (sharp.degree(p) != 1) continue;
       std::uint32_t idx = 0;

@@ -2,7 +2,7 @@
 // how sharply they meet, from the clusters of step 1 around it.
 #include "sharplines/html_view.hpp"
 
-#include <nanoflann.hpp>
+#include "core/point_tree.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,16 +11,6 @@
 
 namespace sharplines {
 namespace {
-
-struct PointsAdaptor {
-  std::span<const Vec3> pts;
-  std::size_t kdtree_get_point_count() const { return pts.size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t d) const { return pts[i][static_cast<int>(d)]; }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const { return false; }
-};
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>,
-                                                   PointsAdaptor, 3, std::uint32_t>;
 
 // Sampled vertices of a curve: enough to vote for its faces, few enough that a curve of
 // thousands of vertices costs no more than ~24 ball searches.
@@ -46,7 +36,7 @@ std::vector<CurveFacts> curve_facts(std::span<const Vec3> points, std::span<cons
   }
   if (cluster.size() != points.size() || points.size() < 2 || lines.curves.empty()) return out;
   PointsAdaptor adaptor{points};
-  KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  PointTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   tree.buildIndex();
   if (!(spacing > 0)) {
     // s unknown: the mean nearest-neighbour distance over an even sample of 2000 points, from
