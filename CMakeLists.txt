@@ -13,6 +13,9 @@ option(SHARPLINES_TESTS "Build the tests" ON)
 option(SHARPLINES_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
 option(SHARPLINES_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SHARPLINES_FUZZ "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
+# STEP output (detect/fit -o lines.step) with OpenCASCADE (Debian's libocct-*-dev): AUTO builds
+# it when OpenCASCADE is found, ON requires it, OFF leaves it out.
+set(SHARPLINES_STEP AUTO CACHE STRING "STEP output with OpenCASCADE: AUTO, ON or OFF")
 
 # Every dependency comes from Debian's packages (see README, "Dependencies").
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -51,6 +54,26 @@ sharplines_component(eval sharplines_io nanoflann::nanoflann)
 sharplines_component(pipeline sharplines_core nanoflann::nanoflann OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 sharplines_component(render sharplines_core PkgConfig::STB)
 
+# The optional STEP writer (src/step/), on OpenCASCADE's data-exchange toolkits.
+# Debian keeps OpenCASCADE's CMake files in a lower-case folder find_package does not search, and
+# its DataExchange targets name Visualization and ApplicationFramework ones (installed with it).
+if(NOT SHARPLINES_STEP STREQUAL "OFF")
+  set(occt_hints HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/opencascade /usr/lib/cmake/opencascade)
+  if(SHARPLINES_STEP STREQUAL "ON")
+    find_package(OpenCASCADE REQUIRED COMPONENTS FoundationClasses ModelingData ModelingAlgorithms Visualization ApplicationFramework DataExchange ${occt_hints})
+  else()
+    find_package(OpenCASCADE QUIET COMPONENTS FoundationClasses ModelingData ModelingAlgorithms Visualization ApplicationFramework DataExchange ${occt_hints})
+  endif()
+endif()
+if(OpenCASCADE_FOUND)
+  message(STATUS "STEP output: on (OpenCASCADE ${OpenCASCADE_VERSION})")
+  sharplines_component(step sharplines_io)
+  target_include_directories(sharplines_step SYSTEM PUBLIC ${OpenCASCADE_INCLUDE_DIR})
+  target_link_libraries(sharplines_step PUBLIC TKernel TKMath TKG3d TKBRep TKTopAlgo TKXSBase TKSTEP)
+else()
+  message(STATUS "STEP output: off (OpenCASCADE not found; Debian: libocct-data-exchange-dev)")
+endif()
+
 add_library(sharplines INTERFACE)
 target_link_libraries(sharplines INTERFACE sharplines_core sharplines_io sharplines_synth sharplines_eval sharplines_pipeline sharplines_render)
 
@@ -58,6 +81,10 @@ file(GLOB app_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp)
 add_executable(sharplines_cli ${app_srcs})
 set_target_properties(sharplines_cli PROPERTIES OUTPUT_NAME sharplines)
 target_link_libraries(sharplines_cli PRIVATE sharplines CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(TARGET sharplines_step)
+  target_link_libraries(sharplines_cli PRIVATE sharplines_step)
+  target_compile_definitions(sharplines_cli PRIVATE SHARPLINES_HAVE_STEP)
+endif()
 
 if(SHARPLINES_TESTS)
   enable_testing()

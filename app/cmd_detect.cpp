@@ -1,4 +1,5 @@
 // `sharplines detect`: the whole method, from a point file to closed feature lines.
+#include "cad_output.hpp"
 #include "commands.hpp"
 #include "progress_line.hpp"
 #include "graph_options.hpp"
@@ -33,6 +34,7 @@ struct DetectOptions {
   bool stats = false, strict = false, quiet = false, force = false;
   std::uint64_t max_points = ReadOptions{}.max_points;
   Params params;
+  FitOptions fit;  // -o .dxf/.step and --fit-report: the fitted CAD network (cad_output.hpp)
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -68,7 +70,9 @@ void run(const DetectOptions& o) {
   params.validate();
   // Refuse unusable outputs before the work, not after it.
   OutputSet outputs({o.input}, parse_precision(o.precision));
-  outputs.add_file(o.output, {".obj", ".ply", ".vtp"});
+  outputs.add_file(o.output, {".obj", ".ply", ".vtp", ".dxf", ".step", ".stp"});
+  if (!o.fit.report.empty()) outputs.add_file(o.fit.report, {".json"});
+  check_fit_outputs(o.output, o.fit);
   if (!o.report.empty()) outputs.add_file(o.report, {".json"});
   if (!o.labels.empty()) outputs.add_file(o.labels, {".ply"});
   if (!o.stages_dir.empty()) outputs.add_folder(o.stages_dir);
@@ -104,10 +108,21 @@ void run(const DetectOptions& o) {
   if (!o.stages_dir.empty()) write_stage_graphs(o.stages_dir, result, report, o.output, outputs);
   if (!o.labels.empty()) write_points_ply(o.labels, cloud, segmentation_attributes(result.step1), outputs.options());
   if (!o.render.empty()) write_pipeline_sheet(o.render, cloud, result, report, outputs.staged());
-  write_curves(o.output, result.curves, outputs.options());
+  const bool fitting = is_cad_file(o.output) || !o.fit.report.empty();
+  FitResult fit;
+  if (fitting) {
+    FitParams fp;
+    fp.tolerance = detect_fit_tolerance(o.fit, result.curves, report.measure.s, report.measure.noise);
+    if (fp.tolerance > 0) fit = fit_curves(result.curves, fp);
+  }
+  if (is_cad_file(o.output)) write_cad(o.output, fit, outputs);
+  else write_curves(o.output, result.curves, outputs.options());
+  if (!o.fit.report.empty()) write_text_file(o.fit.report, fit_report_json(fit) + "\n", &outputs.staged());
   report.timings.write = seconds_since(t);
   report.timings.total = seconds_since(t0);
-  if (!o.report.empty()) write_text_file(o.report, report.to_json() + "\n", &outputs.staged());
+  if (!o.report.empty())
+    write_text_file(o.report, (fitting ? report_with_fit(report.to_json(), fit) : report.to_json()) + "\n",
+                    &outputs.staged());
   outputs.commit();
 
   if (o.stats) print_stats(report);
@@ -116,6 +131,7 @@ void run(const DetectOptions& o) {
                 "length %.6g, %.2f s\n",
                 o.input.c_str(), report.input_points, report.lines.curves, report.lines.closed_loops,
                 report.lines.endpoints, report.lines.junctions, report.lines.length, report.timings.total);
+  if (!o.quiet && fitting) std::printf("%s: %s\n", o.input.c_str(), fit_summary(fit).c_str());
 }
 
 }  // namespace
@@ -125,7 +141,7 @@ void add_detect(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("detect", "Find the closed sharp feature lines of a point cloud");
   cmd->add_option("input", o->input, "Point file (.ply .xyz .txt .csv .asc .pts .xyzn .xyzrgb .pcd .obj)")->required();
   cmd->add_option("--format", o->format, "Read the input as this format whatever its extension (ply, xyz, pcd, obj, ...)");
-  cmd->add_option("-o,--output", o->output, "Lines file to write (.obj, .ply or .vtp)")->required();
+  cmd->add_option("-o,--output", o->output, "Lines file to write (.obj, .ply or .vtp), or the lines fitted as CAD curves (.dxf, .step)")->required();
   cmd->add_option("--report", o->report, "Write a JSON report of the run");
   cmd->add_option("--labels", o->labels, "Write the segmented points (.ply: cluster, small, normal, colour)");
   cmd->add_option("--stages", o->stages_dir, "Write each graph of the pipeline as a lines file into this folder (created if missing)");
@@ -140,6 +156,7 @@ void add_detect(CLI::App& app) {
   add_force_option(cmd, o->force);
   add_step1_options(cmd, o->params);
   add_graph_options(cmd, o->params, o->smooth);
+  add_fit_options(cmd, o->fit);
   cmd->callback([o] { run(*o); });
 }
 

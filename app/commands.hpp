@@ -13,5 +13,6 @@ void add_eval(CLI::App& app);
 void add_segment(CLI::App& app);
 void add_detect(CLI::App& app);
 void add_render(CLI::App& app);
+void add_fit(CLI::App& app);
 
 }  // namespace sharplines::app

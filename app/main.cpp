@@ -104,6 +104,7 @@ int main(int argc, char** argv) {
   sharplines::app::add_segment(app);
   sharplines::app::add_detect(app);
   sharplines::app::add_render(app);
+  sharplines::app::add_fit(app);
   exit_cleanly_on_interrupt();
   const auto subcommands = app.get_subcommands([](const CLI::App*) { return true; });
   const auto is_command = [&](const char* w) {
