@@ -32,7 +32,7 @@ bool is_step(const std::filesystem::path& p) {
 void add_fit_options(CLI::App* cmd, FitOptions& o) {
   cmd->add_option("--fit-tolerance", o.tolerance,
                   "Largest distance of a fitted line, arc or spline from the polyline, in the lines' unit "
-                  "(default: 1 s + 2 noise; README, CAD exchange)");
+                  "(default: 3 s + 2 noise; README, CAD exchange)");
   cmd->add_option("--fit-report", o.report, "Write the fitted primitives as JSON (types, deviations, parameters)");
 }
 

@@ -19,6 +19,9 @@ struct FitParams {
   double tolerance = 0.0;
   // Control points a spline may have at most (a spline needing more is split in two).
   int max_spline_controls = 64;
+  // Move each junction of 3 or more curves to the least-squares meeting point of the lines
+  // its curves make beyond 3 tolerances from it, dropping their vertices nearer than that.
+  bool relocate_junctions = true;
 };
 
 enum class PrimitiveKind : std::uint8_t { line = 0, arc = 1, circle = 2, spline = 3 };
@@ -65,15 +68,16 @@ struct FitResult {
   std::size_t primitive_count(PrimitiveKind kind) const;
 };
 
-// The default tolerance, and the rule behind it (said in README, "CAD exchange"): the
-// polyline of a detected line wanders about its edge by a fraction of s and by the noise, so
-// a primitive may leave it by 1 s + 2 noise. With only a line file: its spacing s when it
-// records one (1 s), else half the median length of its polyline segments.
+// The default tolerance, and the rule behind it (README, "CAD exchange"): detect's lines lie
+// within about 3 s of the true edges (Hausdorff 3.1 s on the cube; eval), noise adds to it,
+// so a primitive may leave the polyline by 3 s + 2 noise. With only a line file: 3 s when
+// it records its spacing s, else twice the median length of its polyline segments (detect
+// places vertices about 1.7 s apart: about 3.4 s).
 //
 // Inputs:  curves  the lines (their spacing, their segment lengths)
 //          s       the cloud's spacing (Report::measure.s), 0 when unknown
 //          noise   the measured noise (Report::measure.noise), in the same unit
-// Output:  the tolerance, > 0 unless the curves have no segment of non-zero length
+// Output:  the tolerance, > 0 unless s = 0 and the curves have no segment of non-zero length
 double fit_tolerance(const Curves& curves, double s = 0.0, double noise = 0.0);
 
 // Fits the curve network. Curves are first split at every vertex where other than two

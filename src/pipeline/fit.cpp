@@ -498,6 +498,32 @@ std::pair<std::vector<Piece>, std::size_t> cover_closed(const Chain& p, const Fi
   return {best, best_start};
 }
 
+
+// The line a run makes near one of its ends: PCA over the vertices between `skip` and
+// `reach` (arc length) from that end. False when fewer than 3 vertices lie there.
+bool end_line(const std::vector<Vec3>& where, const std::vector<std::uint32_t>& v, bool from_back, double skip,
+              double reach_len, Vec3& centre, Vec3& direction) {
+  std::vector<Vec3> zone;
+  double len = 0.0;
+  const std::size_t n = v.size();
+  for (std::size_t k = 1; k < n; ++k) {
+    const Vec3& a = where[v[from_back ? n - k : k - 1]];
+    const Vec3& b = where[v[from_back ? n - 1 - k : k]];
+    len += (b - a).norm();
+    if (len > reach_len) break;
+    if (len >= skip) zone.push_back(b);
+  }
+  if (zone.size() < 3) return false;
+  centre = Vec3::Zero();
+  for (const Vec3& p : zone) centre += p;
+  centre /= static_cast<double>(zone.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const Vec3& p : zone) cov += (p - centre) * (p - centre).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  direction = eig.eigenvectors().col(2);
+  return true;
+}
+
 }  // namespace
 
 const char* to_string(PrimitiveKind kind) {
@@ -524,8 +550,8 @@ std::size_t FitResult::primitive_count(PrimitiveKind kind) const {
 }
 
 double fit_tolerance(const Curves& curves, double s, double noise) {
-  if (s > 0) return s + 2.0 * std::max(0.0, noise);
-  if (curves.spacing > 0) return curves.spacing;
+  if (s > 0) return 3.0 * s + 2.0 * std::max(0.0, noise);
+  if (curves.spacing > 0) return 3.0 * curves.spacing;
   std::vector<double> lengths;
   for (const Curve& c : curves.curves) {
     const std::size_t n = c.vertices.size();
@@ -536,7 +562,7 @@ double fit_tolerance(const Curves& curves, double s, double noise) {
   }
   if (lengths.empty()) return 0.0;
   std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
-  return 0.5 * lengths[lengths.size() / 2];
+  return 2.0 * lengths[lengths.size() / 2];
 }
 
 FitResult fit_curves(const Curves& curves, const FitParams& params) {
@@ -601,6 +627,56 @@ FitResult fit_curves(const Curves& curves, const FitParams& params) {
         cur = {v[k]};
       }
     }
+  }
+  // Junctions where three or more curves meet: the method places them a few s off the
+  // corner, and each curve bends towards them over its last few vertices (a hook the cube's
+  // edges show, 2 to 4 s). Each junction moves to the point nearest (least squares) the lines
+  // its curves make just beyond the hook, and the hook's vertices (within `skip` of the end)
+  // are dropped, so that a straight edge stays one line.
+  if (params.relocate_junctions) {
+    const double skip = 3.0 * params.tolerance, reach_len = 15.0 * params.tolerance;
+    std::vector<Eigen::Matrix3d> normal(where.size(), Eigen::Matrix3d::Zero());
+    std::vector<Vec3> rhs(where.size(), Vec3::Zero());
+    std::vector<int> lines(where.size(), 0);
+    for (const Run& r : runs) {
+      if (r.loop) continue;
+      for (bool back : {false, true}) {
+        const std::uint32_t j = back ? r.v.back() : r.v.front();
+        if (degree_of[j] < 3) continue;
+        Vec3 c, d;
+        if (!end_line(where, r.v, back, skip, reach_len, c, d)) continue;
+        const Eigen::Matrix3d proj = Eigen::Matrix3d::Identity() - d * d.transpose();
+        normal[j] += proj;
+        rhs[j] += proj * c;
+        ++lines[j];
+      }
+    }
+    std::vector<Vec3> moved = where;
+    std::vector<bool> did_move(where.size(), false);
+    for (std::size_t j = 0; j < where.size(); ++j) {
+      if (lines[j] < 2) continue;
+      const double w = 1e-3;  // keeps the point where it was along directions no line fixes
+      const Vec3 x = (normal[j] + w * Eigen::Matrix3d::Identity()).ldlt().solve(rhs[j] + w * where[j]);
+      if (x.allFinite() && (x - where[j]).norm() < 10.0 * params.tolerance) moved[j] = x, did_move[j] = true;
+    }
+    for (Run& r : runs) {
+      if (r.loop) continue;
+      std::vector<std::uint32_t>& v = r.v;
+      // Arc length of every vertex from each end, on the positions as detected.
+      std::vector<double> from_front(v.size(), 0.0);
+      for (std::size_t k = 1; k < v.size(); ++k) from_front[k] = from_front[k - 1] + (where[v[k]] - where[v[k - 1]]).norm();
+      const double total = from_front.back();
+      if (total < 4.0 * skip) continue;  // too short to tell a hook from the curve
+      std::vector<std::uint32_t> kept{v.front()};
+      for (std::size_t k = 1; k + 1 < v.size(); ++k) {
+        const bool near_front = did_move[v.front()] && from_front[k] < skip;
+        const bool near_back = did_move[v.back()] && total - from_front[k] < skip;
+        if (!near_front && !near_back) kept.push_back(v[k]);
+      }
+      kept.push_back(v.back());
+      v = std::move(kept);
+    }
+    where = std::move(moved);
   }
   FitResult out;
   out.tolerance = params.tolerance;
