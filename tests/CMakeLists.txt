@@ -9,6 +9,11 @@ foreach(component ${components})
   if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${component} OR component STREQUAL "data")
     continue()
   endif()
+  # tests/step/ reads STEP back with OpenCASCADE: only with the optional component.
+  if(component STREQUAL "step" AND NOT TARGET sharplines_step)
+    message(STATUS "tests/step not built: no OpenCASCADE (STEP output off)")
+    continue()
+  endif()
   file(GLOB test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/test_*.cpp)
   foreach(src ${test_srcs})
     get_filename_component(name ${src} NAME_WE)
@@ -20,6 +25,12 @@ foreach(component ${components})
     else()
       target_link_libraries(${name} PRIVATE sharplines_${component} sharplines_synth GTest::gtest_main)
       add_dependencies(${name} sharplines_cli)  # a few (render) also run the tool
+    endif()
+    if(component STREQUAL "step")
+      target_link_libraries(${name} PRIVATE sharplines_pipeline)
+    endif()
+    if(TARGET sharplines_step)
+      target_compile_definitions(${name} PRIVATE SHARPLINES_HAVE_STEP)  # the tool writes STEP
     endif()
     target_compile_definitions(${name} PRIVATE
       SHARPLINES_CLI="$<TARGET_FILE:sharplines_cli>"
