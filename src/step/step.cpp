@@ -100,6 +100,7 @@ std::string step_text(const FitResult& r, const std::string& file) {
     STEPControl_Writer writer;
     Interface_Static::SetCVal("write.step.schema", "AP214IS");
     Interface_Static::SetCVal("write.step.product.name", "sharplines feature lines");
+    Interface_Static::SetIVal("write.step.assembly", 0);  // one product, not one per wire
     const IFSelect_ReturnStatus transferred = writer.Transfer(compound, STEPControl_AsIs);
     // OpenCASCADE 7.6 writes only to a named file: a private temporary one, read back.
     static std::atomic<unsigned> counter{0};
