@@ -4,7 +4,11 @@
 set -euo pipefail
 packages=(g++ cmake make pkg-config libeigen3-dev libnanoflann-dev libcli11-dev nlohmann-json3-dev
           libstb-dev liblzf-dev libgtest-dev libbenchmark-dev libomp-dev
-          clang libclang-rt-14-dev)  # clang: the libFuzzer targets (scripts/fuzz.sh)
+          clang libclang-rt-14-dev  # clang: the libFuzzer targets (scripts/fuzz.sh)
+          # STEP output (optional component sharplines_step) and its tests; libtbb-dev: the
+          # library file OpenCASCADE's CMake targets name; python3-ezdxf: the DXF read back
+          libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
+          libocct-data-exchange-dev libtbb-dev python3-ezdxf)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

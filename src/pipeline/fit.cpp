@@ -82,6 +82,25 @@ Vec3 plane_normal(const Chain& p, std::size_t i, std::size_t j) {
   return eig.eigenvectors().col(0);
 }
 
+// Between its vertices too, the arc must stay within tol of the polyline: the vertices'
+// angles must advance along the arc, and the arc's point halfway between two consecutive
+// ones must lie within tol of the segment joining them (sparse vertices cannot hide a bulge).
+bool between_vertices_ok(const Circle& c, const Chain& p, std::size_t i, std::size_t j, double tol) {
+  double previous = 0.0;
+  for (std::size_t k = i; k < j; ++k) {
+    double next = k + 1 == j ? c.sweep : angle_of(c, p[k + 1]);
+    if (next > 0.5 * (c.sweep + two_pi)) next -= two_pi;  // just before the start
+    next = std::clamp(next, 0.0, c.sweep);
+    if (next < previous - tol / c.radius) return false;  // the polyline runs back
+    const double mid = 0.5 * (previous + next);
+    const Vec3 e2 = c.normal.cross(c.e1);
+    const Vec3 q = c.centre + c.radius * (std::cos(mid) * c.e1 + std::sin(mid) * e2);
+    if (segment_distance(p[k], p[k + 1], q) > tol) return false;
+    previous = next;
+  }
+  return true;
+}
+
 // The arc through p[i] and p[j] (exactly) closest to the vertices between, in the plane
 // through both nearest the vertices' best-fit plane.
 std::optional<std::pair<Circle, Deviation>> fit_arc(const Chain& p, std::size_t i, std::size_t j, double tol) {
@@ -142,6 +161,7 @@ std::optional<std::pair<Circle, Deviation>> fit_arc(const Chain& p, std::size_t 
     if (d > tol) return std::nullopt;
     dev.add(d);
   }
+  if (!between_vertices_ok(c, p, i, j, tol)) return std::nullopt;
   return std::make_pair(c, dev);
 }
 
@@ -200,6 +220,7 @@ std::optional<std::pair<Circle, Deviation>> fit_circle(const Chain& p, double to
     if (d > tol) return std::nullopt;
     dev.add(d);
   }
+  if (!between_vertices_ok(c, p, 0, n, tol)) return std::nullopt;
   return std::make_pair(c, dev);
 }
 
@@ -328,6 +349,12 @@ std::optional<Spline> fit_spline(const Chain& q, std::size_t i, std::size_t j, i
     const double d = (spline_point(s.controls, s.knots, u[k]) - q[i + k]).norm();
     if (d > tol) return std::nullopt;
     s.dev.add(d);
+  }
+  // Between the vertices too: no overshoot beyond tol of the segment joining two of them.
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    if (u[k + 1] < u[k]) return std::nullopt;
+    const Vec3 mid = spline_point(s.controls, s.knots, 0.5 * (u[k] + u[k + 1]));
+    if (segment_distance(q[i + k], q[i + k + 1], mid) > tol) return std::nullopt;
   }
   return s;
 }
