@@ -82,9 +82,9 @@ Vec3 plane_normal(const Chain& p, std::size_t i, std::size_t j) {
   return eig.eigenvectors().col(0);
 }
 
-// Between its vertices too, the arc must stay within tol of the polyline: the vertices'
-// angles must advance along the arc, and the arc's point halfway between two consecutive
-// ones must lie within tol of the segment joining them (sparse vertices cannot hide a bulge).
+// Between its vertices too, the arc must follow the polyline: the vertices' angles must
+// advance along it, and its point halfway between two consecutive ones must lie within tol
+// (plus the sagitta over that step) of the segment joining them.
 bool between_vertices_ok(const Circle& c, const Chain& p, std::size_t i, std::size_t j, double tol) {
   double previous = 0.0;
   for (std::size_t k = i; k < j; ++k) {
@@ -95,7 +95,9 @@ bool between_vertices_ok(const Circle& c, const Chain& p, std::size_t i, std::si
     const double mid = 0.5 * (previous + next);
     const Vec3 e2 = c.normal.cross(c.e1);
     const Vec3 q = c.centre + c.radius * (std::cos(mid) * c.e1 + std::sin(mid) * e2);
-    if (segment_distance(p[k], p[k + 1], q) > tol) return false;
+    // A sampled arc's chord is its sagitta away from it: allowed on top of tol.
+    const double sagitta = c.radius * (1.0 - std::cos(0.5 * (next - previous)));
+    if (segment_distance(p[k], p[k + 1], q) > tol + sagitta) return false;
     previous = next;
   }
   return true;
@@ -155,6 +157,11 @@ std::optional<std::pair<Circle, Deviation>> fit_arc(const Chain& p, std::size_t 
   }
   if (!(end > 1e-9 && end < two_pi - 1e-9)) return std::nullopt;
   c.sweep = end;
+  // An arc much longer than the polyline goes the long way round (a polyline that turns back
+  // at its start, as near a moved junction, invites one through its first vertices).
+  double path = 0.0;
+  for (std::size_t k = i; k < j; ++k) path += (p[k + 1] - p[k]).norm();
+  if (c.radius * c.sweep > 1.5 * path + 2.0 * tol) return std::nullopt;
   Deviation dev;
   for (std::size_t k = i + 1; k < j; ++k) {
     const double d = circle_distance(c, p[k], a, b);
@@ -350,11 +357,14 @@ std::optional<Spline> fit_spline(const Chain& q, std::size_t i, std::size_t j, i
     if (d > tol) return std::nullopt;
     s.dev.add(d);
   }
-  // Between the vertices too: no overshoot beyond tol of the segment joining two of them.
+  // Between the vertices too: no overshoot beyond tol of the segment joining two of them,
+  // plus an eighth of its length (the sagitta of a 60 degree arc over it), as sparse
+  // vertices on a curve need (the lever's polylines let a spline bulge by 240 s without it).
   for (std::size_t k = 0; k + 1 < n; ++k) {
     if (u[k + 1] < u[k]) return std::nullopt;
     const Vec3 mid = spline_point(s.controls, s.knots, 0.5 * (u[k] + u[k + 1]));
-    if (segment_distance(q[i + k], q[i + k + 1], mid) > tol) return std::nullopt;
+    const double chord = (q[i + k + 1] - q[i + k]).norm();
+    if (segment_distance(q[i + k], q[i + k + 1], mid) > tol + 0.125 * chord) return std::nullopt;
   }
   return s;
 }
