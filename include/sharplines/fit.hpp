@@ -83,13 +83,16 @@ double fit_tolerance(const Curves& curves, double s = 0.0, double noise = 0.0);
 // Fits the curve network. Curves are first split at every vertex where other than two
 // curve segments meet (junctions and free ends: vertices of degree != 2 over all the curves,
 // vertices at the same position being one vertex); a closed curve through a junction
-// becomes an open one from it. Each piece is then covered greedily, from its start, by the
-// line or arc that reaches furthest within the tolerance (a line when both reach as far;
-// greedy reach gives the fewest primitives when any part of a piece that fits also fits);
-// a closed loop within the tolerance of one circle is that circle; runs of primitives that
-// one cubic spline covers with fewer free points (line 1, arc 2, spline its controls less
-// one) become that spline. Primitives end at polyline vertices, so junctions stay exact and
-// are one point for all the curves that meet there. Deterministic.
+// becomes an open one from it. Junctions of 3 or more curves are moved to where their curves'
+// lines meet (FitParams::relocate_junctions). Each piece is then covered greedily, from its
+// start, by the line or arc that reaches furthest within the tolerance (a line when both
+// reach as far; greedy reach gives the fewest primitives when any part of a piece that fits
+// also fits); a closed loop within the tolerance of one circle is that circle (else the
+// loop's cover from the best of a few starts); runs of primitives that one cubic spline
+// covers with fewer free points (line 1, arc 2, spline its controls less one) become that
+// spline. An arc or spline must also follow the polyline between its vertices (no bulge, no
+// long way round). Primitives end at polyline vertices (or moved junctions), so junctions are
+// one point for all the curves that meet there. Deterministic (one thread).
 //
 // Inputs:  curves  lines as from detect or a line file (ambiguous curves included as any other)
 //          params  tolerance > 0
