@@ -59,9 +59,9 @@ void write_cad(const std::filesystem::path& path, const FitResult& result, Outpu
 #endif
 }
 
-std::string report_with_fit(const std::string& report_json, const FitResult& result) {
+std::string report_with_fit(const std::string& report_json, const FitResult& result, double spacing) {
   nlohmann::json j = nlohmann::json::parse(report_json);
-  j["fit"] = nlohmann::json::parse(fit_report_json(result));
+  j["fit"] = nlohmann::json::parse(fit_report_json(result, 2, spacing));
   return j.dump(2);
 }
 

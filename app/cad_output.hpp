@@ -28,7 +28,7 @@ void check_fit_outputs(const std::filesystem::path& output, const FitOptions& o)
 // Writes DXF or STEP (staged in `outputs`).
 void write_cad(const std::filesystem::path& path, const FitResult& result, OutputSet& outputs);
 // detect's report JSON with the fit added under "fit" (what --fit-report holds).
-std::string report_with_fit(const std::string& report_json, const FitResult& result);
+std::string report_with_fit(const std::string& report_json, const FitResult& result, double spacing);
 // The tolerance detect fits with: --fit-tolerance, else 3 s + 2 noise from the measure.
 double detect_fit_tolerance(const FitOptions& o, const Curves& curves, double s, double noise);
 // "fit: 12 primitives (12 lines, ...), tolerance T, max deviation D" for stdout.

@@ -117,11 +117,12 @@ void run(const DetectOptions& o) {
   }
   if (is_cad_file(o.output)) write_cad(o.output, fit, outputs);
   else write_curves(o.output, result.curves, outputs.options());
-  if (!o.fit.report.empty()) write_text_file(o.fit.report, fit_report_json(fit) + "\n", &outputs.staged());
+  if (!o.fit.report.empty())
+    write_text_file(o.fit.report, fit_report_json(fit, 2, report.measure.s) + "\n", &outputs.staged());
   report.timings.write = seconds_since(t);
   report.timings.total = seconds_since(t0);
   if (!o.report.empty())
-    write_text_file(o.report, (fitting ? report_with_fit(report.to_json(), fit) : report.to_json()) + "\n",
+    write_text_file(o.report, (fitting ? report_with_fit(report.to_json(), fit, report.measure.s) : report.to_json()) + "\n",
                     &outputs.staged());
   outputs.commit();
 

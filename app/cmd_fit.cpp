@@ -35,7 +35,7 @@ void run(const Options& o) {
   const FitResult fit = fit_curves(curves, params);
   if (is_cad_file(o.output)) write_cad(o.output, fit, outputs);
   else write_curves(o.output, sample_fit(fit, params.tolerance, curves.spacing), outputs.options());
-  if (!o.fit.report.empty()) write_text_file(o.fit.report, fit_report_json(fit) + "\n", &outputs.staged());
+  if (!o.fit.report.empty()) write_text_file(o.fit.report, fit_report_json(fit, 2, curves.spacing) + "\n", &outputs.staged());
   outputs.commit();
   if (!o.quiet) std::printf("%s: %s\n", o.input.c_str(), fit_summary(fit).c_str());
 }

@@ -111,7 +111,8 @@ Vec3 point_at(const Primitive& primitive, const std::vector<Vec3>& points, doubl
 Curves sample_fit(const FitResult& result, double step, double spacing = 0.0);
 
 // The fitted network as JSON: tolerance, counts per kind, and per curve its primitive kinds,
-// deviations and every primitive's parameters (the --fit-report file).
-std::string fit_report_json(const FitResult& result, int indent = 2);
+// deviations and every primitive's parameters (the --fit-report file). With spacing s > 0,
+// also the tolerance and the largest deviation in s (tolerance_s, max_deviation_s).
+std::string fit_report_json(const FitResult& result, int indent = 2, double spacing = 0.0);
 
 }  // namespace sharplines

@@ -12,7 +12,7 @@ nlohmann::json vec(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), 
 
 }  // namespace
 
-std::string fit_report_json(const FitResult& r, int indent) {
+std::string fit_report_json(const FitResult& r, int indent, double spacing) {
   nlohmann::json j;
   j["tolerance"] = r.tolerance;
   j["seconds"] = r.seconds;
@@ -63,6 +63,11 @@ std::string fit_report_json(const FitResult& r, int indent) {
     curves.push_back(std::move(jc));
   }
   j["max_deviation"] = max_dev;
+  if (spacing > 0) {
+    j["spacing"] = spacing;
+    j["tolerance_s"] = r.tolerance / spacing;
+    j["max_deviation_s"] = max_dev / spacing;
+  }
   j["curve_list"] = std::move(curves);
   return j.dump(indent);
 }

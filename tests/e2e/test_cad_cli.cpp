@@ -71,6 +71,7 @@ TEST(CadCli, CubeDetectedToDxfIsTwelveLinesSharingEightCorners) {
   EXPECT_NEAR(fit["tolerance"].get<double>(),
               3 * report["measure"]["s"].get<double>() + 2 * report["measure"]["noise"].get<double>(), 1e-12);
   for (const auto& c : fit["curve_list"]) EXPECT_LE(c["max_deviation"].get<double>(), fit["tolerance"].get<double>());
+  EXPECT_NEAR(fit["tolerance_s"].get<double>(), fit["tolerance"].get<double>() / report["measure"]["s"].get<double>(), 1e-12);
 }
 
 TEST(CadCli, CylindersCapsAreCirclesAndTheirIntersectionClosedSplines) {
