@@ -656,11 +656,9 @@ FitResult fit_curves(const Curves& curves, const FitParams& params) {
     for (std::size_t k = 1; k < v.size(); ++k) {
       cur.push_back(v[k]);
       if ((degree_of[v[k]] != 2 || k + 1 == v.size()) && cur.size() >= 2) {
-        const bool loop = cur.front() == cur.back();
-        if (loop) cur.pop_back();
-        // A run from a junction back to itself is a loop that must start there.
+        // A run from a junction back to itself stays open (starting and ending there): its
+        // primitives then end at that one shared point.
         runs.push_back({cur, false, w.kind, w.source});
-        if (loop) runs.back().v.push_back(cur.front());
         cur = {v[k]};
       }
     }

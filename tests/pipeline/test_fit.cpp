@@ -305,3 +305,26 @@ TEST(Fit, SampledNetworkKeepsTheSharedPoints) {
   EXPECT_TRUE(c.curves[0].closed);
   EXPECT_NEAR(c.length(), 2 * pi, 1e-3);
 }
+
+TEST(Fit, LoopThroughAJunctionStartsAndEndsAtIt) {
+  // A square loop whose corner (0, 0, 0) is also the end of a stick going down in z.
+  std::vector<Vec3> pts;
+  const Vec3 corner[4] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  for (int s = 0; s < 4; ++s)
+    for (int k = 0; k < 10; ++k) pts.push_back(corner[s] + (corner[(s + 1) % 4] - corner[s]) * k / 10.0);
+  Builder b;
+  b.loop(pts);
+  const std::uint32_t j = b.c.curves[0].vertices[0];
+  const std::uint32_t end = b.add(Vec3(0, 0, -1));
+  b.segment(j, end, 10);
+  const FitResult r = fit(b.c, 0.01);
+  ASSERT_EQ(r.curves.size(), 2u);
+  EXPECT_EQ(r.primitive_count(PrimitiveKind::line), 5u);
+  EXPECT_EQ(r.points.size(), 5u);
+  const FittedCurve& loop = r.curves[0];
+  EXPECT_TRUE(loop.closed);
+  EXPECT_EQ(loop.primitives.front().start, loop.primitives.back().end);
+  EXPECT_EQ(r.points[loop.primitives.front().start], Vec3::Zero());
+  EXPECT_EQ(r.curves[1].primitives.front().start, loop.primitives.front().start);  // one shared junction
+  expect_chained(r);
+}
