@@ -9,6 +9,9 @@ packages=(g++ cmake make pkg-config libeigen3-dev libnanoflann-dev libcli11-dev 
           # library file OpenCASCADE's CMake targets name; python3-ezdxf: the DXF read back
           libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
           libocct-data-exchange-dev libtbb-dev python3-ezdxf)
+# SHARPLINES_FREECAD=1: also FreeCAD (freecadcmd, headless), which a test opens the DXF and STEP
+# output with (skipped without it): about 175 packages, so only on request.
+if [ "${SHARPLINES_FREECAD:-0}" = 1 ]; then packages+=(freecad-python3); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

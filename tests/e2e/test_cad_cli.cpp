@@ -166,3 +166,44 @@ TEST(CadCli, FitRefusesBadInputWithExitTwoAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out.dxf"));
   EXPECT_EQ(run_cli("fit ok.obj -o out.dxf --quiet", dir).exit_code, 0);
 }
+
+// A tool people use, headless: FreeCAD's freecadcmd (Debian's freecad-python3, a large install:
+// scripts/install-deps.sh adds it with SHARPLINES_FREECAD=1) opens both files.
+TEST(CadCli, FreeCadOpensTheDxfAndTheStep) {
+  if (std::system("command -v freecadcmd > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "FreeCAD is not installed (freecadcmd; Debian's freecad-python3)";
+  TempDir dir;
+  for (const char* shape : {"cube", "cylinders"}) {
+    const std::string s = shape;
+    ASSERT_EQ(run_cli("generate " + s + " --points 20000 -o " + s + ".ply --gt gt.obj", dir).exit_code, 0);
+    ASSERT_EQ(run_cli("detect " + s + ".ply -o " + s + ".dxf --quiet", dir).exit_code, 0);
+    std::string step;
+#ifdef SHARPLINES_HAVE_STEP
+    ASSERT_EQ(run_cli("detect " + s + ".ply -o " + s + ".step --quiet", dir).exit_code, 0);
+    step = (dir / (s + ".step")).string();
+#endif
+    const std::string cmd = "cd '" + dir.path().string() + "' && FC_STEP='" + step + "' FC_DXF='" +
+                            (dir / (s + ".dxf")).string() + "' freecadcmd -c \"exec(open('" SHARPLINES_TEST_DATA
+                            "/freecad_read.py').read())\" > fc.out 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(dir / "fc.out");
+    const std::string out = slurp(dir / "fc.out");
+    const auto at = out.find("RESULT ");
+    ASSERT_NE(at, std::string::npos) << out;
+    const auto j = nlohmann::json::parse(out.substr(at + 7, out.find('\n', at) - at - 7));
+    const auto& dxf = j["dxf_edge_types"];
+    if (s == "cube") {
+      EXPECT_EQ(dxf.value("Line", 0), 12) << j.dump();
+      EXPECT_EQ(dxf.size(), 1u) << j.dump();
+    } else {
+      EXPECT_GE(dxf.value("Circle", 0), 2) << j.dump();
+      EXPECT_GE(dxf.value("BSplineCurve", 0), 1) << j.dump();
+    }
+#ifdef SHARPLINES_HAVE_STEP
+    if (s == "cube") {
+      EXPECT_EQ(j["step_edges"], 12) << j.dump();
+    } else {
+      EXPECT_EQ(j["step_edges"].get<int>(), dxf.value("Circle", 0) + dxf.value("BSplineCurve", 0)) << j.dump();
+    }
+#endif
+  }
+}
