@@ -46,8 +46,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 void write_stage_graphs(const std::filesystem::path& dir, const PipelineResult& result, const Report& report,
                         const std::filesystem::path& output, OutputSet& outputs) {
   for (std::size_t i = 0; i < result.stages.size(); ++i) {
-    const std::string name = output.stem().string() + "_" + std::to_string(i + 1) + "_" +
-                             report.stages[i].name + output.extension().string();
+    const std::string ext = is_cad_file(output) ? ".obj" : output.extension().string();  // graphs: lines files
+    const std::string name = output.stem().string() + "_" + std::to_string(i + 1) + "_" + report.stages[i].name + ext;
     outputs.check_not_input(dir / name);
     write_curves(dir / name, to_curves(result.stages[i], result.origin), outputs.options());
   }

@@ -135,6 +135,16 @@ TEST(CadCli, ArcOffTheXyPlaneKeepsItsEndPointsThroughItsExtrusion) {
   EXPECT_NEAR(ends[1][2].get<double>(), 3.0, 1e-9);
 }
 
+TEST(CadCli, DetectToDxfWritesItsStagesAsLineFiles) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate cube --points 5000 -o c.ply --gt gt.obj", dir).exit_code, 0);
+  const auto d = run_cli("detect c.ply -o c.dxf --stages st --quiet", dir);
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "c.dxf"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "st" / "c_1_G_all.obj"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "st" / "c_6_G_smooth.obj"));
+}
+
 TEST(CadCli, StepWithoutOpenCascadeIsAOneLineErrorAndNoOutput) {
   TempDir dir;
   ASSERT_EQ(run_cli("generate cube --points 5000 -o c.ply --gt gt.obj", dir).exit_code, 0);
