@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -60,8 +62,8 @@ void write_cad(const std::filesystem::path& path, const FitResult& result, Outpu
 }
 
 std::string report_with_fit(const std::string& report_json, const FitResult& result, double spacing) {
-  nlohmann::json j = nlohmann::json::parse(report_json);
-  j["fit"] = nlohmann::json::parse(fit_report_json(result, 2, spacing));
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(report_json);  // the report's key order kept
+  j["fit"] = nlohmann::ordered_json::parse(fit_report_json(result, 2, spacing));
   return j.dump(2);
 }
 
