@@ -5,6 +5,8 @@
 #include "sharplines/error.hpp"
 #ifdef SHARPLINES_HAVE_STEP
 #include "sharplines/step.hpp"
+
+#include <dlfcn.h>
 #endif
 
 #include <nlohmann/json.hpp>
@@ -29,6 +31,29 @@ bool is_step(const std::filesystem::path& p) {
   return e == ".step" || e == ".stp";
 }
 
+#ifdef SHARPLINES_HAVE_STEP
+using StepText = void (*)(const FitResult*, const char*, std::string*);
+
+// The STEP plugin (libsharplines_step.so beside the tool, else on the library path), loaded
+// once, when first needed; throws InputError naming `target` when it cannot be loaded.
+StepText step_plugin(const std::filesystem::path& target) {
+  static StepText fn = nullptr;
+  if (fn) return fn;
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  void* lib = ec ? nullptr : ::dlopen((self.parent_path() / "libsharplines_step.so").c_str(), RTLD_NOW | RTLD_LOCAL);
+  const char* first = lib ? nullptr : ::dlerror();
+  const std::string beside = first ? first : "";  // the reason the plugin beside the tool failed
+  if (!lib) lib = ::dlopen("libsharplines_step.so", RTLD_NOW | RTLD_LOCAL);
+  if (!lib)
+    throw InputError(target.string(), "STEP output needs OpenCASCADE: cannot load libsharplines_step.so (" +
+                                          (beside.empty() ? std::string(::dlerror()) : beside) + ")");
+  fn = reinterpret_cast<StepText>(::dlsym(lib, "sharplines_step_text"));
+  if (!fn) throw InputError(target.string(), "STEP output: libsharplines_step.so lacks sharplines_step_text");
+  return fn;
+}
+#endif
+
 }  // namespace
 
 void add_fit_options(CLI::App* cmd, FitOptions& o) {
@@ -48,14 +73,16 @@ void check_fit_outputs(const std::filesystem::path& output, const FitOptions& o)
     throw InputError(output.string(), "STEP output needs OpenCASCADE, which this sharplines was built without "
                                       "(install libocct-data-exchange-dev and rebuild; or write .dxf)");
 #else
-  (void)output;
+  if (is_step(output)) step_plugin(output);  // before the work: a missing plugin fails fast
 #endif
 }
 
 void write_cad(const std::filesystem::path& path, const FitResult& result, OutputSet& outputs) {
   if (!is_step(path)) return write_dxf(path, result, outputs.options());
 #ifdef SHARPLINES_HAVE_STEP
-  write_step(path, result, outputs.options());
+  std::string text;
+  step_plugin(path)(&result, path.string().c_str(), &text);
+  outputs.staged().write(path, text);
 #else
   throw InputError(path.string(), "STEP output needs OpenCASCADE");
 #endif

@@ -1,8 +1,8 @@
-// STEP output with OpenCASCADE (step.hpp): compiled only when CMake finds OpenCASCADE.
+// STEP output with OpenCASCADE (step.hpp): the plugin libsharplines_step.so, built only when
+// CMake finds OpenCASCADE.
 #include "sharplines/step.hpp"
 
 #include "sharplines/error.hpp"
-#include "sharplines/atomic_file.hpp"
 
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeVertex.hxx>
@@ -27,6 +27,7 @@
 #include <gp_Circ.hxx>
 
 #include <atomic>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <vector>
@@ -73,7 +74,9 @@ TopoDS_Edge make_edge(const Primitive& p, const std::vector<Vec3>& points, const
     BRepBuilderAPI_MakeEdge e(c, a, b, 0.0, p.sweep);
     if (e.IsDone()) return e.Edge();
   }
-  throw InputError(file, std::string("STEP: OpenCASCADE could not make an edge of a ") + to_string(p.kind));
+  static const char* const names[] = {"line", "arc", "circle", "spline"};
+  throw InputError(file, std::string("STEP: OpenCASCADE could not make an edge of a ") +
+                             names[static_cast<int>(p.kind)]);
 }
 
 }  // namespace
@@ -121,10 +124,8 @@ std::string step_text(const FitResult& r, const std::string& file) {
   }
 }
 
-void write_step(const std::filesystem::path& path, const FitResult& result, const WriteOptions& options) {
-  const std::string text = step_text(result, path.string());
-  if (options.staged) options.staged->write(path, text);
-  else write_file_atomically(path, text);
-}
-
 }  // namespace sharplines
+
+extern "C" void sharplines_step_text(const sharplines::FitResult* result, const char* file, std::string* out) {
+  *out = sharplines::step_text(*result, file);
+}

@@ -96,7 +96,7 @@ TEST(Step, CubeWireframeReadsBackAsTwelveEdgesOnEightPoints) {
   p.tolerance = 0.01;
   const FitResult fit = fit_curves(cube_wireframe(), p);
   TempDir dir;
-  write_step(dir / "cube.step", fit);
+  std::ofstream(dir / "cube.step") << step_text(fit, "cube.step");
   const Read r = read_step(dir / "cube.step");
   EXPECT_EQ(r.edges, 12);
   EXPECT_EQ(r.distinct_points, 8);
@@ -128,7 +128,7 @@ TEST(Step, ClosedLoopsReadBackAsClosedWires) {
   const FitResult fit = fit_curves(c, p);
   ASSERT_EQ(fit.primitive_count(), 5u);
   TempDir dir;
-  write_step(dir / "loops.step", fit);
+  std::ofstream(dir / "loops.step") << step_text(fit, "loops.step");
   const Read r = read_step(dir / "loops.step");
   EXPECT_EQ(r.edges, 5);
   EXPECT_EQ(r.distinct_points, 5);
