@@ -1,4 +1,5 @@
 // `sharplines detect`: the whole method, from a point file to closed feature lines.
+#include "cad_output.hpp"
 #include "commands.hpp"
 #include "progress_line.hpp"
 #include "labels.hpp"
@@ -36,6 +37,7 @@ struct DetectOptions {
   bool stats = false, strict = false, quiet = false, force = false;
   std::uint64_t max_points = ReadOptions{}.max_points;
   ParamOptions params;
+  FitOptions fit;  // -o .dxf/.step and --fit-report: the fitted CAD network (cad_output.hpp)
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -47,8 +49,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 void write_stage_graphs(const std::filesystem::path& dir, const PipelineResult& result,
                         const std::filesystem::path& output, OutputSet& outputs) {
   for (std::size_t i = 0; i < result.stages.size(); ++i) {
-    const std::string name = output.stem().string() + "_" + std::to_string(i + 1) + "_" +
-                             result.stages[i].name + output.extension().string();
+    const std::string ext = is_cad_file(output) ? ".obj" : output.extension().string();  // graphs: lines files
+    const std::string name = output.stem().string() + "_" + std::to_string(i + 1) + "_" + result.stages[i].name + ext;
     outputs.check_not_input(dir / name);
     write_curves(dir / name, to_curves(result.stages[i].graph(), result.origin), outputs.options());
   }
@@ -69,7 +71,9 @@ void run(const DetectOptions& o) {
   const Params params = o.params.resolve();
   // Refuse unusable outputs before the work, not after it.
   OutputSet outputs({o.input}, parse_precision(o.precision));
-  outputs.add_file(o.output, {".obj", ".ply", ".vtp"});
+  outputs.add_file(o.output, {".obj", ".ply", ".vtp", ".dxf", ".step", ".stp"});
+  if (!o.fit.report.empty()) outputs.add_file(o.fit.report, {".json"});
+  check_fit_outputs(o.output, o.fit);
   if (!o.report.empty()) outputs.add_file(o.report, {".json"});
   if (!o.labels.empty()) outputs.add_file(o.labels, {".ply"});
   if (!o.stages_dir.empty()) outputs.add_folder(o.stages_dir);
@@ -106,10 +110,22 @@ void run(const DetectOptions& o) {
   if (!o.stages_dir.empty()) write_stage_graphs(o.stages_dir, result, o.output, outputs);
   if (!o.labels.empty()) write_points_ply(o.labels, cloud, segmentation_attributes(result.labels), outputs.options());
   if (!o.render.empty()) write_pipeline_sheet(o.render, cloud, result, outputs.staged());
-  write_curves(o.output, result.curves, outputs.options());
+  const bool fitting = is_cad_file(o.output) || !o.fit.report.empty();
+  FitResult fit;
+  if (fitting) {
+    FitParams fp;
+    fp.tolerance = detect_fit_tolerance(o.fit, result.curves, report.measure.s, report.measure.noise);
+    if (fp.tolerance > 0) fit = fit_curves(result.curves, fp);
+  }
+  if (is_cad_file(o.output)) write_cad(o.output, fit, outputs);
+  else write_curves(o.output, result.curves, outputs.options());
+  if (!o.fit.report.empty())
+    write_text_file(o.fit.report, fit_report_json(fit, 2, report.measure.s) + "\n", &outputs.staged());
   report.timings.write = seconds_since(t);
   report.timings.total = seconds_since(t0);
-  if (!o.report.empty()) write_text_file(o.report, report.to_json() + "\n", &outputs.staged());
+  if (!o.report.empty())
+    write_text_file(o.report, (fitting ? report_with_fit(report.to_json(), fit, report.measure.s) : report.to_json()) + "\n",
+                    &outputs.staged());
   if (!o.html.empty()) write_html_view(o.html, cloud, result, report, outputs.staged());
   outputs.commit();
 
@@ -119,6 +135,7 @@ void run(const DetectOptions& o) {
                 "length %.6g, %.2f s\n",
                 o.input.c_str(), report.input_points, report.lines.curves, report.lines.closed_loops,
                 report.lines.endpoints, report.lines.junctions, report.lines.length, report.timings.total);
+  if (!o.quiet && fitting) std::printf("%s: %s\n", o.input.c_str(), fit_summary(fit).c_str());
 }
 
 }  // namespace
@@ -128,7 +145,7 @@ void add_detect(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("detect", "Find the closed sharp feature lines of a point cloud");
   cmd->add_option("input", o->input, "Point file (.ply .xyz .txt .csv .asc .pts .xyzn .xyzrgb .pcd .obj)")->required();
   cmd->add_option("--format", o->format, "Read the input as this format whatever its extension (ply, xyz, pcd, obj, ...)");
-  cmd->add_option("-o,--output", o->output, "Lines file to write (.obj, .ply or .vtp)")->required();
+  cmd->add_option("-o,--output", o->output, "Lines file to write (.obj, .ply or .vtp), or the lines fitted as CAD curves (.dxf, .step)")->required();
   cmd->add_option("--report", o->report, "Write a JSON report of the run");
   cmd->add_option("--labels", o->labels, "Write the segmented points (.ply: cluster, small, normal, colour)");
   cmd->add_option("--stages", o->stages_dir, "Write each graph of the pipeline as a lines file into this folder (created if missing)");
@@ -143,6 +160,7 @@ void add_detect(CLI::App& app) {
       ->capture_default_str();
   add_force_option(cmd, o->force);
   add_param_options(cmd, o->params, ParamScope::detect);
+  add_fit_options(cmd, o->fit);
   cmd->callback([o] { run(*o); });
 }
 

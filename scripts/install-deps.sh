@@ -5,7 +5,14 @@ set -euo pipefail
 packages=(g++ cmake make pkg-config libeigen3-dev libnanoflann-dev libcli11-dev nlohmann-json3-dev
           libstb-dev liblzf-dev libgtest-dev libbenchmark-dev libomp-dev
           clang libclang-rt-14-dev   # clang: the libFuzzer targets (scripts/fuzz.sh)
-          nodejs chromium)           # the viewer page: npm fetches three.js at build time; browser tests
+          nodejs chromium            # the viewer page: npm fetches three.js at build time; browser tests
+          # STEP output (optional component sharplines_step) and its tests; libtbb-dev: the
+          # library file OpenCASCADE's CMake targets name; python3-ezdxf: the DXF read back
+          libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
+          libocct-data-exchange-dev libtbb-dev python3-ezdxf)
+# SHARPLINES_FREECAD=1: also FreeCAD (freecadcmd, headless), which a test opens the DXF and STEP
+# output with (skipped without it): about 175 packages, so only on request.
+if [ "${SHARPLINES_FREECAD:-0}" = 1 ]; then packages+=(freecad-python3); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
