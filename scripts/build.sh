@@ -16,6 +16,9 @@ while [ $# -gt 0 ]; do
     *) break ;;
   esac
 done
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@" > build.log 2>&1 ||
+# ccache (Debian's, installed by install-deps.sh) when present: the build without STEP of CI
+# (scripts/test_without_step.sh) then recompiles only what differs.
+launcher=(); command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" "$@" > build.log 2>&1 ||
   { tail -40 build.log; echo "build.sh: configuring failed, whole log in $PWD/build.log" >&2; exit 1; }
 cmake --build build -j"$(nproc)" "${targets[@]}"
