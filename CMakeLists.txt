@@ -36,12 +36,21 @@ endif()
 
 # The library is built from one static component per folder of src/, so that each part of
 # the method (and its tests) builds on its own. `sharplines` is the whole library.
+# Installed (cmake --install), each is sharplines::<name> and the whole is sharplines::sharplines
+# (find_package(sharplines), cmake/sharplinesConfig.cmake.in). The warning and sanitizer flags
+# of sharplines_options reach this project's own targets only ($<BUILD_INTERFACE:...>): they are
+# not usage requirements of the library.
 function(sharplines_component name)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
   add_library(sharplines_${name} STATIC ${srcs})
-  target_include_directories(sharplines_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(sharplines_${name} PUBLIC sharplines_options Eigen3::Eigen ${ARGN})
+  add_library(sharplines::${name} ALIAS sharplines_${name})
+  set_target_properties(sharplines_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(sharplines_${name}
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(sharplines_${name} PUBLIC $<BUILD_INTERFACE:sharplines_options> Eigen3::Eigen ${ARGN})
 endfunction()
+include(GNUInstallDirs)
 
 sharplines_component(core nanoflann::nanoflann OpenMP::OpenMP_CXX)
 sharplines_component(io sharplines_core)
@@ -49,16 +58,34 @@ target_link_libraries(sharplines_io PRIVATE ${LZF_LIBRARY})
 sharplines_component(synth sharplines_core)
 sharplines_component(eval sharplines_io nanoflann::nanoflann)
 sharplines_component(pipeline sharplines_core nanoflann::nanoflann OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
-sharplines_component(render sharplines_core PkgConfig::STB nlohmann_json::nlohmann_json)
+# stb's imported target is pkg-config's, which an installed package cannot name: there the
+# render component asks for Debian's libstb by name.
+sharplines_component(render sharplines_core $<BUILD_INTERFACE:PkgConfig::STB> $<INSTALL_INTERFACE:stb> nlohmann_json::nlohmann_json)
 include(viewer/viewer.cmake)
 
 add_library(sharplines INTERFACE)
+add_library(sharplines::sharplines ALIAS sharplines)
 target_link_libraries(sharplines INTERFACE sharplines_core sharplines_io sharplines_synth sharplines_eval sharplines_pipeline sharplines_render)
+
+# The installed package: headers, the static components, the command-line tool, and the CMake
+# files find_package(sharplines) reads (examples/cpp builds against them; tests/package).
+include(CMakePackageConfigHelpers)
+install(TARGETS sharplines_core sharplines_io sharplines_synth sharplines_eval sharplines_pipeline sharplines_render sharplines
+        EXPORT sharplinesTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/sharplines DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT sharplinesTargets NAMESPACE sharplines:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sharplines)
+configure_package_config_file(cmake/sharplinesConfig.cmake.in ${CMAKE_BINARY_DIR}/sharplinesConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sharplines)
+# 0.x: a minor release may change the API (SameMinorVersion: 0.1 accepts 0.1.*, not 0.2).
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/sharplinesConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/sharplinesConfig.cmake ${CMAKE_BINARY_DIR}/sharplinesConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sharplines)
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp)
 add_executable(sharplines_cli ${app_srcs})
 set_target_properties(sharplines_cli PROPERTIES OUTPUT_NAME sharplines)
 target_link_libraries(sharplines_cli PRIVATE sharplines CLI11::CLI11 nlohmann_json::nlohmann_json)
+install(TARGETS sharplines_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(SHARPLINES_TESTS)
   enable_testing()

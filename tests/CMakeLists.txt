@@ -43,3 +43,14 @@ endforeach()
 add_test(NAME browser.view_cube
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh $<TARGET_FILE:sharplines_cli> ${CMAKE_CURRENT_BINARY_DIR}/browser)
 set_tests_properties(browser.view_cube PROPERTIES LABELS browser SKIP_RETURN_CODE 77)
+
+# The installed package, used by a separate CMake project (examples/cpp, find_package). Not in
+# the sanitizer build: its static libraries hold ASan's instrumentation, which a user's plain
+# build cannot link.
+if(NOT SHARPLINES_SANITIZE)
+  add_test(NAME package.example_builds_against_the_install
+           COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_BINARY_DIR}/package_check -DCLI=$<TARGET_FILE:sharplines_cli>
+                   -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_install.cmake)
+  set_tests_properties(package.example_builds_against_the_install PROPERTIES LABELS package)
+endif()

@@ -1,0 +1,40 @@
+# The installed package as a user gets it: cmake --install into a fresh prefix, then the
+# separate project examples/cpp configured with find_package(sharplines), built, and run on a
+# generated cube (12 curves, 5 cycles). Its compile commands must carry none of sharplines' own
+# warning or sanitizer flags (usage requirements only).
+#   cmake -DBUILD=... -DSRC=... -DWORK=... -DCLI=... -DCXX=... -P check_install.cmake
+file(REMOVE_RECURSE ${WORK})
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "failed (${code}): ${ARGN}\n${out}\n${err}")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+endfunction()
+run(${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/prefix)
+foreach(f include/sharplines/pipeline.hpp lib/cmake/sharplines/sharplinesConfig.cmake
+          lib/cmake/sharplines/sharplinesConfigVersion.cmake bin/sharplines)
+  if(NOT EXISTS ${WORK}/prefix/${f})
+    message(FATAL_ERROR "not installed: ${f}")
+  endif()
+endforeach()
+run(${CMAKE_COMMAND} -S ${SRC}/examples/cpp -B ${WORK}/example -DCMAKE_BUILD_TYPE=Release
+    -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_EXPORT_COMPILE_COMMANDS=ON)
+run(${CMAKE_COMMAND} --build ${WORK}/example)
+file(READ ${WORK}/example/compile_commands.json commands)
+foreach(flag -Wpedantic -Wextra -fsanitize)
+  string(FIND "${commands}" "${flag}" at)
+  if(NOT at EQUAL -1)
+    message(FATAL_ERROR "the installed package leaks ${flag} into its user's build:\n${commands}")
+  endif()
+endforeach()
+string(FIND "${commands}" "${SRC}/include" at)
+if(NOT at EQUAL -1)
+  message(FATAL_ERROR "the installed package points its user at the source tree:\n${commands}")
+endif()
+run(${CLI} generate cube -o ${WORK}/cube.ply --gt ${WORK}/cube_gt.obj)
+run(${WORK}/example/detect_lines ${WORK}/cube.ply)
+if(NOT out MATCHES "15206 points, 12 curves, 5 cycles")
+  message(FATAL_ERROR "unexpected output of the example:\n${out}")
+endif()
+message(STATUS "installed package works: ${out}")
