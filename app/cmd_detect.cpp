@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 namespace sharplines::app {
@@ -54,6 +55,11 @@ void write_stage_graphs(const std::filesystem::path& dir, const PipelineResult& 
   }
 }
 
+void write_stdout(const std::string& text) {
+  if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
+    throw std::runtime_error("cannot write the lines to stdout");
+}
+
 void print_stats(const Report& report) {
   std::fprintf(stderr, "%-18s %9s %9s %9s\n", "stage", "vertices", "edges", "seconds");
   std::fprintf(stderr, "%-18s %9zu %9s %9.3f\n", "points", report.input_points, "-",
@@ -69,7 +75,10 @@ void run(const DetectOptions& o) {
   const Params params = o.params.resolve();
   // Refuse unusable outputs before the work, not after it.
   OutputSet outputs({o.input}, parse_precision(o.precision));
-  outputs.add_file(o.output, {".obj", ".ply", ".vtp"});
+  // `-o -`: the lines as OBJ text on stdout, written once the run has succeeded; the summary
+  // then goes to stderr, so stdout holds the lines only.
+  const bool to_stdout = o.output == "-";
+  if (!to_stdout) outputs.add_file(o.output, {".obj", ".ply", ".vtp"});
   if (!o.report.empty()) outputs.add_file(o.report, {".json"});
   if (!o.labels.empty()) outputs.add_file(o.labels, {".ply"});
   if (!o.stages_dir.empty()) outputs.add_folder(o.stages_dir);
@@ -103,19 +112,21 @@ void run(const DetectOptions& o) {
   }
 
   t = std::chrono::steady_clock::now();
-  if (!o.stages_dir.empty()) write_stage_graphs(o.stages_dir, result, o.output, outputs);
+  if (!o.stages_dir.empty()) write_stage_graphs(o.stages_dir, result, to_stdout ? "lines.obj" : o.output, outputs);
   if (!o.labels.empty()) write_points_ply(o.labels, cloud, segmentation_attributes(result.labels), outputs.options());
   if (!o.render.empty()) write_pipeline_sheet(o.render, cloud, result, outputs.staged());
-  write_curves(o.output, result.curves, outputs.options());
+  if (!to_stdout) write_curves(o.output, result.curves, outputs.options());
   report.timings.write = seconds_since(t);
   report.timings.total = seconds_since(t0);
   if (!o.report.empty()) write_text_file(o.report, report.to_json() + "\n", &outputs.staged());
   if (!o.html.empty()) write_html_view(o.html, cloud, result, report, outputs.staged());
+  const std::string stdout_text = to_stdout ? obj_text(result.curves) : std::string();
   outputs.commit();
+  if (to_stdout) write_stdout(stdout_text);
 
   if (o.stats) print_stats(report);
   if (!o.quiet)
-    std::printf("%s: %zu points -> %zu curves (%zu closed loops, %zu endpoints, %zu junctions), "
+    std::fprintf(to_stdout ? stderr : stdout, "%s: %zu points -> %zu curves (%zu closed loops, %zu endpoints, %zu junctions), "
                 "length %.6g, %.2f s\n",
                 o.input.c_str(), report.input_points, report.lines.curves, report.lines.closed_loops,
                 report.lines.endpoints, report.lines.junctions, report.lines.length, report.timings.total);
@@ -126,9 +137,9 @@ void run(const DetectOptions& o) {
 void add_detect(CLI::App& app) {
   auto o = std::make_shared<DetectOptions>();
   CLI::App* cmd = app.add_subcommand("detect", "Find the closed sharp feature lines of a point cloud");
-  cmd->add_option("input", o->input, "Point file (.ply .xyz .txt .csv .asc .pts .xyzn .xyzrgb .pcd .obj)")->required();
+  cmd->add_option("input", o->input, "Point file (.ply .xyz .txt .csv .asc .pts .xyzn .xyzrgb .pcd .obj .las .off .stl; - = stdin with --format)")->required();
   cmd->add_option("--format", o->format, "Read the input as this format whatever its extension (ply, xyz, pcd, obj, ...)");
-  cmd->add_option("-o,--output", o->output, "Lines file to write (.obj, .ply or .vtp)")->required();
+  cmd->add_option("-o,--output", o->output, "Lines file to write (.obj, .ply or .vtp; - = OBJ on stdout)")->required();
   cmd->add_option("--report", o->report, "Write a JSON report of the run");
   cmd->add_option("--labels", o->labels, "Write the segmented points (.ply: cluster, small, normal, colour)");
   cmd->add_option("--stages", o->stages_dir, "Write each graph of the pipeline as a lines file into this folder (created if missing)");

@@ -227,7 +227,7 @@ void write_pipeline_sheet(const std::string& path, const PointCloud& cloud, cons
 void add_render(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand("render", "Draw a cloud and its feature lines into a PNG (software renderer)");
-  cmd->add_option("input", a->input, "Point file (.ply .xyz .txt .csv .pcd .obj)")->required();
+  cmd->add_option("input", a->input, "Point file (.ply .xyz .txt .csv .pcd .obj .las .off .stl)")->required();
   cmd->add_option("--lines", a->lines, "Lines to draw over the points (.obj or .ply); sharp red, border blue, ambiguous orange");
   cmd->add_option("--gt", a->gt,
                   "Ground-truth lines (.obj or .ply): a second panel beside the first, same view; "

@@ -76,7 +76,7 @@ void run_segment(const SegmentArgs& a) {
 void add_segment(CLI::App& app) {
   auto args = std::make_shared<SegmentArgs>();
   CLI::App* cmd = app.add_subcommand("segment", "Step 1 only: normals and region growing; writes labelled points");
-  cmd->add_option("input", args->input, "Point cloud (PLY, XYZ/TXT/CSV/ASC/PTS/XYZN/XYZRGB, PCD, OBJ)")->required();
+  cmd->add_option("input", args->input, "Point cloud (PLY, XYZ/TXT/CSV/ASC/PTS/XYZN/XYZRGB, PCD, OBJ, LAS, OFF, STL)")->required();
   cmd->add_option("--format", args->format, "Read the input as this format whatever its extension (ply, xyz, pcd, obj, ...)");
   cmd->add_option("-o,--output", args->output, "Labelled points (.ply): cluster, small, normals, colours")->required();
   cmd->add_option("--report", args->report, "Run report (.json)");

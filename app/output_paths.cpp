@@ -65,7 +65,13 @@ void OutputSet::check_not_input(const fs::path& path) const {
       throw InputError(path.string(), "is the input " + in.string() + "; refusing to overwrite it");
 }
 
+static void refuse_stdout(const fs::path& path) {
+  if (path == "-")
+    throw InputError("-", "this output cannot be streamed to stdout; only detect's -o - (OBJ lines) can");
+}
+
 void OutputSet::add_file(const fs::path& path, std::initializer_list<const char*> extensions) {
+  refuse_stdout(path);
   check_not_input(path);  // first: "is the input" says more than a wrong extension would
   check_output_file(path, extensions);
   for (const fs::path& out : outputs_)
@@ -74,6 +80,7 @@ void OutputSet::add_file(const fs::path& path, std::initializer_list<const char*
 }
 
 void OutputSet::add_folder(const fs::path& path) {
+  if (path == "-") throw InputError("-", "a folder (--stages) cannot be streamed to stdout; name a folder");
   std::error_code ec;
   if (!fs::exists(path, ec)) {
     // Create the missing levels one by one, so a failed run can remove exactly those.

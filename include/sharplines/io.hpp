@@ -2,7 +2,7 @@
 //
 // Points: PLY (ascii, binary little/big endian), text (.xyz .txt .csv .asc .pts .xyzn
 // .xyzrgb), PCD (ascii, binary, binary_compressed), OBJ (`v` lines), LAS (1.0-1.4,
-// uncompressed). Lines: OBJ (`v` then `l`, grouped `g sharp` / `g border` /
+// uncompressed), OFF and STL (the mesh's vertices). Lines: OBJ (`v` then `l`, grouped `g sharp` / `g border` /
 // `g ambiguous`), PLY (vertex +
 // edge elements, with a `kind` and a `curve` per edge), VTK XML PolyData (written only).
 //
@@ -48,7 +48,11 @@ struct ReadStats {
 //         # comments skipped; a count line (one whole number before the first point, as
 //         CloudCompare's -ADD_PTS_COUNT and Leica .pts write) must match the points read;
 //   .pcd  ascii, binary or binary_compressed; .obj  the `v` lines;
-//   .las  LAS 1.0-1.4 uncompressed, scale and offset applied (.laz and .e57 refused by name).
+//   .las  LAS 1.0-1.4 uncompressed, scale and offset applied (.laz and .e57 refused by name);
+//   .off  the vertices (read_mesh's decoder; faces may be absent);
+//   .stl  ascii or binary: the triangles' corners, each distinct position once, first met first.
+// The path `-` is standard input, read to its end; options.format must then name the format
+// (errors name the file "<stdin>").
 // Throws InputError (file + reason) for a missing, empty, truncated or malformed file, an
 // unknown extension, a count above options.max_points, or no points at all.
 PointCloud read_points(const std::filesystem::path& path, const ReadOptions& options = {},
@@ -114,6 +118,9 @@ void write_curves(const std::filesystem::path& path, const Curves& curves, const
 // index when the file has one, one edge's vertex2 is the next one's vertex1), closed when
 // a run returns to its start; `kind` 1 is border, 2 ambiguous, anything else (or no `kind`) sharp.
 Curves read_curves(const std::filesystem::path& path);
+
+// The OBJ text write_curves writes for a .obj file (for `-o -`: lines on stdout).
+std::string obj_text(const Curves& curves);
 
 // True when the extension is one read_curves understands (.obj, .ply).
 bool is_curve_file(const std::filesystem::path& path);

@@ -221,6 +221,11 @@ Curves read_curves_ply(std::string_view data, const std::string& file) {
 
 }  // namespace
 
+std::string obj_text(const Curves& curves) {
+  check_indices(curves);
+  return curves_obj(curves);
+}
+
 bool is_curve_file(const std::filesystem::path& path) {
   const std::string ext = lower_extension(path);
   return ext == ".obj" || ext == ".ply";

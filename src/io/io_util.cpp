@@ -74,6 +74,25 @@ FileBuffer read_whole_file(const fs::path& path) {
   return buf;
 }
 
+FileBuffer read_stdin(const std::string& name) {
+  std::string data;
+  char chunk[1 << 16];
+  for (;;) {
+    const ssize_t r = ::read(STDIN_FILENO, chunk, sizeof chunk);
+    if (r < 0 && errno == EINTR) continue;
+    if (r < 0) throw InputError(name, std::string("cannot read: ") + std::strerror(errno));
+    if (r == 0) break;
+    data.append(chunk, static_cast<std::size_t>(r));
+  }
+  if (data.empty()) throw InputError(name, "empty input");
+  FileBuffer buf;
+  buf.size_ = data.size();
+  buf.owned_ = std::make_unique_for_overwrite<char[]>(buf.size_);
+  std::memcpy(buf.owned_.get(), data.data(), buf.size_);
+  buf.data_ = buf.owned_.get();
+  return buf;
+}
+
 std::string lower_extension(const fs::path& path) {
   std::string ext = path.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

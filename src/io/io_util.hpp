@@ -34,6 +34,7 @@ class FileBuffer {
 
  private:
   friend FileBuffer read_whole_file(const std::filesystem::path& path);
+  friend FileBuffer read_stdin(const std::string& name);
   const char* data_ = nullptr;
   std::size_t size_ = 0;
   bool mapped_ = false;
@@ -42,6 +43,9 @@ class FileBuffer {
 
 // Throws InputError for a missing, unreadable or empty file.
 FileBuffer read_whole_file(const std::filesystem::path& path);
+// All of standard input, read to its end (input `-`); InputError(name) when it is empty or
+// cannot be read.
+FileBuffer read_stdin(const std::string& name);
 
 
 // Lower-case extension with its dot (".ply"), or "" when there is none.
@@ -149,5 +153,9 @@ RawPoints read_las_points(std::string_view data, const std::string& file, const 
 
 // read_mesh on a file's bytes; `ext` (".off" ".stl" ".obj" ".ply") picks the format.
 TriangleMesh read_mesh_bytes(std::string_view data, const std::string& file, std::string_view ext);
+// The points of an OFF (its vertices) or STL (the distinct corners of its triangles) file,
+// through read_mesh's decoders; `ext` is ".off" or ".stl".
+RawPoints read_mesh_points(std::string_view data, const std::string& file, std::string_view ext,
+                           const ReadOptions& options);
 
 }  // namespace sharplines::io_detail

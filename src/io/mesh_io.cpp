@@ -4,6 +4,7 @@
 #include "io/io_util.hpp"
 #include "io/ply_format.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -284,6 +285,36 @@ TriangleMesh read_mesh_bytes(std::string_view data, const std::string& file, std
       throw InputError(file, "vertex " + std::to_string(i) + " has a non-finite coordinate");
   if (mesh.triangles.empty()) throw InputError(file, "no triangles");
   return mesh;
+}
+
+RawPoints read_mesh_points(std::string_view data, const std::string& file, std::string_view ext,
+                           const ReadOptions& options) {
+  // OFF: the vertex list as it is (a file of vertices and no faces is a point cloud too).
+  // STL: the triangles' corners, each distinct position once, in the order first met.
+  TriangleMesh mesh = ext == ".off" ? read_off(data, file) : read_stl(data, file);
+  if (ext == ".stl") {
+    std::vector<std::uint32_t> order(mesh.positions.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
+    const auto less = [&](std::uint32_t a, std::uint32_t b) {
+      const Vec3 &p = mesh.positions[a], &q = mesh.positions[b];
+      for (int k = 0; k < 3; ++k)
+        if (p[k] != q[k]) return p[k] < q[k];  // -0 == 0; NaN corners stay apart (dropped later)
+      return false;
+    };
+    std::stable_sort(order.begin(), order.end(), less);
+    std::vector<std::uint8_t> keep(mesh.positions.size(), 0);
+    for (std::size_t i = 0; i < order.size(); ++i)
+      if (i == 0 || less(order[i - 1], order[i])) keep[order[i]] = 1;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < keep.size(); ++i)
+      if (keep[i]) mesh.positions[n++] = mesh.positions[i];
+    mesh.positions.resize(n);
+  }
+  if (mesh.positions.size() > options.max_points)
+    throw InputError(file, "more than the limit of " + std::to_string(options.max_points) + " points");
+  RawPoints raw;
+  raw.points = std::move(mesh.positions);
+  return raw;
 }
 
 }  // namespace io_detail

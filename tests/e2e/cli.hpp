@@ -46,11 +46,12 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-// Runs `sharplines ARGS` (ARGS is shell text; quote paths yourself) in `dir`.
-inline CliResult run_cli(const std::string& args, const TempDir& dir) {
+// Runs `sharplines ARGS` (ARGS is shell text; quote paths yourself) in `dir`, with standard
+// input from `stdin_file` (relative to `dir`).
+inline CliResult run_cli(const std::string& args, const TempDir& dir, const std::string& stdin_file = "/dev/null") {
   const auto out = dir / ".stdout", err = dir / ".stderr";
   const std::string cmd = "cd '" + dir.path().string() + "' && '" SHARPLINES_CLI "' " + args +
-                          " > '" + out.string() + "' 2> '" + err.string() + "' < /dev/null";
+                          " > '" + out.string() + "' 2> '" + err.string() + "' < '" + stdin_file + "'";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

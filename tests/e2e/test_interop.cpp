@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <fstream>
 #include <sstream>
 
@@ -162,6 +164,174 @@ TEST(Interop, PclBinaryCompressedPcdIsRead) {
   ASSERT_EQ(run_cli("detect cc.pcd -o from_pcd.obj -q", dir).exit_code, 0);
   ASSERT_EQ(run_cli("detect c.ply -o from_ply.obj -q", dir).exit_code, 0);
   EXPECT_EQ(slurp(dir / "from_pcd.obj"), slurp(dir / "from_ply.obj"));
+}
+
+// Mesh files as point input (issue 22): an OFF's vertices, an STL's distinct corners, first
+// met first. A cube: 8 vertices, 12 triangles (36 corners in the STL) read as 8 points.
+const double kCube[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+const int kCubeFaces[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                               {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+
+std::string stl_ascii(const std::vector<std::array<sharplines::Vec3, 3>>& tris) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "solid t\n";
+  for (const auto& t : tris) {
+    s << " facet normal 0 0 0\n  outer loop\n";
+    for (const auto& p : t) s << "   vertex " << p.x() << " " << p.y() << " " << p.z() << "\n";
+    s << "  endloop\n endfacet\n";
+  }
+  s << "endsolid t\n";
+  return s.str();
+}
+
+std::string stl_binary(const std::vector<std::array<sharplines::Vec3, 3>>& tris) {
+  std::string b(80, ' ');
+  const auto n = static_cast<std::uint32_t>(tris.size());
+  b.append(reinterpret_cast<const char*>(&n), 4);
+  for (const auto& t : tris) {
+    const float normal[3] = {0, 0, 0};
+    b.append(reinterpret_cast<const char*>(normal), 12);
+    for (const auto& p : t)
+      for (int k = 0; k < 3; ++k) {
+        const float f = static_cast<float>(p[k]);
+        b.append(reinterpret_cast<const char*>(&f), 4);
+      }
+    b.append(2, '\0');
+  }
+  return b;
+}
+
+std::vector<std::array<sharplines::Vec3, 3>> cube_triangles() {
+  std::vector<std::array<sharplines::Vec3, 3>> tris;
+  for (const auto& f : kCubeFaces) {
+    std::array<sharplines::Vec3, 3> t;
+    for (int c = 0; c < 3; ++c) t[c] = sharplines::Vec3(kCube[f[c]][0], kCube[f[c]][1], kCube[f[c]][2]);
+    tris.push_back(t);
+  }
+  return tris;
+}
+
+TEST(Interop, OffAndStlVerticesAreThePoints) {
+  TempDir dir;
+  std::ofstream(dir / "c.stl") << stl_ascii(cube_triangles());
+  std::ofstream(dir / "b.stl", std::ios::binary) << stl_binary(cube_triangles());
+  {
+    std::ofstream off(dir / "c.off");
+    off << "OFF\n8 12 0\n";
+    for (const auto& v : kCube) off << v[0] << " " << v[1] << " " << v[2] << "\n";
+    for (const auto& f : kCubeFaces) off << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+  }
+  std::vector<sharplines::Vec3> stl_order;  // first met in the triangles
+  for (const auto& t : cube_triangles())
+    for (const auto& p : t)
+      if (std::find(stl_order.begin(), stl_order.end(), p) == stl_order.end()) stl_order.push_back(p);
+  ASSERT_EQ(stl_order.size(), 8u);
+  EXPECT_EQ(sharplines::read_points(dir / "c.stl").points, stl_order);
+  EXPECT_EQ(sharplines::read_points(dir / "b.stl").points, stl_order);
+  const std::vector<sharplines::Vec3> off = sharplines::read_points(dir / "c.off").points;
+  ASSERT_EQ(off.size(), 8u);
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(off[i], sharplines::Vec3(kCube[i][0], kCube[i][1], kCube[i][2])) << i;
+  // --format reads another extension as OFF or STL.
+  std::filesystem::copy_file(dir / "b.stl", dir / "b.dat");
+  sharplines::ReadOptions o;
+  o.format = "stl";
+  EXPECT_EQ(sharplines::read_points(dir / "b.dat", o).points, stl_order);
+}
+
+// detect on a cloud given as an OFF of vertices only and as an STL of degenerate triangles
+// (p, p, p): the same points in the same order, so the same lines as from the PLY.
+TEST(Interop, DetectReadsOffAndStlClouds) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate cube -o c.ply --gt gt.obj --points 3000", dir).exit_code, 0);
+  const std::vector<sharplines::Vec3> pts = sharplines::read_points(dir / "c.ply").points;
+  std::vector<std::array<sharplines::Vec3, 3>> tris;
+  {
+    std::ofstream off(dir / "c.off");
+    off.precision(17);
+    off << "OFF\n" << pts.size() << " 0 0\n";
+    for (const auto& p : pts) off << p.x() << " " << p.y() << " " << p.z() << "\n", tris.push_back({p, p, p});
+  }
+  std::ofstream(dir / "c.stl", std::ios::binary) << stl_binary(tris);
+  std::ofstream(dir / "t.stl") << stl_ascii(tris);
+  ASSERT_EQ(run_cli("detect c.ply -o ply.obj -q", dir).exit_code, 0);
+  for (const char* in : {"c.off", "c.stl", "t.stl", "--format stl c.stl"}) {
+    const CliResult r = run_cli(std::string("detect ") + in + " -o x.obj -q", dir);
+    ASSERT_EQ(r.exit_code, 0) << in << ": " << r.err;
+    EXPECT_EQ(slurp(dir / "x.obj"), slurp(dir / "ply.obj")) << in;
+  }
+  ASSERT_EQ(run_cli("segment c.stl -o lab.ply -q", dir).exit_code, 0);
+  EXPECT_EQ(sharplines::read_points(dir / "lab.ply").points, pts);
+
+  // A binary STL cut short: one line naming the file, exit 2, no output.
+  const std::string b = slurp(dir / "c.stl");
+  std::ofstream(dir / "cut.stl", std::ios::binary) << b.substr(0, b.size() - 7);
+  const CliResult r = run_cli("detect cut.stl -o cut.obj", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("cut.stl"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("truncated binary STL"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "cut.obj"));
+}
+
+// `-` as input reads stdin (with --format), `-o -` writes the OBJ lines on stdout and
+// nothing else (the summary goes to stderr); the same lines as the files of the same run.
+TEST(Interop, StdinAndStdout) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate cube -o c.ply --gt gt.obj --points 3000", dir).exit_code, 0);
+  ASSERT_EQ(run_cli("detect c.ply -o file.obj -q", dir).exit_code, 0);
+  const std::string expected = slurp(dir / "file.obj");
+  ASSERT_FALSE(expected.empty());
+
+  const CliResult in = run_cli("detect - --format ply -o in.obj -q", dir, "c.ply");
+  ASSERT_EQ(in.exit_code, 0) << in.err;
+  EXPECT_EQ(slurp(dir / "in.obj"), expected);
+
+  const CliResult out = run_cli("detect c.ply -o - --report r.json", dir);
+  ASSERT_EQ(out.exit_code, 0) << out.err;
+  EXPECT_EQ(out.out, expected);  // the lines only
+  EXPECT_NE(out.err.find("curves"), std::string::npos) << out.err;  // the summary, on stderr
+  EXPECT_TRUE(std::filesystem::exists(dir / "r.json"));
+
+  const CliResult both = run_cli("detect - --format ply -o - -q", dir, "c.ply");
+  ASSERT_EQ(both.exit_code, 0) << both.err;
+  EXPECT_EQ(both.out, expected);
+  EXPECT_EQ(both.err, "");
+  const CliResult seg = run_cli("segment - --format ply -o lab.ply -q", dir, "c.ply");
+  ASSERT_EQ(seg.exit_code, 0) << seg.err;
+
+  // --stages beside -o -: the stage files are named after "lines".
+  ASSERT_EQ(run_cli("detect c.ply -o - -q --stages st", dir).exit_code, 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "st" / "lines_1_G_all.obj"));
+}
+
+TEST(Interop, StdinAndStdoutRefusals) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate cube -o c.ply --gt gt.obj --points 3000", dir).exit_code, 0);
+  struct Case {
+    const char* args;
+    const char* stdin_file;
+    const char* message;
+  };
+  for (const Case& c : {Case{"detect - -o x.obj", "c.ply", "needs --format"},
+                        Case{"detect - --format ply -o x.obj", "/dev/null", "<stdin>: empty input"},
+                        Case{"detect - --format xyz -o x.obj", "c.ply", "<stdin>: line"},
+                        Case{"detect c.ply -o x.obj --stages -", "/dev/null", "cannot be streamed"},
+                        Case{"detect c.ply -o x.obj --report -", "/dev/null", "cannot be streamed"},
+                        Case{"segment c.ply -o -", "/dev/null", "cannot be streamed"}}) {
+    const CliResult r = run_cli(c.args, dir, c.stdin_file);
+    EXPECT_EQ(r.exit_code, 2) << c.args;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << ": " << r.err;
+    EXPECT_EQ(r.out, "") << c.args;
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.obj")) << c.args;
+  }
+  // A run that fails after the work writes nothing to stdout either: a report path that is a folder
+  // is refused before it; an input with too few points after reading.
+  std::ofstream(dir / "few.xyz") << "0 0 0\n1 0 0\n";
+  const CliResult r = run_cli("detect - --format xyz -o -", dir, "few.xyz");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.out, "");
 }
 
 }  // namespace

@@ -295,7 +295,7 @@ TEST(PlyRead, BadHeadersAndDataAreInputErrors) {
   test::write_file(dir / "empty.ply", "");
   test::expect_input_error([&] { read_points(dir / "empty.ply"); }, "empty file");
   test::expect_input_error([&] { read_points(dir / "missing.ply"); }, "does not exist");
-  test::expect_input_error([&] { read_points(dir / "x.foo"); }, "unknown point format '.foo' (expected .ply .xyz .txt .csv .asc .pts .xyzn .xyzrgb .pcd .obj .las;");
+  test::expect_input_error([&] { read_points(dir / "x.foo"); }, "unknown point format '.foo' (expected .ply .xyz .txt .csv .asc .pts .xyzn .xyzrgb .pcd .obj .las .off .stl;");
 }
 
 // Found by fuzz_ply: in ascii a list count is read as a number, and one of 2^64 or more
