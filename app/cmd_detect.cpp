@@ -19,6 +19,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace sharplines::app {
 
@@ -34,6 +35,10 @@ namespace {
 
 struct DetectOptions {
   std::string input, output, report, labels, stages_dir, render, html, precision = "auto", format;
+  // Batch mode (--out-dir DIR IN1 IN2 ...): every input, and the lines' format there.
+  std::vector<std::string> inputs;
+  std::string out_dir, lines_format = "obj";
+  CLI::Option *report_option = nullptr, *labels_option = nullptr;
   bool stats = false, strict = false, quiet = false, force = false;
   std::uint64_t max_points = ReadOptions{}.max_points;
   ParamOptions params;
@@ -74,7 +79,9 @@ void run(const DetectOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const Params params = o.params.resolve();
   // Refuse unusable outputs before the work, not after it.
-  OutputSet outputs({o.input}, parse_precision(o.precision));
+  std::vector<std::filesystem::path> inputs(o.inputs.begin(), o.inputs.end());  // none an output
+  if (inputs.empty()) inputs.push_back(o.input);
+  OutputSet outputs(inputs, parse_precision(o.precision));
   // `-o -`: the lines as OBJ text on stdout, written once the run has succeeded; the summary
   // then goes to stderr, so stdout holds the lines only.
   const bool to_stdout = o.output == "-";
@@ -132,16 +139,88 @@ void run(const DetectOptions& o) {
                 report.lines.endpoints, report.lines.junctions, report.lines.length, report.timings.total);
 }
 
+// `detect IN -o OUT ...`: one input, as before batch mode existed.
+void run_single(DetectOptions o) {
+  if (o.inputs.size() != 1)
+    throw InputError("", "several inputs need --out-dir DIR (each writes DIR/<input stem>_lines.<ext>)");
+  if (o.output.empty()) throw InputError("", "-o/--output is required (or --out-dir DIR for several inputs)");
+  if (o.report_option->count() > 0 && o.report.empty()) throw InputError("", "--report needs a file name (a flag only with --out-dir)");
+  if (o.labels_option->count() > 0 && o.labels.empty()) throw InputError("", "--labels needs a file name (a flag only with --out-dir)");
+  o.input = o.inputs.front();
+  o.inputs.clear();
+  run(o);
+}
+
+// `detect --out-dir DIR IN1 IN2 ...`: each input in turn, as `detect IN -o DIR/<stem>_lines.<ext>`
+// (with --report: DIR/<stem>_report.json, with --labels: DIR/<stem>_labels.ply); a failing
+// input is reported and the others still run; the exit is non-zero when any failed.
+void run_batch(const DetectOptions& b) {
+  const auto refuse = [](const std::string& what, bool given) {
+    if (given) throw InputError("", what + " is not available with --out-dir (batch mode)");
+  };
+  refuse("-o/--output", !b.output.empty());
+  refuse("--stages", !b.stages_dir.empty());
+  refuse("--render", !b.render.empty());
+  refuse("--html", !b.html.empty());
+  if (!b.report.empty() || !b.labels.empty())
+    throw InputError(b.report.empty() ? b.labels : b.report,
+                     "with --out-dir, --report and --labels are flags (they write DIR/<stem>_report.json and "
+                     "DIR/<stem>_labels.ply); give them after the inputs or before another option");
+  if (b.lines_format != "obj" && b.lines_format != "ply" && b.lines_format != "vtp")
+    throw InputError("", "unknown --lines-format '" + b.lines_format + "' (expected obj, ply or vtp)");
+  namespace fs = std::filesystem;
+  // Refuse before any work: stdin, and two inputs whose outputs would share a name.
+  for (std::size_t i = 0; i < b.inputs.size(); ++i) {
+    if (b.inputs[i] == "-") throw InputError("-", "stdin cannot be one input of a batch (--out-dir)");
+    for (std::size_t j = 0; j < i; ++j)
+      if (fs::path(b.inputs[i]).stem() == fs::path(b.inputs[j]).stem())
+        throw InputError(b.inputs[i], "has the stem '" + fs::path(b.inputs[i]).stem().string() + "' of " +
+                                          b.inputs[j] + ": their outputs in " + b.out_dir + " would collide");
+  }
+  OutputSet folder({}, Precision::automatic);
+  folder.add_folder(b.out_dir);
+  std::vector<std::string> failed;
+  bool internal = false;
+  for (const std::string& in : b.inputs) {
+    DetectOptions o = b;
+    o.input = in;
+    const std::string stem = fs::path(in).stem().string();
+    o.output = (fs::path(b.out_dir) / (stem + "_lines." + b.lines_format)).string();
+    if (b.report_option->count() > 0) o.report = (fs::path(b.out_dir) / (stem + "_report.json")).string();
+    if (b.labels_option->count() > 0) o.labels = (fs::path(b.out_dir) / (stem + "_labels.ply")).string();
+    try {
+      run(o);
+    } catch (const InputError& e) {
+      std::cerr << "sharplines: error: " << printable(e.what()) << "\n";
+      failed.push_back(in);
+    } catch (const std::exception& e) {
+      std::cerr << "sharplines: internal error: " << printable(in) << ": " << printable(e.what()) << "\n";
+      failed.push_back(in);
+      internal = true;
+    }
+  }
+  if (failed.size() < b.inputs.size()) folder.commit();  // keep the folder: something is in it
+  if (failed.empty()) return;
+  std::string names;
+  for (const std::string& f : failed) names += (names.empty() ? "" : ", ") + f;
+  const std::string message = std::to_string(failed.size()) + " of " + std::to_string(b.inputs.size()) +
+                              " inputs failed (" + names + "); the others were written";
+  if (internal) throw std::runtime_error(message);
+  throw InputError("", message);
+}
+
 }  // namespace
 
 void add_detect(CLI::App& app) {
   auto o = std::make_shared<DetectOptions>();
   CLI::App* cmd = app.add_subcommand("detect", "Find the closed sharp feature lines of a point cloud");
-  cmd->add_option("input", o->input, "Point file (.ply .xyz .txt .csv .asc .pts .xyzn .xyzrgb .pcd .obj .las .off .stl; - = stdin with --format)")->required();
+  cmd->add_option("input", o->inputs, "Point file (.ply .xyz .txt .csv .asc .pts .xyzn .xyzrgb .pcd .obj .las .off .stl; - = stdin with --format); several with --out-dir")->required();
   cmd->add_option("--format", o->format, "Read the input as this format whatever its extension (ply, xyz, pcd, obj, ...)");
-  cmd->add_option("-o,--output", o->output, "Lines file to write (.obj, .ply or .vtp; - = OBJ on stdout)")->required();
-  cmd->add_option("--report", o->report, "Write a JSON report of the run");
-  cmd->add_option("--labels", o->labels, "Write the segmented points (.ply: cluster, small, normal, colour)");
+  cmd->add_option("-o,--output", o->output, "Lines file to write (.obj, .ply or .vtp; - = OBJ on stdout); required unless --out-dir");
+  cmd->add_option("--out-dir", o->out_dir, "Batch: every input IN writes DIR/<IN stem>_lines.<ext> (created if missing; --report, --labels become flags)");
+  cmd->add_option("--lines-format", o->lines_format, "Batch: the lines' format in --out-dir (obj, ply or vtp)")->capture_default_str();
+  o->report_option = cmd->add_option("--report", o->report, "Write a JSON report of the run (with --out-dir: a flag, DIR/<stem>_report.json)")->expected(0, 1);
+  o->labels_option = cmd->add_option("--labels", o->labels, "Write the segmented points (.ply: cluster, small, normal, colour; with --out-dir: a flag, DIR/<stem>_labels.ply)")->expected(0, 1);
   cmd->add_option("--stages", o->stages_dir, "Write each graph of the pipeline as a lines file into this folder (created if missing)");
   cmd->add_option("--render", o->render, "Draw the pipeline's six panels (segmentation, G_all .. G_smooth) into this PNG");
   cmd->add_option("--html", o->html, "Write the interactive viewer page (.html: cloud, lines, stages, report; sharplines view)");
@@ -154,7 +233,7 @@ void add_detect(CLI::App& app) {
       ->capture_default_str();
   add_force_option(cmd, o->force);
   add_param_options(cmd, o->params, ParamScope::detect);
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o] { o->out_dir.empty() ? run_single(*o) : run_batch(*o); });
 }
 
 }  // namespace sharplines::app

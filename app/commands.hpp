@@ -5,6 +5,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <string>
+#include <string_view>
+
 namespace sharplines::app {
 
 void add_generate(CLI::App& app);
@@ -14,5 +17,8 @@ void add_segment(CLI::App& app);
 void add_detect(CLI::App& app);
 void add_render(CLI::App& app);
 void add_view(CLI::App& app);
+
+// Text quoted in a message, with control characters and invalid UTF-8 as \xNN (main.cpp).
+std::string printable(std::string_view s);
 
 }  // namespace sharplines::app

@@ -67,6 +67,10 @@ std::string unknown_command_message(const CLI::App& app, const std::string& word
   return "unknown command '" + word + "'; " + (best.empty() ? "the commands are " + all : "did you mean '" + best + "'?");
 }
 
+}  // namespace
+
+namespace sharplines::app {
+
 // Messages quote file content and names: bytes that would move the cursor, recolour or
 // garble the terminal (control characters, invalid UTF-8) are written as \xNN.
 std::string printable(std::string_view s) {
@@ -90,6 +94,12 @@ std::string printable(std::string_view s) {
   }
   return out;
 }
+
+}  // namespace sharplines::app
+
+namespace {
+
+using sharplines::app::printable;
 
 }  // namespace
 

@@ -231,4 +231,48 @@ TEST(Cli, GeneratedGroundTruthScoredAgainstItselfIsPerfect) {
   EXPECT_NE(r.out.find("F1 = 1"), std::string::npos) << r.out;
 }
 
+// Batch mode (issue 22): `detect --out-dir DIR IN1 IN2 ...` writes each input's lines (and,
+// with the flags --report and --labels, its report and labels) as DIR/<stem>_...; the files
+// are those of the single-input runs; a failing input is named and the others still done, the
+// exit is 2 at the end; two inputs of one stem are refused before any work.
+TEST(Cli, DetectBatchWritesEachInputAndReportsTheFailingOne) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate cube -o cube.ply --gt g1.obj --points 3000", dir).exit_code, 0);
+  ASSERT_EQ(run_cli("generate brick -o brick.ply --gt g2.obj --points 3000", dir).exit_code, 0);
+  write(dir / "few.xyz", "0 0 0\n1 0 0\n");
+  ASSERT_EQ(run_cli("detect cube.ply -o cube.obj -q", dir).exit_code, 0);
+  ASSERT_EQ(run_cli("detect brick.ply -o brick.ply.obj --labels brick_lab.ply -q", dir).exit_code, 0);
+
+  const CliResult r = run_cli("detect --out-dir out cube.ply few.xyz brick.ply --report --labels -q", dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(count_lines(r.err), 2) << r.err;  // the failing input's line, then the summary
+  EXPECT_NE(r.err.find("few.xyz: has 2 usable points"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1 of 3 inputs failed (few.xyz)"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(dir / "out" / "cube_lines.obj"), slurp(dir / "cube.obj"));
+  EXPECT_EQ(slurp(dir / "out" / "brick_lines.obj"), slurp(dir / "brick.ply.obj"));
+  EXPECT_EQ(slurp(dir / "out" / "brick_labels.ply"), slurp(dir / "brick_lab.ply"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "cube_report.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "few_lines.obj"));
+
+  // All good: exit 0, --lines-format picks the extension.
+  const CliResult ok = run_cli("detect --out-dir ply cube.ply brick.ply --lines-format ply -q", dir);
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "ply" / "cube_lines.ply"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "ply" / "brick_lines.ply"));
+
+  // Refused before any work, the folder not created: one stem twice, a batch-only option
+  // misused, several inputs without --out-dir.
+  std::filesystem::create_directory(dir / "sub");
+  std::filesystem::copy_file(dir / "cube.ply", dir / "sub" / "cube.ply");
+  expect_refused(run_cli("detect --out-dir o2 cube.ply sub/cube.ply", dir), "sub/cube.ply");
+  EXPECT_FALSE(std::filesystem::exists(dir / "o2"));
+  expect_refused(run_cli("detect --out-dir o2 cube.ply -o x.obj", dir), "-o/--output");
+  expect_refused(run_cli("detect --out-dir o2 --report cube.ply brick.ply", dir), "--report and --labels are flags");
+  expect_refused(run_cli("detect --out-dir o2 cube.ply --lines-format xyz", dir), "--lines-format");
+  expect_refused(run_cli("detect cube.ply brick.ply -o x.obj", dir), "--out-dir");
+  expect_refused(run_cli("detect cube.ply -o x.obj --report", dir), "--report needs a file name");
+  EXPECT_FALSE(std::filesystem::exists(dir / "o2"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.obj"));
+}
+
 }  // namespace
