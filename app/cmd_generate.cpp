@@ -42,7 +42,7 @@ void run_generate(const GenerateArgs& a) {
   // Check the outputs before the work, so a bad path fails fast.
   OutputSet outputs({}, parse_precision(a.precision));
   outputs.add_file(a.output, {".ply"});
-  if (!a.gt.empty()) outputs.add_file(a.gt, {".obj", ".ply"});
+  if (!a.gt.empty()) outputs.add_file(a.gt, {".obj", ".ply", ".vtp"});
 
   const SynthShape s = generate_shape(a.shape, o);
   write_points_ply(a.output, s.cloud, {}, outputs.options());  // x y z only: the method's input is bare points
@@ -73,7 +73,7 @@ void add_generate(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("generate", "Synthetic test part with exact ground-truth feature lines");
   cmd->add_option("shape", args->shape, names)->required();
   cmd->add_option("-o,--output", args->output, "point cloud to write (.ply, x y z only)")->required();
-  cmd->add_option("--gt", args->gt, "ground-truth curves to write (.obj or .ply; groups sharp and border)");
+  cmd->add_option("--gt", args->gt, "ground-truth curves to write (.obj, .ply or .vtp; groups sharp and border)");
   cmd->add_option("--points", args->points, "number of points (at least 10; default: the shape's own)");
   cmd->add_option("--noise", args->noise, "Gaussian noise along the normal, sigma in s (mean nearest-neighbour distance of the clean points)");
   cmd->add_option("--seed", args->seed, "random seed (same seed, same cloud)");

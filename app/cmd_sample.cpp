@@ -37,7 +37,7 @@ void run_sample(const SampleArgs& a) {
   // Every output checked before the work, never the mesh itself; written all or none.
   OutputSet outputs({a.mesh}, parse_precision(a.precision));
   outputs.add_file(a.output, {".ply"});
-  if (!a.gt.empty()) outputs.add_file(a.gt, {".obj", ".ply"});
+  if (!a.gt.empty()) outputs.add_file(a.gt, {".obj", ".ply", ".vtp"});
 
   const TriangleMesh mesh = read_mesh(a.mesh);
   MeshSample s;
@@ -81,7 +81,7 @@ void add_sample(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("sample", "Sample a triangle mesh into a cloud with exact ground-truth lines");
   cmd->add_option("MESH", args->mesh, "triangle mesh (.off .stl .obj .ply)")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", args->output, "point cloud to write (.ply, x y z only)")->required();
-  cmd->add_option("--gt", args->gt, "ground-truth curves to write (.obj or .ply; groups sharp, border, ambiguous)");
+  cmd->add_option("--gt", args->gt, "ground-truth curves to write (.obj, .ply or .vtp; groups sharp, border, ambiguous)");
   cmd->add_option("--points", args->points, "number of points (at least 10)")->capture_default_str();
   cmd->add_option("--noise", args->noise, "isotropic Gaussian noise, sigma per coordinate in s (mean nearest-neighbour distance)");
   cmd->add_option("--seed", args->seed, "random seed (same seed, same cloud)");

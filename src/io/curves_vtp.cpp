@@ -1,7 +1,7 @@
 // Lines as VTK XML PolyData (.vtp), the file ParaView and VTK's readers open whole:
 // CloudCompare, MeshLab, VTK and meshio drop a PLY's edge element, and VTK and Open3D lose
 // OBJ groups. One polyline cell per curve (a closed curve repeats its first point at the end,
-// as VTK has no closed polyline), with cell data `kind` (0 sharp, 1 border) and `curve` (its
+// as VTK has no closed polyline), with cell data `kind` (0 sharp, 1 border, 2 ambiguous) and `curve` (its
 // index); the spacing, when known, as field data. Ascii, so that it diffs and greps; points
 // Float32 or Float64 by the same rule as PLY (Precision).
 #include "io/io_util.hpp"
@@ -22,6 +22,7 @@ void append_float(std::string& out, double v, Precision precision) {
 std::string curves_vtp(const Curves& curves, Precision precision) {
   precision = resolve_precision(precision, curves.positions);
   std::string connectivity, offsets, kinds, ids;
+  bool ambiguous = false;
   std::uint64_t end = 0;
   std::size_t cells = 0;
   for (std::size_t i = 0; i < curves.curves.size(); ++i) {
@@ -39,14 +40,16 @@ std::string curves_vtp(const Curves& curves, Precision precision) {
     end += c.vertices.size() + (close ? 1 : 0);
     append_uint(offsets, end);
     offsets += ' ';
-    kinds += c.kind == CurveKind::border ? "1 " : "0 ";
+    kinds += c.kind == CurveKind::border ? "1 " : c.kind == CurveKind::ambiguous ? "2 " : "0 ";
+    ambiguous = ambiguous || c.kind == CurveKind::ambiguous;
     append_uint(ids, i);
     ids += ' ';
     ++cells;
   }
   const char* real = precision == Precision::float32 ? "Float32" : "Float64";
   std::string out = "<?xml version=\"1.0\"?>\n";
-  out += "<!-- sharplines feature lines: one polyline per curve; cell data kind: 0 sharp, 1 border; "
+  out += std::string("<!-- sharplines feature lines: one polyline per curve; cell data kind: 0 sharp, 1 border; ") +
+         (ambiguous ? "2 ambiguous (a sampled mesh's ground truth); " : "") +
          "curve: the curve's index, 0-based -->\n";
   out += "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<PolyData>\n";
   if (curves.spacing > 0) {

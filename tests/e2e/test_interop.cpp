@@ -334,4 +334,38 @@ TEST(Interop, StdinAndStdoutRefusals) {
   EXPECT_EQ(r.out, "");
 }
 
+// The number in `Name="N"` of a .vtp's text, or -1.
+long vtp_count(const std::string& text, const std::string& name) {
+  const std::size_t at = text.find(name + "=\"");
+  return at == std::string::npos ? -1 : std::stol(text.substr(at + name.size() + 2));
+}
+
+// generate --gt GT.vtp and sample --gt GT.vtp (issue 22): the ground truth as VTK polydata,
+// one polyline per curve of the OBJ ground truth of the same run, the same points.
+TEST(Interop, GroundTruthAsVtp) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate brick -o a.ply --gt gt.obj --points 3000 --seed 5", dir).exit_code, 0);
+  const CliResult r = run_cli("generate brick -o b.ply --gt gt.vtp --points 3000 --seed 5", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const sharplines::Curves obj = sharplines::read_curves(dir / "gt.obj");
+  const std::string vtp = slurp(dir / "gt.vtp");
+  ASSERT_GT(obj.curves.size(), 0u);
+  EXPECT_EQ(vtp_count(vtp, "NumberOfLines"), static_cast<long>(obj.curves.size()));
+  EXPECT_EQ(vtp_count(vtp, "NumberOfPoints"), static_cast<long>(obj.positions.size()));
+  EXPECT_EQ(slurp(dir / "a.ply"), slurp(dir / "b.ply"));
+
+  {
+    std::ofstream off(dir / "cube.off");
+    off << "OFF\n8 12 0\n";
+    for (const auto& v : kCube) off << v[0] << " " << v[1] << " " << v[2] << "\n";
+    for (const auto& f : kCubeFaces) off << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+  }
+  ASSERT_EQ(run_cli("sample cube.off -o s.ply --gt s.obj --points 3000", dir).exit_code, 0);
+  ASSERT_EQ(run_cli("sample cube.off -o t.ply --gt s.vtp --points 3000", dir).exit_code, 0);
+  const sharplines::Curves s_obj = sharplines::read_curves(dir / "s.obj");
+  ASSERT_GT(s_obj.curves.size(), 0u);
+  EXPECT_EQ(vtp_count(slurp(dir / "s.vtp"), "NumberOfLines"), static_cast<long>(s_obj.curves.size()));
+  EXPECT_EQ(run_cli("generate cube -o c.ply --gt gt.xyz", dir).exit_code, 2);
+}
+
 }  // namespace
