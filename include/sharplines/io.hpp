@@ -47,6 +47,7 @@ struct ReadStats {
 //         are the first three columns, or the columns a first header line names x, y, z;
 //         # comments skipped; a count line (one whole number before the first point, as
 //         CloudCompare's -ADD_PTS_COUNT and Leica .pts write) must match the points read;
+//         Leica multi-scan .pts: several blocks, each a count line then its points, all read;
 //   .pcd  ascii, binary or binary_compressed; .obj  the `v` lines;
 //   .las  LAS 1.0-1.4 uncompressed, scale and offset applied (.laz and .e57 refused by name);
 //   .off  the vertices (read_mesh's decoder; faces may be absent);

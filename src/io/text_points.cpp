@@ -81,8 +81,20 @@ RawPoints read_text_points(std::string_view data, const std::string& file,
   // A count line, one whole number alone before the first point: what CloudCompare writes
   // with -ADD_PTS_COUNT (after its header line) and what starts a Leica .pts file. The file
   // must then hold exactly that many points.
+  // Leica's multi-scan .pts repeats it: blocks, each a count line and then its points; every
+  // block must hold what its count says.
   std::uint64_t lines_before_points = 0;
   std::optional<std::uint64_t> announced;
+  std::uint64_t count_line = 0, block_start = 0, blocks = 0;
+  const auto check_block = [&] {
+    const std::uint64_t held = raw.points.size() - block_start;
+    if (!announced || *announced == held) return;
+    if (blocks == 1)
+      throw InputError(file, "count line says " + std::to_string(*announced) + " points, the file holds " +
+                                 std::to_string(held));
+    throw InputError(file, "line " + std::to_string(count_line) + ": count line says " + std::to_string(*announced) +
+                               " points, its block holds " + std::to_string(held));
+  };
   for_each_line(data, [&](std::string_view line, std::uint64_t line_no) {
     const std::size_t n = split_fields(line, fields, need);
     if (raw.points.empty() && !announced && lines_before_points < 2 && n == 1) {
@@ -91,7 +103,22 @@ RawPoints read_text_points(std::string_view data, const std::string& file,
       const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), count);
       if (ec == std::errc() && end == f.data() + f.size()) {
         announced = count;  // a header line may still follow
+        count_line = line_no;
+        blocks = 1;
         ++lines_before_points;
+        return;
+      }
+    }
+    if (announced && !raw.points.empty() && n == 1) {
+      std::uint64_t count = 0;
+      const std::string_view f = fields[0];
+      const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), count);
+      if (ec == std::errc() && end == f.data() + f.size()) {  // the next block's count line
+        ++blocks;
+        check_block();  // the block before it (named as the multi-block file it is)
+        announced = count;
+        count_line = line_no;
+        block_start = raw.points.size();
         return;
       }
     }
@@ -130,9 +157,7 @@ RawPoints read_text_points(std::string_view data, const std::string& file,
       throw InputError(file, "more than the limit of " + std::to_string(options.max_points) + " points");
     raw.points.push_back(p);
   });
-  if (announced && *announced != raw.points.size())
-    throw InputError(file, "count line says " + std::to_string(*announced) + " points, the file holds " +
-                               std::to_string(raw.points.size()));
+  check_block();
   return raw;
 }
 

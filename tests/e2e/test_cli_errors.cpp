@@ -275,4 +275,14 @@ TEST(Cli, DetectBatchWritesEachInputAndReportsTheFailingOne) {
   EXPECT_FALSE(std::filesystem::exists(dir / "x.obj"));
 }
 
+// A Leica multi-scan .pts whose second block is short: one line naming the file and the
+// count line, exit 2, no output.
+TEST_F(CliErrors, PtsBlockCountMismatch) {
+  write(dir / "m.pts", "2\n0 0 0\n1 0 0\n3\n0 1 0\n0 0 1\n");
+  const CliResult r = detect("m.pts");
+  expect_refused(r, "m.pts: line 4: count line says 3 points, its block holds 2");
+  expect_output_untouched();
+  EXPECT_FALSE(std::filesystem::exists(dir / "report.json"));
+}
+
 }  // namespace

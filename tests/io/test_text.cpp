@@ -131,6 +131,22 @@ TEST(TextRead, PtsAndXyznTakeTheFirstThreeColumns) {
   EXPECT_EQ(read_points(dir / "s.xyzn").points, kPoints);
 }
 
+// Leica multi-scan .pts (issue 22): blocks, each a count line then its points; all blocks
+// are read, in order; a count that does not match its block names its line.
+TEST(TextRead, PtsMultiScanBlocks) {
+  TempDir dir;
+  test::write_file(dir / "m.pts", "2\n0.5 -1.25 2 -1200 10 20 30\n3.75 0 -4.5 15 1 2 3\n1\n-6.125 7.5 8.25 0 0 0 0\n");
+  EXPECT_EQ(read_points(dir / "m.pts").points, kPoints);
+  test::write_file(dir / "three.pts", "1\n0.5 -1.25 2\n0\n1\n3.75 0 -4.5\n1\n-6.125 7.5 8.25\n");
+  EXPECT_EQ(read_points(dir / "three.pts").points, kPoints);
+  // The first block is short: its count line (line 1) is named.
+  test::write_file(dir / "bad1.pts", "3\n0.5 -1.25 2\n3.75 0 -4.5\n1\n-6.125 7.5 8.25\n");
+  test::expect_input_error([&] { read_points(dir / "bad1.pts"); }, "bad1.pts: line 1: count line says 3 points, its block holds 2");
+  // The last block is long: line 4.
+  test::write_file(dir / "bad2.pts", "2\n0.5 -1.25 2\n3.75 0 -4.5\n0\n-6.125 7.5 8.25\n");
+  test::expect_input_error([&] { read_points(dir / "bad2.pts"); }, "bad2.pts: line 4: count line says 0 points, its block holds 1");
+}
+
 // ReadOptions::format overrides the extension.
 TEST(TextRead, FormatOptionOverridesTheExtension) {
   TempDir dir;
