@@ -120,7 +120,11 @@ void run(const DetectOptions& o) {
 
   t = std::chrono::steady_clock::now();
   if (!o.stages_dir.empty()) write_stage_graphs(o.stages_dir, result, to_stdout ? "lines.obj" : o.output, outputs);
-  if (!o.labels.empty()) write_points_ply(o.labels, cloud, segmentation_attributes(result.labels), outputs.options());
+  if (!o.labels.empty()) {
+    PointAttributes attributes = segmentation_attributes(result.labels);
+    orient_normals(cloud, attributes);
+    write_points_ply(o.labels, cloud, attributes, outputs.options());
+  }
   if (!o.render.empty()) write_pipeline_sheet(o.render, cloud, result, outputs.staged());
   if (!to_stdout) write_curves(o.output, result.curves, outputs.options());
   report.timings.write = seconds_since(t);

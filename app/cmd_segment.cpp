@@ -58,7 +58,9 @@ void run_segment(const SegmentArgs& a) {
   }
 
   t = std::chrono::steady_clock::now();
-  write_points_ply(a.output, cloud, segmentation_attributes(labels), outputs.options());
+  PointAttributes attributes = segmentation_attributes(labels);
+  orient_normals(cloud, attributes);
+  write_points_ply(a.output, cloud, attributes, outputs.options());
   report.timings.write = seconds_since(t);
   report.timings.total = seconds_since(start);
   if (!a.report.empty()) write_text_file(a.report, report.to_json() + "\n", &outputs.staged());

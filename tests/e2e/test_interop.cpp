@@ -368,4 +368,37 @@ TEST(Interop, GroundTruthAsVtp) {
   EXPECT_EQ(run_cli("generate cube -o c.ply --gt gt.xyz", dir).exit_code, 2);
 }
 
+// Oriented normals in --labels (issue 22): on a closed cube every face point's normal points
+// away from the centre (the edge and corner points, whose normals mix two or three faces, may
+// not: at least 99.9% of all points do); segment writes the same; the file is the same
+// whatever the thread count.
+TEST(Interop, LabelsNormalsPointOutwardOnACube) {
+  TempDir dir;
+  ASSERT_EQ(run_cli("generate cube -o c.ply --gt gt.obj --points 20000", dir).exit_code, 0);
+  ASSERT_EQ(run_cli("detect c.ply -o l.obj --labels lab.ply -q --threads 1", dir).exit_code, 0);
+  ASSERT_EQ(run_cli("detect c.ply -o l4.obj --labels lab4.ply -q --threads 4", dir).exit_code, 0);
+  EXPECT_EQ(slurp(dir / "lab.ply"), slurp(dir / "lab4.ply"));
+  ASSERT_EQ(run_cli("segment c.ply -o seg.ply -q", dir).exit_code, 0);
+  std::vector<std::vector<double>> v;
+  for (const char* name : {"nx", "ny", "nz", "small"}) v.push_back(sharplines::read_points_with_property(dir / "lab.ply", name).property);
+  const std::vector<sharplines::Vec3> p = sharplines::read_points(dir / "lab.ply").points;
+  ASSERT_EQ(v[0].size(), p.size());
+  sharplines::Vec3 c = sharplines::Vec3::Zero();
+  for (const auto& q : p) c += q;
+  c /= static_cast<double>(p.size());
+  std::size_t inward = 0, face_inward = 0, face = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const sharplines::Vec3 n(v[0][i], v[1][i], v[2][i]);
+    const bool in = n.dot(p[i] - c) <= 0;
+    inward += in;
+    if (v[3][i] == 0) face += 1, face_inward += in;
+  }
+  EXPECT_GT(face, p.size() / 2);
+  EXPECT_EQ(face_inward, 0u);
+  EXPECT_LE(inward, p.size() / 1000) << inward << " of " << p.size();
+  for (const char* name : {"nx", "ny", "nz"})
+    EXPECT_EQ(sharplines::read_points_with_property(dir / "seg.ply", name).property,
+              sharplines::read_points_with_property(dir / "lab.ply", name).property) << name;
+}
+
 }  // namespace
