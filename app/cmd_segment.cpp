@@ -58,7 +58,9 @@ void run_segment(const SegmentArgs& a) {
   }
 
   t = std::chrono::steady_clock::now();
-  write_points_ply(a.output, cloud, segmentation_attributes(labels), outputs.options());
+  PointAttributes attributes = segmentation_attributes(labels);
+  orient_normals(cloud, attributes);
+  write_points_ply(a.output, cloud, attributes, outputs.options());
   report.timings.write = seconds_since(t);
   report.timings.total = seconds_since(start);
   if (!a.report.empty()) write_text_file(a.report, report.to_json() + "\n", &outputs.staged());
@@ -76,7 +78,7 @@ void run_segment(const SegmentArgs& a) {
 void add_segment(CLI::App& app) {
   auto args = std::make_shared<SegmentArgs>();
   CLI::App* cmd = app.add_subcommand("segment", "Step 1 only: normals and region growing; writes labelled points");
-  cmd->add_option("input", args->input, "Point cloud (PLY, XYZ/TXT/CSV/ASC/PTS/XYZN/XYZRGB, PCD, OBJ)")->required();
+  cmd->add_option("input", args->input, "Point cloud (PLY, XYZ/TXT/CSV/ASC/PTS/XYZN/XYZRGB, PCD, OBJ, LAS, OFF, STL)")->required();
   cmd->add_option("--format", args->format, "Read the input as this format whatever its extension (ply, xyz, pcd, obj, ...)");
   cmd->add_option("-o,--output", args->output, "Labelled points (.ply): cluster, small, normals, colours")->required();
   cmd->add_option("--report", args->report, "Run report (.json)");

@@ -318,6 +318,11 @@ cmdline="bash scripts/performance.sh"
     done
     awk -v w="$worst" -v wb="$worst_b" -v sh="$shape" -v at="$(pretty_n "$worst_n")" -v all="${#sizes[@]}" 'BEGIN { printf "| graph (steps 2-7) < 10%% of total at every size | %s | at most %s%% (at %s; %d size(s)); with the per-point border test at most %s%% | %s |\n", sh, w, at, all, wb, w < 10 ? "met" : "not met" }'
   done
+  # The comparison of two builds (scripts/compare_timings.py), measured apart: kept as it is,
+  # last in the file.
+  if [ -f docs/PERFORMANCE.md ]; then
+    awk '/^## Two builds compared/ {keep = 1; print ""} keep' docs/PERFORMANCE.md
+  fi
 } > "$work/doc.md"
 mkdir -p "$(dirname "$out")"
 mv "$work/doc.md" "$out"
