@@ -41,10 +41,11 @@ constexpr StageCost kClean{24 * kMiB, 128};
 // centres beside step 1's arrays, then the bilateral filter's second normal array.
 // Measured 1M: 171 MiB, 10M: 1441 MiB (cube, noise 0.3), 148 bytes a point.
 constexpr StageCost kNoisy{32 * kMiB, 152};
-// --labels (and segment's file): after the run, the attributes and the whole binary PLY.
-// Measured 1M: 169 MiB, 10M: 1206 MiB (cube), 121 bytes a point: above a few million points
-// they fit into what the pipeline gave back; below, into glibc's heap on top of what it kept.
-constexpr StageCost kLabels{56 * kMiB, 128};
+// --labels (and segment's file): after the run, the attributes, the orientation of the normals
+// (app/labels.cpp: an 8-nearest-neighbour graph, its spanning tree, double normals) and the
+// whole binary PLY. Measured with the orientation (2026-12-21; detect --labels and segment,
+// cube): 1M 237-248 MB, 4M 831-866 MB, 206 bytes a point between them (before it, 121).
+constexpr StageCost kLabels{48 * kMiB, 212};
 // --render: the attributes, the scenes' copies of points and normals, and one panel's
 // projected points. Measured 1M: 233 MiB, 10M: 1966 MiB (cube), 202 bytes a point.
 constexpr StageCost kRender{40 * kMiB, 208};
