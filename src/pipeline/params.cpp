@@ -97,7 +97,10 @@ Params params_from_json(std::string_view text, const std::string& file, Params p
   if (j.contains("parameters") && j["parameters"].is_object()) j = j["parameters"];
 
   // Every key must be a parameter: a misspelt one would otherwise be ignored without a word.
-  for (const auto& [group, value] : j.items()) {
+  for (const auto& item : j.items()) {
+    // Named copies: clang 14 (the fuzz build) cannot capture structured bindings in lambdas.
+    const std::string group = item.key();
+    const nlohmann::json& value = item.value();
     bool known = false;
     for_each_param(params, [&](const ParamSpec& spec, const auto&) {
       const auto [g, f] = split_key(spec.key);
@@ -105,8 +108,8 @@ Params params_from_json(std::string_view text, const std::string& file, Params p
     });
     if (!known) throw InputError(file, "unknown parameter '" + group + "'");
     if (!value.is_object()) continue;
-    for (const auto& [field, v] : value.items()) {
-      (void)v;
+    for (const auto& entry : value.items()) {
+      const std::string field = entry.key();
       bool found = false;
       for_each_param(params, [&](const ParamSpec& spec, const auto&) {
         if (spec.key == group + "." + field) found = true;
