@@ -295,10 +295,16 @@ RawPoints read_mesh_points(std::string_view data, const std::string& file, std::
   if (ext == ".stl") {
     std::vector<std::uint32_t> order(mesh.positions.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
+    // A strict weak order even with NaN corners (dropped later): NaN after every number and
+    // equal to NaN, so that equal positions sort side by side (a NaN between two copies of a
+    // point left both, found by fuzz_mesh); -0 == 0.
     const auto less = [&](std::uint32_t a, std::uint32_t b) {
       const Vec3 &p = mesh.positions[a], &q = mesh.positions[b];
-      for (int k = 0; k < 3; ++k)
-        if (p[k] != q[k]) return p[k] < q[k];  // -0 == 0; NaN corners stay apart (dropped later)
+      for (int k = 0; k < 3; ++k) {
+        const bool p_nan = std::isnan(p[k]), q_nan = std::isnan(q[k]);
+        if (p_nan != q_nan) return q_nan;
+        if (!p_nan && p[k] != q[k]) return p[k] < q[k];
+      }
       return false;
     };
     std::stable_sort(order.begin(), order.end(), less);

@@ -3,9 +3,12 @@
 
 #include "sharplines/mesh.hpp"
 
+#include "io/io_util.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
 
 namespace sharplines {
 namespace {
@@ -148,6 +151,24 @@ TEST(ReadMesh, BadFilesNameTheProblem) {
   write_file(dir / "m.xyz", "0 0 0\n");
   expect_input_error([&] { read_mesh(dir / "m.xyz"); }, "unknown mesh format");
   expect_input_error([&] { read_mesh(dir / "missing.off"); }, "missing.off");
+}
+
+
+// STL as point input: each distinct corner once, even with a NaN corner between two copies of
+// a point (fuzz_mesh found a NaN breaking the sort's order, which left both copies).
+TEST(ReadMesh, StlPointsAreEachDistinctCornerOnceWithNaNCornersAround) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0), bad(nan, 0, 0), negative_zero(-0.0, 0, 0);
+  const std::string stl = binary_stl({{a, bad, b}, {c, a, bad}, {b, negative_zero, c}});
+  const auto raw = io_detail::read_mesh_points(stl, "t.stl", ".stl", {});
+  std::size_t copies_of_a = 0, nans = 0;
+  for (const Vec3& p : raw.points) {
+    copies_of_a += p == a;  // -0 is 0: the same position
+    nans += std::isnan(p.x());
+  }
+  EXPECT_EQ(copies_of_a, 1u);
+  EXPECT_LE(nans, 1u);
+  EXPECT_EQ(raw.points.size(), 3u + nans);
 }
 
 }  // namespace
