@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -97,25 +98,20 @@ Params params_from_json(std::string_view text, const std::string& file, Params p
   if (j.contains("parameters") && j["parameters"].is_object()) j = j["parameters"];
 
   // Every key must be a parameter: a misspelt one would otherwise be ignored without a word.
+  std::set<std::string> keys, groups;
+  for_each_param(params, [&](const ParamSpec& spec, const auto&) {
+    keys.emplace(spec.key);
+    if (const auto [group, field] = split_key(spec.key); !group.empty()) groups.insert(group);
+  });
   for (const auto& item : j.items()) {
-    // Named copies: clang 14 (the fuzz build) cannot capture structured bindings in lambdas.
-    const std::string group = item.key();
-    const nlohmann::json& value = item.value();
-    bool known = false;
-    for_each_param(params, [&](const ParamSpec& spec, const auto&) {
-      const auto [g, f] = split_key(spec.key);
-      if ((g.empty() && f == group) || (!g.empty() && g == group)) known = true;
-    });
-    if (!known) throw InputError(file, "unknown parameter '" + group + "'");
-    if (!value.is_object()) continue;
-    for (const auto& entry : value.items()) {
-      const std::string field = entry.key();
-      bool found = false;
-      for_each_param(params, [&](const ParamSpec& spec, const auto&) {
-        if (spec.key == group + "." + field) found = true;
-      });
-      if (!found) throw InputError(file, "unknown parameter '" + group + "." + field + "'");
+    if (!groups.count(item.key())) {
+      if (!keys.count(item.key())) throw InputError(file, "unknown parameter '" + item.key() + "'");
+      continue;  // a top-level parameter ("threads"): its type is checked below
     }
+    if (!item.value().is_object()) throw InputError(file, "parameter group '" + item.key() + "' must be an object");
+    for (const auto& entry : item.value().items())
+      if (!keys.count(item.key() + "." + entry.key()))
+        throw InputError(file, "unknown parameter '" + item.key() + "." + entry.key() + "'");
   }
 
   for_each_param(params, [&](const ParamSpec& spec, auto& value) {
