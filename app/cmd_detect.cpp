@@ -8,6 +8,7 @@
 #include "param_options.hpp"
 
 #include "sharplines/curves.hpp"
+#include "sharplines/detect.hpp"
 #include "sharplines/error.hpp"
 #include "sharplines/io.hpp"
 #include "sharplines/pipeline.hpp"
@@ -110,8 +111,8 @@ void run(const DetectOptions& o) {
   if (read_stats.dropped_non_finite > 0)
     std::cerr << "sharplines: warning: " << o.input << ": dropped " << read_stats.dropped_non_finite
               << " points with NaN or infinite coordinates\n";
-  check_enough_points(o.input, cloud);
-  check_k(params, cloud.size());
+  check_input(cloud, params, o.input);
+  warn_large_k(params, cloud.size());
   check_memory_or_force(o.input, cloud.size(), params,
                         {.labels = !o.labels.empty(), .render = !o.render.empty()},
                         o.force);

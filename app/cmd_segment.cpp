@@ -7,6 +7,7 @@
 #include "param_options.hpp"
 #include "progress_line.hpp"
 
+#include "sharplines/detect.hpp"
 #include "sharplines/io.hpp"
 #include "sharplines/pipeline.hpp"
 #include "sharplines/resources.hpp"
@@ -46,8 +47,8 @@ void run_segment(const SegmentArgs& a) {
   const PointCloud cloud = read_points(a.input, read_options, &stats);
   report.timings.read = seconds_since(t);
   report.dropped_non_finite = stats.dropped_non_finite;
-  check_enough_points(a.input, cloud);
-  check_k(params, cloud.size());
+  check_input(cloud, params, a.input);
+  warn_large_k(params, cloud.size());
   check_memory_or_force(a.input, cloud.size(), params, {.segment_only = true},
                         a.force);
 

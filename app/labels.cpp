@@ -95,20 +95,11 @@ void orient_normals(const PointCloud& cloud, PointAttributes& a) {
   const int k = static_cast<int>(std::min<std::size_t>(8, n - 1));
   Adjacency g;
   {
-    std::vector<std::uint32_t> knn(n * static_cast<std::size_t>(k));
+    std::vector<std::uint32_t> knn;
     {
       std::vector<Eigen::Vector3f> local(n);
       for (std::size_t r = 0; r < n; ++r) local[r] = (cloud.points[perm[r]] - centre).cast<float>();
-      const NeighbourSearch search(local);
-      std::vector<float> d2(static_cast<std::size_t>(k));
-      float previous_kth = 0;
-      for (std::size_t r = 0; r < n; ++r) {
-        std::uint32_t* out = knn.data() + r * static_cast<std::size_t>(k);
-        const auto i = static_cast<std::uint32_t>(r);
-        if (r == 0 || !std::isfinite(previous_kth)) search.query(i, k, out, d2.data());
-        else search.query_near(i, k, i - 1, previous_kth, out, d2.data());
-        previous_kth = d2[static_cast<std::size_t>(k - 1)];
-      }
+      knn = k_nearest_neighbours(local, k).indices;  // n k entries, the k of point r at r k
     }
     adjacency_offset(2 * static_cast<std::uint64_t>(k) * n);  // throws when the lists would not fit
     g.offsets.assign(n + 1, 0);

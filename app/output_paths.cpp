@@ -111,14 +111,6 @@ Precision parse_precision(const std::string& text) {
   throw InputError("", "unknown --precision '" + text + "' (expected auto, float or double)");
 }
 
-void check_enough_points(const fs::path& input, const PointCloud& cloud) {
-  constexpr std::size_t minimum = 4;  // a plane fit and a ring need at least 3 other points
-  if (cloud.size() < minimum)
-    throw InputError(input.string(), "has " + std::to_string(cloud.size()) +
-                                         " usable points; the method needs at least " +
-                                         std::to_string(minimum));
-}
-
 void write_text_file(const fs::path& path, const std::string& text, StagedFiles* staged) {
   if (staged)
     staged->write(path, text);

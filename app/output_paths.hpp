@@ -64,8 +64,6 @@ Precision parse_precision(const std::string& text);
 // Throws InputError unless `path` has one of `extensions` (lower case, with the dot) and
 // its folder exists and can be written (OutputSet::add_file without the set).
 void check_output_file(const std::filesystem::path& path, std::initializer_list<const char*> extensions);
-// Throws InputError when the cloud has fewer points than the method needs.
-void check_enough_points(const std::filesystem::path& input, const PointCloud& cloud);
 // Writes text to a temporary file beside `path` and renames it into place (or stages it).
 void write_text_file(const std::filesystem::path& path, const std::string& text, StagedFiles* staged = nullptr);
 

@@ -87,17 +87,15 @@ Params ParamOptions::resolve() const {
   return params;
 }
 
-void check_k(const Params& params, std::size_t points) {
-  constexpr std::size_t warn_above = 100, refuse_above = 1000;
+void warn_large_k(const Params& params, std::size_t points) {
+  constexpr std::size_t warn_above = 100;
   const int given = params.step1.k;
   const std::size_t k = std::min(static_cast<std::size_t>(std::max(given, 0)), points > 0 ? points - 1 : 0);
-  const std::string why = "the Delaunay 1-ring needs about 20 neighbours (the paper's k), and time grows faster "
-                          "than k (15k points: 0.6 s at k = 20, 34 s at 640)";
-  if (k > refuse_above)
-    throw InputError("", "--k must be at most " + std::to_string(refuse_above) + " (got " + std::to_string(given) +
-                             "): " + why);
   if (k > warn_above)
-    std::fprintf(stderr, "sharplines: warning: --k %d is far beyond what the method needs: %s\n", given, why.c_str());
+    std::fprintf(stderr,
+                 "sharplines: warning: --k %d is far beyond what the method needs: the Delaunay 1-ring needs about 20 "
+                 "neighbours (the paper's k), and time grows faster than k (15k points: 0.6 s at k = 20, 34 s at 640)\n",
+                 given);
 }
 
 }  // namespace sharplines::app

@@ -32,7 +32,8 @@ void add_param_options(CLI::App* cmd, ParamOptions& options, ParamScope scope);
 // ~12) nearest neighbours in the tangent plane, which the paper's k = 20 covers, and time
 // grows faster than k (measured, 15k-point cube, one thread: 0.59 s at k = 20, 1.9 s at 80,
 // 4.5 s at 160, 10 s at 320, 34 s at 640; F1 = 1.0 at every k). With the k in effect,
-// min(k, points - 1): above 100 a warning on stderr, above 1000 refused (InputError).
-void check_k(const Params& params, std::size_t points);
+// min(k, points - 1): above 100 a warning on stderr (above 1000, detect.hpp's check_input
+// refuses it).
+void warn_large_k(const Params& params, std::size_t points);
 
 }  // namespace sharplines::app

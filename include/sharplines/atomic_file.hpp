@@ -43,19 +43,6 @@ class StagedFiles {
   std::vector<std::unique_ptr<Entry>> entries_;
 };
 
-// Lists `temp` as a file being written until destroyed. Up to 32 at a time (beyond, or for a
-// path of 4096 bytes or more, the file is simply not listed).
-class InFlightTempFile {
- public:
-  explicit InFlightTempFile(const std::filesystem::path& temp);
-  ~InFlightTempFile();
-  InFlightTempFile(const InFlightTempFile&) = delete;
-  InFlightTempFile& operator=(const InFlightTempFile&) = delete;
-
- private:
-  int slot_ = -1;
-};
-
 // Removes every listed temporary file. Async-signal-safe: for a signal handler.
 void remove_in_flight_temp_files() noexcept;
 

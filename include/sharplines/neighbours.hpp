@@ -31,18 +31,17 @@ class NeighbourSearch {
   // returns that count. Thread-safe (const).
   int query(std::uint32_t i, int k, std::uint32_t* index, float* dist2) const;
 
-  // The same, faster when `previous` is a nearby point whose k-th neighbour distance (squared)
-  // is known: that gives an upper bound on the answer's distances before the search starts.
-  // Same result as query(i, ...). `previous` must differ from i.
-  int query_near(std::uint32_t i, int k, std::uint32_t previous, float previous_kth_dist2, std::uint32_t* index,
-                 float* dist2) const;
-
   // The same for an arbitrary position (no point excluded).
   int query(const Eigen::Vector3f& position, int k, std::uint32_t* index, float* dist2) const;
 
   std::size_t size() const { return points_.size(); }
 
  private:
+  friend Adjacency k_nearest_neighbours(std::span<const Eigen::Vector3f> points, int k);
+  // query(i, ...), faster when `previous` is a nearby point whose k-th neighbour distance
+  // (squared) is known: that bounds the answer's distances before the search starts.
+  int query_near(std::uint32_t i, int k, std::uint32_t previous, float previous_kth_dist2, std::uint32_t* index,
+                 float* dist2) const;
   struct Tree;
   std::span<const Eigen::Vector3f> points_;
   std::unique_ptr<Tree> tree_;
@@ -51,8 +50,9 @@ class NeighbourSearch {
 // Inputs:  points  N points
 //          k       neighbours per point (>= 1)
 // Output:  CSR lists: the min(k, N-1) nearest neighbours of each point, by increasing
-//          (distance, index). For tests and for the baseline benchmark; the pipeline
-//          queries a NeighbourSearch point by point instead.
+//          (distance, index). Fastest when nearby points have nearby indices (each search
+//          is bounded by the previous point's answer). The pipeline's step 1 queries point by
+//          point instead and keeps no lists.
 Adjacency k_nearest_neighbours(std::span<const Eigen::Vector3f> points, int k);
 
 }  // namespace sharplines

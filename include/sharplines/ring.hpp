@@ -23,24 +23,13 @@
 
 namespace sharplines {
 
-// Buffers reused from point to point (one per thread): no allocation per point.
-struct RingScratch {
-  std::vector<Eigen::Vector2d> q, w;
-  std::vector<double> tol;
-  std::vector<std::uint32_t> order, sorted, hull, candidates, below;
-  std::vector<std::uint8_t> state;
-  std::vector<double> xs;
-};
-
 // Inputs:  q          2D points around the origin (the origin itself not among them)
 //          tolerance  absolute uncertainty of the positions (0 for exact input). Points
 //                     nearer the origin than ~4 x tolerance are duplicates of it: they are
 //                     ring members but never inverted, so the rest of the ring is as if
 //                     they were absent. Near-collinear images within what that
 //                     uncertainty explains count as collinear (co-circular input).
-// Output:  ring       positions in q of the Delaunay neighbours of the origin, increasing
-void delaunay_ring_of_origin(std::span<const Eigen::Vector2d> q, double tolerance,
-                             std::vector<std::uint32_t>& ring, RingScratch& scratch);
+// Output:  positions in q of the Delaunay neighbours of the origin, increasing
 std::vector<std::uint32_t> delaunay_ring_of_origin(std::span<const Eigen::Vector2d> q, double tolerance = 0.0);
 
 // The ring of p among its neighbours, as in step 1: the PCA plane through p and the
@@ -49,9 +38,10 @@ std::vector<std::uint32_t> delaunay_ring_of_origin(std::span<const Eigen::Vector
 // Inputs:  p           the point
 //          neighbours  its k nearest neighbours (positions)
 //          tolerance   absolute uncertainty of the positions (see position_tolerance)
-// Output:  ring        positions in `neighbours` of the ring members, increasing
-void local_delaunay_ring(const Eigen::Vector3f& p, std::span<const Eigen::Vector3f> neighbours, double tolerance,
-                         std::vector<std::uint32_t>& ring, RingScratch& scratch);
+// Output:  positions in `neighbours` of the ring members, increasing
+// (Step 1 calls a form that reuses its buffers from point to point: src/pipeline/ring_scratch.hpp.)
+std::vector<std::uint32_t> local_delaunay_ring(const Eigen::Vector3f& p, std::span<const Eigen::Vector3f> neighbours,
+                                               double tolerance);
 
 // Uncertainty of float coordinates: a few half-ulps of the largest coordinate magnitude.
 double position_tolerance(std::span<const Eigen::Vector3f> points);

@@ -2,6 +2,8 @@
 
 #include "sharplines/error.hpp"
 
+#include "core/in_flight_temp_file.hpp"
+
 #include <algorithm>
 #include <array>
 #include <atomic>

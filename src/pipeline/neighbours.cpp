@@ -120,12 +120,24 @@ Adjacency k_nearest_neighbours(std::span<const Eigen::Vector3f> points, int k) {
   out.indices.resize(n * static_cast<std::size_t>(kk));
   if (kk == 0) return out;
   NeighbourSearch search(points);
+  // Blocks of consecutive points, each searched from the one before it (query_near): the same
+  // lists as one query per point, whatever the thread count.
+  constexpr std::int64_t block = 4096;
+  const std::int64_t blocks = (static_cast<std::int64_t>(n) + block - 1) / block;
 #pragma omp parallel
   {
     std::vector<float> d2(static_cast<std::size_t>(kk));
 #pragma omp for schedule(static)
-    for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i)
-      search.query(static_cast<std::uint32_t>(i), kk, out.indices.data() + out.offsets[i], d2.data());
+    for (std::int64_t b = 0; b < blocks; ++b) {
+      float previous_kth = 0.0f;
+      for (std::int64_t i = b * block; i < std::min<std::int64_t>(static_cast<std::int64_t>(n), (b + 1) * block); ++i) {
+        const auto u = static_cast<std::uint32_t>(i);
+        std::uint32_t* into = out.indices.data() + out.offsets[u];
+        if (i == b * block || !std::isfinite(previous_kth)) search.query(u, kk, into, d2.data());
+        else search.query_near(u, kk, u - 1, previous_kth, into, d2.data());
+        previous_kth = d2[static_cast<std::size_t>(kk - 1)];
+      }
+    }
   }
   return out;
 }

@@ -2,6 +2,8 @@
 
 #include "sharplines/normals.hpp"
 
+#include "pipeline/ring_scratch.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -187,6 +189,14 @@ void local_delaunay_ring(const Eigen::Vector3f& p, std::span<const Eigen::Vector
     s.q[j] = Eigen::Vector2d(d.dot(plane.u), d.dot(plane.v));
   }
   delaunay_ring_of_origin(s.q, tolerance, ring, s);
+}
+
+std::vector<std::uint32_t> local_delaunay_ring(const Eigen::Vector3f& p, std::span<const Eigen::Vector3f> neighbours,
+                                               double tolerance) {
+  RingScratch scratch;
+  std::vector<std::uint32_t> ring;
+  local_delaunay_ring(p, neighbours, tolerance, ring, scratch);
+  return ring;
 }
 
 double position_tolerance(std::span<const Eigen::Vector3f> points) {

@@ -9,6 +9,7 @@
 
 #include "pipeline/cell_neighbours.hpp"
 #include "pipeline/parallel_error.hpp"
+#include "pipeline/ring_scratch.hpp"
 #include "pipeline/spatial_order.hpp"
 #include "pipeline/thread_count.hpp"
 

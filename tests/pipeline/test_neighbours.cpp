@@ -79,21 +79,21 @@ TEST(Neighbours, QueryAtAPosition) {
   EXPECT_FLOAT_EQ(d2[1], 0.81f);
 }
 
-TEST(Neighbours, BoundedQueryFromAPreviousPointGivesTheSameAnswer) {
+// k_nearest_neighbours bounds each search by the previous point's answer (query_near, private):
+// the lists must be exactly those of one unbounded query per point, ties on the grid included.
+TEST(Neighbours, BoundedSearchesOfAllPointsGiveTheAnswerOfOneQueryEach) {
   std::mt19937 rng(21);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
   std::vector<V3> p(3000);
   for (auto& x : p) x = V3(u(rng), u(rng), 0.01f * u(rng));
   for (int i = 0; i < 200; ++i) p.push_back(V3(0.1f * static_cast<float>(i % 20), 0.1f * static_cast<float>(i / 20), 0.5f));
   const sharplines::NeighbourSearch search(p);
-  std::uint32_t a[20], b[20];
-  float da[20], db[20];
-  for (std::uint32_t i = 1; i < p.size(); ++i) {
-    ASSERT_EQ(search.query(i - 1, 20, a, da), 20);
-    const float prev_kth = da[19];
-    const int na = search.query(i, 20, a, da);
-    const int nb = search.query_near(i, 20, i - 1, prev_kth, b, db);
-    ASSERT_EQ(na, nb);
-    for (int j = 0; j < na; ++j) ASSERT_EQ(a[j], b[j]) << i;
+  const sharplines::Adjacency knn = sharplines::k_nearest_neighbours(p, 20);
+  std::uint32_t a[20];
+  float da[20];
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    ASSERT_EQ(search.query(i, 20, a, da), 20);
+    ASSERT_EQ(knn[i].size(), 20u);
+    for (int j = 0; j < 20; ++j) ASSERT_EQ(a[j], knn[i][static_cast<std::size_t>(j)]) << i;
   }
 }
