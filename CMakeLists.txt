@@ -16,6 +16,10 @@ option(SHARPLINES_FUZZ "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
 # STEP output (detect/fit -o lines.step) with OpenCASCADE (Debian's libocct-*-dev): AUTO builds
 # it when OpenCASCADE is found, ON requires it, OFF leaves it out.
 set(SHARPLINES_STEP AUTO CACHE STRING "STEP output with OpenCASCADE: AUTO, ON or OFF")
+# The Python module (python/): AUTO builds it when pybind11 and Python's headers are found, ON
+# requires them, OFF leaves it out (the sanitizer and fuzz builds: python cannot load ASan's
+# instrumented code without preloading its runtime).
+set(SHARPLINES_PYTHON AUTO CACHE STRING "The Python module with pybind11: AUTO, ON or OFF")
 
 # Every dependency comes from Debian's packages (see README, "Dependencies").
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -109,6 +113,10 @@ configure_package_config_file(cmake/sharplinesConfig.cmake.in ${CMAKE_BINARY_DIR
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/sharplinesConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/sharplinesConfig.cmake ${CMAKE_BINARY_DIR}/sharplinesConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sharplines)
+
+if(NOT SHARPLINES_PYTHON STREQUAL "OFF" AND NOT SHARPLINES_SANITIZE AND NOT SHARPLINES_FUZZ)
+  add_subdirectory(python)
+endif()
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp)
 add_executable(sharplines_cli ${app_srcs})

@@ -43,9 +43,9 @@ void add_param_options(CLI::App* cmd, ParamOptions& o, ParamScope scope) {
                      help)
                   ->default_str(to_string(value));
     } else if (spec.key == "step1.alpha_max_deg") {
-      // Given, alpha is used as is, noisy cloud or not (noise.alpha_auto off).
+      // Given, alpha is used as is, noisy cloud or not (imply_given).
       Params& p = o.given;
-      added = cmd->add_option_function<double>(option, [&p](double a) { p.step1.alpha_max_deg = a; p.noise.alpha_auto = false; },
+      added = cmd->add_option_function<double>(option, [&p](double a) { p.step1.alpha_max_deg = a; imply_given(p, "step1.alpha_max_deg"); },
                                              help)
                   ->default_str(CLI::detail::to_string(value));
     } else {

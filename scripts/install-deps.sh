@@ -12,7 +12,9 @@ packages=(g++ cmake make pkg-config libeigen3-dev libnanoflann-dev libcli11-dev 
           libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
           libocct-data-exchange-dev libtbb-dev python3-ezdxf
           # the interop tests open our files with the real tools (tests/e2e/test_interop.cpp)
-          pcl-tools python3-vtk9)
+          pcl-tools python3-vtk9
+          # the Python module (python/) and its tests; matplotlib: examples/python's figure
+          pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib)
 # SHARPLINES_FREECAD=1: also FreeCAD (freecadcmd, headless), which a test opens the DXF and STEP
 # output with (skipped without it): about 175 packages, so only on request.
 if [ "${SHARPLINES_FREECAD:-0}" = 1 ]; then packages+=(freecad-python3); fi

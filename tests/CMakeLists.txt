@@ -55,6 +55,14 @@ add_test(NAME browser.view_cube
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh $<TARGET_FILE:sharplines_cli> ${CMAKE_CURRENT_BINARY_DIR}/browser)
 set_tests_properties(browser.view_cube PROPERTIES LABELS browser SKIP_RETURN_CODE 77)
 
+# The Python module (python/) with pytest: tests/python/run.py skips (77) without pytest or numpy.
+if(TARGET sharplines_python)
+  add_test(NAME python.pytest COMMAND ${SHARPLINES_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/run.py
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(python.pytest PROPERTIES LABELS python SKIP_RETURN_CODE 77
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SHARPLINES_CLI=$<TARGET_FILE:sharplines_cli>")
+endif()
+
 # The installed package, used by a separate CMake project (examples/cpp, find_package). Not in
 # the sanitizer build: its static libraries hold ASan's instrumentation, which a user's plain
 # build cannot link.
@@ -62,6 +70,8 @@ if(NOT SHARPLINES_SANITIZE)
   add_test(NAME package.example_builds_against_the_install
            COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
                    -DWORK=${CMAKE_BINARY_DIR}/package_check -DCLI=$<TARGET_FILE:sharplines_cli>
-                   -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_install.cmake)
+                   -DCXX=${CMAKE_CXX_COMPILER} -DPYTHON=${SHARPLINES_PYTHON_EXECUTABLE}
+                   -DPYTHON_DIR=${SHARPLINES_PYTHON_INSTALL_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_install.cmake)
   set_tests_properties(package.example_builds_against_the_install PROPERTIES LABELS package)
 endif()

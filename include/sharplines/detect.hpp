@@ -54,14 +54,16 @@ struct Detection {
 //          name      what error messages call the input (a file name; "points" by default)
 // Output:  the lines, the labels and the report; deterministic for a cloud and params,
 //          whatever params.threads.
-// Throws InputError("name: ...") for fewer than 4 points, a non-finite coordinate, invalid
-// params or a k above 1000 (check_input); Cancelled when progress returned false.
+// Throws InputError for fewer than 4 points or a non-finite coordinate ("name: ..."), invalid
+// params or a k above 1000 ("--k must be ...", as the command line says it): check_input.
+// Throws Cancelled when progress returned false.
 Detection detect(const PointCloud& cloud, const Params& params = {}, const DetectProgress& progress = {},
                  const std::string& name = "points");
 
 // The checks detect makes before any work, as the command line makes them: at least 4
 // points (a plane fit and a ring need 3 others), every coordinate finite, params valid, and
-// the k in effect (min(k, points - 1)) at most 1000. Throws InputError naming `name`.
+// the k in effect (min(k, points - 1)) at most 1000. Throws InputError (naming `name` when
+// the points are at fault).
 void check_input(const PointCloud& cloud, const Params& params, const std::string& name);
 
 }  // namespace sharplines

@@ -142,6 +142,13 @@ void for_each_param(P& p, F&& f) {
     p.threads);
 }
 
+// What giving a parameter implies beyond its value, wherever it is given (the command line,
+// the Python module's keywords): alpha given is used as is, noisy cloud or not (noise.alpha_auto
+// off), so that --alpha 8 means 8.
+inline void imply_given(Params& params, std::string_view key) {
+  if (key == "step1.alpha_max_deg") params.noise.alpha_auto = false;
+}
+
 // Params from JSON text (`--config`): either an object of parameters in the keys above, nested
 // as the report's "parameters" ({"step1": {"k": 20}, "threads": 0}), or a whole report of an
 // earlier run, whose "parameters" are taken, so that a report fed back reproduces its run (the

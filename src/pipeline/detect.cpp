@@ -14,11 +14,7 @@ void check_input(const PointCloud& cloud, const Params& params, const std::strin
   for (std::size_t i = 0; i < cloud.size(); ++i)
     if (!cloud.points[i].allFinite())
       throw InputError(name, "point " + std::to_string(i) + " has a non-finite coordinate (NaN or infinite)");
-  try {
-    params.validate();
-  } catch (const InputError& e) {
-    throw InputError(name, e.reason());
-  }
+  params.validate();  // its message names the option, not the input
   // Time grows faster than k and the ring needs about 20 (app/param_options.hpp, check_k).
   constexpr std::size_t refuse_above = 1000;
   const std::size_t k = std::min(static_cast<std::size_t>(std::max(params.step1.k, 0)), cloud.size() - 1);

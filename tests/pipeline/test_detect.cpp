@@ -66,7 +66,7 @@ TEST(Detect, RefusesTooFewPointsNonFiniteOnesAndBadParamsNamingTheInput) {
   EXPECT_EQ(input_error(cloud), "mine.xyz: point 17 has a non-finite coordinate (NaN or infinite)");
   Params p;
   p.prune.d_max = 0;
-  EXPECT_EQ(input_error(cube_cloud(), p), "mine.xyz: --dmax must be at least 1 (got 0)");
+  EXPECT_EQ(input_error(cube_cloud(), p), "--dmax must be at least 1 (got 0)");
   p = {};
   p.step1.k = 2000;
   EXPECT_NE(input_error(cube_cloud(), p).find("--k must be at most 1000 (got 2000)"), std::string::npos);
