@@ -14,7 +14,9 @@ packages=(g++ cmake make pkg-config libeigen3-dev libnanoflann-dev libcli11-dev 
           # the interop tests open our files with the real tools (tests/e2e/test_interop.cpp)
           pcl-tools python3-vtk9
           # the Python module (python/) and its tests; matplotlib: examples/python's figure
-          pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib)
+          pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
+          python3-venv python3-pip   # pip install . into a venv (scripts/test_pip.sh)
+         )
 # SHARPLINES_FREECAD=1: also FreeCAD (freecadcmd, headless), which a test opens the DXF and STEP
 # output with (skipped without it): about 175 packages, so only on request.
 if [ "${SHARPLINES_FREECAD:-0}" = 1 ]; then packages+=(freecad-python3); fi
