@@ -1,5 +1,6 @@
 // `sharplines sample MESH -o CLOUD.ply --gt GT.obj`: a triangle mesh (a CAD part) sampled into
-// bare points, with the exact ground truth of its creases and open boundary.
+// bare points, with the exact ground truth of its creases and open boundary; with --scan N, as
+// a scanner's N views see it (scan.hpp), the ground truth restricted to what they saw.
 #include "commands.hpp"
 #include "output_paths.hpp"
 
@@ -7,6 +8,7 @@
 #include "sharplines/io.hpp"
 #include "sharplines/mesh.hpp"
 #include "sharplines/mesh_sample.hpp"
+#include "sharplines/scan.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -23,7 +25,37 @@ struct SampleArgs {
   double noise = 0.0;
   std::uint64_t seed = 1;
   double sharp_angle = 30.0, ambiguous_angle = 10.0;
+  // --scan: the scanner simulator's options (ScanOptions)
+  int scan = 0;
+  std::string scan_positions;
+  double range_noise = 0.0, mixed_pixels = 0.0, misregistration = 0.0, scan_distance = 3.0, max_incidence = 80.0;
+  CLI::Option *noise_option = nullptr, *sampling_option = nullptr;
 };
+
+// --scan N or --scan-positions FILE: the scan's options, checked; InputError otherwise.
+ScanOptions scan_options(const SampleArgs& a) {
+  if (a.noise_option->count() > 0)
+    throw InputError("", "--noise is isotropic noise of uniform sampling; a scan has --range-noise (along the rays)");
+  if (a.sampling_option->count() > 0) throw InputError("", "--sampling is not available with --scan (a scan has its own density)");
+  ScanOptions o;
+  o.views = a.scan;
+  if (!a.scan_positions.empty()) {
+    o.positions = read_points(a.scan_positions).points;
+    if (a.scan > 0 && static_cast<std::size_t>(a.scan) != o.positions.size())
+      throw InputError(a.scan_positions, "has " + std::to_string(o.positions.size()) + " positions, --scan says " +
+                                             std::to_string(a.scan));
+  }
+  o.points = static_cast<std::size_t>(std::max<long long>(a.points, 0));
+  o.range_noise = a.range_noise;
+  o.mixed_pixels = a.mixed_pixels;
+  o.misregistration = a.misregistration;
+  o.distance = a.scan_distance;
+  o.max_incidence_deg = a.max_incidence;
+  o.seed = a.seed;
+  o.creases = {a.sharp_angle, a.ambiguous_angle};
+  check_scan_options(o);
+  return o;
+}
 
 void run_sample(const SampleArgs& a) {
   MeshSampleOptions o;
@@ -39,10 +71,18 @@ void run_sample(const SampleArgs& a) {
   outputs.add_file(a.output, {".ply"});
   if (!a.gt.empty()) outputs.add_file(a.gt, {".obj", ".ply", ".vtp"});
 
+  const bool scanning = a.scan > 0 || !a.scan_positions.empty();
+  const ScanOptions scan = scanning ? scan_options(a) : ScanOptions{};
   const TriangleMesh mesh = read_mesh(a.mesh);
   MeshSample s;
+  ScanResult scanned;
   try {
-    s = sample_mesh(mesh, o);
+    if (scanning) {
+      scanned = scan_mesh(mesh, scan);
+      s = std::move(scanned.sample);
+    } else {
+      s = sample_mesh(mesh, o);
+    }
   } catch (const InputError& e) {
     // The options are checked: what is left is the mesh's problem (nothing left after repair).
     throw InputError(a.mesh, e.reason());
@@ -67,6 +107,12 @@ void run_sample(const SampleArgs& a) {
                          [k](const Curve& c) { return c.kind == k; });
   };
   const Curves& gt = s.ground_truth;
+  if (scanning) {
+    const auto mixed = std::count(scanned.mixed.begin(), scanned.mixed.end(), std::uint8_t{1});
+    std::printf("scan: %zu views, %.4g mrad between rays, %td mixed pixels; %.1f%% of the area seen "
+                "(unseen creases: ambiguous in the ground truth)\n",
+                scanned.positions.size(), 1000.0 * scanned.angular_step, mixed, 100.0 * scanned.seen_area / s.area);
+  }
   std::printf("%zu points, s %.6g (mean nearest-neighbour distance, clean), ground truth sharp %.4f (%td curves), "
               "border %.4f (%td curves), ambiguous %.4f (%td curves)\n",
               s.cloud.size(), s.spacing, gt.length(CurveKind::sharp), count(CurveKind::sharp),
@@ -83,9 +129,18 @@ void add_sample(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "point cloud to write (.ply, x y z only)")->required();
   cmd->add_option("--gt", args->gt, "ground-truth curves to write (.obj, .ply or .vtp; groups sharp, border, ambiguous)");
   cmd->add_option("--points", args->points, "number of points (at least 10)")->capture_default_str();
-  cmd->add_option("--noise", args->noise, "isotropic Gaussian noise, sigma per coordinate in s (mean nearest-neighbour distance)");
+  args->noise_option = cmd->add_option("--noise", args->noise, "isotropic Gaussian noise, sigma per coordinate in s (mean nearest-neighbour distance)");
   cmd->add_option("--seed", args->seed, "random seed (same seed, same cloud)");
-  cmd->add_option("--sampling", args->sampling, "uniform (by area), or scanner (density stripes varying 3x)");
+  args->sampling_option = cmd->add_option("--sampling", args->sampling, "uniform (by area), or scanner (density stripes varying 3x)");
+  cmd->add_option("--scan", args->scan, "simulate a scanner: N views from seeded positions around the part, ray-cast (Embree)");
+  cmd->add_option("--scan-positions", args->scan_positions, "scanner positions, one x y z per line (a point file), instead of seeded ones");
+  cmd->add_option("--scan-distance", args->scan_distance, "seeded positions: range to the part's centre, in bounding radii")
+      ->capture_default_str();
+  cmd->add_option("--range-noise", args->range_noise, "scan: Gaussian noise along each ray, sigma in s at normal incidence, growing as 1/cos(incidence) (at most 4x)");
+  cmd->add_option("--mixed-pixels", args->mixed_pixels, "scan: share of the points that are mixed pixels at silhouettes (0 to 0.2)");
+  cmd->add_option("--misregistration", args->misregistration, "scan: each view but the first moved rigidly by about this, in s");
+  cmd->add_option("--max-incidence", args->max_incidence, "scan: returns at a larger angle (degrees) between ray and surface are lost")
+      ->capture_default_str();
   cmd->add_option("--precision", args->precision, "PLY coordinates: auto (float unless it moves a point by 1e-6 of the extent), float or double")
       ->capture_default_str();
   cmd->add_option("--sharp-angle", args->sharp_angle, "degrees: mesh edges of this dihedral angle or more are sharp")

@@ -4,6 +4,7 @@
 set -euo pipefail
 packages=(g++ cmake make pkg-config libeigen3-dev libnanoflann-dev libcli11-dev nlohmann-json3-dev
           libstb-dev liblzf-dev libgtest-dev libbenchmark-dev libomp-dev
+          libembree-dev              # Embree 3: the scanner simulator's rays (sample --scan)
           ccache                     # scripts/build.sh's compiler cache
           clang libclang-rt-14-dev   # clang: the libFuzzer targets (scripts/fuzz.sh)
           nodejs chromium            # the viewer page: npm fetches three.js at build time; browser tests
