@@ -29,7 +29,7 @@ struct SampleArgs {
   int scan = 0;
   std::string scan_positions;
   double range_noise = 0.0, mixed_pixels = 0.0, misregistration = 0.0, scan_distance = 3.0, max_incidence = 80.0;
-  CLI::Option *noise_option = nullptr, *sampling_option = nullptr;
+  CLI::Option *noise_option = nullptr, *sampling_option = nullptr, *scan_option = nullptr;
 };
 
 // --scan N or --scan-positions FILE: the scan's options, checked; InputError otherwise.
@@ -71,7 +71,7 @@ void run_sample(const SampleArgs& a) {
   outputs.add_file(a.output, {".ply"});
   if (!a.gt.empty()) outputs.add_file(a.gt, {".obj", ".ply", ".vtp"});
 
-  const bool scanning = a.scan > 0 || !a.scan_positions.empty();
+  const bool scanning = a.scan_option->count() > 0 || !a.scan_positions.empty();
   const ScanOptions scan = scanning ? scan_options(a) : ScanOptions{};
   const TriangleMesh mesh = read_mesh(a.mesh);
   MeshSample s;
@@ -132,7 +132,7 @@ void add_sample(CLI::App& app) {
   args->noise_option = cmd->add_option("--noise", args->noise, "isotropic Gaussian noise, sigma per coordinate in s (mean nearest-neighbour distance)");
   cmd->add_option("--seed", args->seed, "random seed (same seed, same cloud)");
   args->sampling_option = cmd->add_option("--sampling", args->sampling, "uniform (by area), or scanner (density stripes varying 3x)");
-  cmd->add_option("--scan", args->scan, "simulate a scanner: N views from seeded positions around the part, ray-cast (Embree)");
+  args->scan_option = cmd->add_option("--scan", args->scan, "simulate a scanner: N views from seeded positions around the part, ray-cast (Embree)");
   cmd->add_option("--scan-positions", args->scan_positions, "scanner positions, one x y z per line (a point file), instead of seeded ones");
   cmd->add_option("--scan-distance", args->scan_distance, "seeded positions: range to the part's centre, in bounding radii")
       ->capture_default_str();

@@ -145,6 +145,40 @@ TEST(SampleCli, BadOptionsExitTwo) {
   }
 }
 
+// --scan: a cube seen from three positions above, scanned, detected and scored with its border:
+// the bottom face unseen, its square is border in the ground truth and in the lines.
+TEST(SampleCli, CubeScannedFromAboveHasItsBottomSquareAsBorder) {
+  TempDir dir;
+  write(dir / "cube.obj", cube_obj(2));
+  write(dir / "eyes.xyz", "3 0.5 3\n-1 3.1 3\n-1 -2.1 3\n");
+  const CliResult s = run_cli("sample cube.obj -o c.ply --gt gt.obj --points 30000 --scan-positions eyes.xyz", dir);
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_NE(s.out.find("scan: 3 views"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find("ground truth sharp 8.0000"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find("border 4.0000"), std::string::npos) << s.out;
+  ASSERT_EQ(run_cli("detect c.ply -o lines.obj --quiet", dir).exit_code, 0);
+  const CliResult e = run_cli("eval lines.obj gt.obj --json", dir);
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  const nlohmann::json j = nlohmann::json::parse(e.out);
+  EXPECT_GE(j["f1"].get<double>(), 0.9) << e.out;  // sharp and border together
+}
+
+TEST(SampleCli, BadScanOptionsExitTwoWithOneLine) {
+  TempDir dir;
+  write(dir / "cube.obj", cube_obj(1));
+  write(dir / "two.xyz", "3 3 3\n-3 -3 3\n");
+  for (const char* args : {"--scan 0", "--scan 100", "--scan 3 --noise 0.1", "--scan 3 --sampling scanner",
+                           "--scan 3 --mixed-pixels 0.5", "--scan 3 --range-noise -1", "--scan 3 --max-incidence 95",
+                           "--scan 3 --scan-distance 0.5", "--scan 3 --scan-positions two.xyz",
+                           "--scan-positions missing.xyz"}) {
+    std::filesystem::remove(dir / "out.ply");
+    const CliResult r = run_cli(std::string("sample cube.obj -o out.ply ") + args, dir);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(count_lines(r.err), 1) << args << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.ply")) << args;
+  }
+}
+
 // The outputs are checked as detect's are (app::OutputSet): never the mesh itself, nothing
 // written when one of them cannot be.
 TEST(SampleCli, OutputThatIsTheMeshOrAFolderIsRefusedAndNothingWritten) {
