@@ -6,9 +6,11 @@ would, with the command line. Prints markdown.
     scan_quality.py SHARPLINES CORPUS_DIR [--parts a,b] [--variants clean,noisy,misregistered]
 
 Variants (views: 3 to 6, by part, seeded positions; about 65k points):
-  clean          range noise 0.1 s along the rays (growing at grazing incidence)
-  noisy          range noise 0.5 s and 2% mixed pixels at the silhouettes
-  misregistered  as clean, each view but the first moved rigidly by 0.3 s
+
+- clean: range noise 0.1 s along the rays (growing at grazing incidence);
+- noisy: range noise 0.5 s and 2% mixed pixels at the silhouettes;
+- misregistered: as clean, each view but the first moved rigidly by 0.3 s.
+
 P / R / F1 with the border: sharp and border curves scored together against the ground truth
 restricted to what the views saw (scan.hpp: a crease seen on one side only is border, unseen
 ones are not scored); sharp: the sharp curves alone. off 1 s / off 2 s: the share of the
@@ -76,6 +78,8 @@ def main(argv):
     if not parts:
         sys.exit(f"scan_quality: no part of the manifest in {corpus}: run scripts/corpus.sh first")
     variants = opts["--variants"].split(",")
+    print(__doc__[__doc__.index("Variants"):].strip())
+    print()
     print("| part | variant | views | points | est. noise | P | R | F1 | sharp F1 | border F1 | endpoints | off 1 s | off 2 s | max off |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     means = {}

@@ -24,7 +24,7 @@ import numpy as np
 from . import _sharplines
 from ._sharplines import Cancelled
 
-__all__ = ["detect", "Detection", "Lines", "Shape", "read_points", "read_lines", "generate", "sample",
+__all__ = ["detect", "Detection", "Lines", "Shape", "Scan", "read_points", "read_lines", "generate", "sample", "scan",
            "evaluate", "parameters", "Cancelled"]
 
 KINDS = ("sharp", "border", "ambiguous")
@@ -187,6 +187,28 @@ def sample(mesh: Union[str, os.PathLike], points: int = 50_000, noise: float = 0
     least sharp_angle degrees as ground truth, as `sharplines sample` does. noise in s."""
     d = _sharplines.sample(os.fspath(mesh), points, noise, seed, sampling, sharp_angle, ambiguous_angle)
     return Shape(d["points"], Lines._from(d["ground_truth"]), d["spacing"])
+
+
+@dataclass
+class Scan(Shape):
+    """A simulated scan (scan): also, per point, its view and whether it is a mixed pixel, and
+    the scanner positions."""
+    view: Optional[np.ndarray] = None
+    mixed: Optional[np.ndarray] = None
+    positions: Optional[np.ndarray] = None
+
+
+def scan(mesh: Union[str, os.PathLike], views: int = 6, points: int = 50_000, positions=None,
+         range_noise: float = 0.0, mixed_pixels: float = 0.0, misregistration: float = 0.0,
+         max_incidence: float = 80.0, distance: float = 3.0, seed: int = 1, sharp_angle: float = 30.0,
+         ambiguous_angle: float = 10.0) -> Scan:
+    """A triangle mesh as a scanner's views see it, ray-cast with Embree, as `sharplines sample
+    --scan` does (scan.hpp): views from seeded positions `distance` bounding radii away, or the
+    (K, 3) `positions`; range noise along the rays and misregistration in s, mixed_pixels a
+    share of the points. The ground truth is restricted to what the views saw."""
+    d = _sharplines.scan(os.fspath(mesh), points, views, positions, range_noise, mixed_pixels, misregistration,
+                         max_incidence, distance, seed, sharp_angle, ambiguous_angle)
+    return Scan(d["points"], Lines._from(d["ground_truth"]), d["spacing"], None, d["view"], d["mixed"], d["positions"])
 
 
 def evaluate(predicted: Union[Lines, Detection], ground_truth: Lines, tolerance: float = 0.0,

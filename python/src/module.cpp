@@ -11,6 +11,7 @@
 #include "sharplines/mesh.hpp"
 #include "sharplines/mesh_sample.hpp"
 #include "sharplines/param_table.hpp"
+#include "sharplines/scan.hpp"
 #include "sharplines/synth.hpp"
 
 #include <pybind11/functional.h>
@@ -328,6 +329,31 @@ PYBIND11_MODULE(_sharplines, m) {
       }
     }
     return shape_to_dict(s.cloud, s.ground_truth, s.spacing);
+  });
+  m.def("scan", [](const std::string& mesh_path, std::size_t points, int views, const py::object& positions,
+                   double range_noise, double mixed_pixels, double misregistration, double max_incidence,
+                   double distance, std::uint64_t seed, double sharp_angle, double ambiguous_angle) {
+    sl::ScanOptions o;
+    o.points = points, o.views = views, o.range_noise = range_noise, o.mixed_pixels = mixed_pixels;
+    o.misregistration = misregistration, o.max_incidence_deg = max_incidence, o.distance = distance, o.seed = seed;
+    o.creases.sharp_angle = sharp_angle, o.creases.ambiguous_angle = ambiguous_angle;
+    if (!positions.is_none()) o.positions = to_cloud(positions, "positions").points;
+    sl::check_scan_options(o);
+    sl::ScanResult r;
+    {
+      py::gil_scoped_release release;
+      const sl::TriangleMesh mesh = sl::read_mesh(mesh_path);
+      try {
+        r = sl::scan_mesh(mesh, o);
+      } catch (const sl::InputError& e) {
+        throw sl::InputError(mesh_path, e.reason());
+      }
+    }
+    py::dict d = shape_to_dict(r.sample.cloud, r.sample.ground_truth, r.sample.spacing);
+    d["view"] = array_of(r.view);
+    d["mixed"] = bools_of(r.mixed, r.mixed.size());
+    d["positions"] = rows_of(r.positions);
+    return d;
   });
   m.def("evaluate", [](const py::dict& predicted, const py::dict& gt, double tolerance, const std::string& which) {
     sl::EvalOptions o;

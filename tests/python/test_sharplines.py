@@ -220,3 +220,10 @@ def test_generate_sample_and_evaluate(tmp_path):
     assert sharplines.evaluate(r, m.ground_truth, which="sharp")["f1"] > 0.9
     with pytest.raises(ValueError, match="which must be"):
         sharplines.evaluate(r, m.ground_truth, which="round")
+    # Scanned from three positions above: the bottom face unseen, its square is border.
+    sc = sharplines.scan(off, points=30000, positions=[[3, 0.5, 3], [-1, 3.1, 3], [-1, -2.1, 3]], mixed_pixels=0.01)
+    assert len(sc.points) == len(sc.view) == len(sc.mixed) and 0 < sc.mixed.sum() < 0.02 * len(sc.points)
+    assert abs(sum(np.linalg.norm(np.diff(c, axis=0), axis=1).sum() for c in sc.ground_truth.of_kind("sharp")) - 8) < 1e-9
+    assert abs(sum(np.linalg.norm(np.diff(c, axis=0), axis=1).sum() for c in sc.ground_truth.of_kind("border")) - 4) < 1e-9
+    with pytest.raises(ValueError, match="--mixed-pixels must be between 0 and 0.2"):
+        sharplines.scan(off, mixed_pixels=0.5)
