@@ -24,7 +24,8 @@ set(SHARPLINES_PYTHON AUTO CACHE STRING "The Python module with pybind11: AUTO, 
 # Every dependency comes from Debian's packages (see README, "Dependencies").
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
-# Embree 3 (Debian's libembree-dev): the scanner simulator's ray casting (src/synth/scan.cpp).
+# Embree 3 (Debian's libembree-dev): the scanner simulator's ray casting (src/synth/scan.cpp);
+# its header at build time, its library loaded at run time.
 find_package(embree 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -65,7 +66,9 @@ sharplines_component(core nanoflann::nanoflann OpenMP::OpenMP_CXX)
 sharplines_component(io sharplines_core)
 target_link_libraries(sharplines_io PRIVATE ${LZF_LIBRARY})
 sharplines_component(synth sharplines_core)
-target_link_libraries(sharplines_synth PRIVATE embree OpenMP::OpenMP_CXX)
+# Embree's header only: src/synth/scan.cpp loads the library itself when a scan is made (dlopen).
+target_include_directories(sharplines_synth SYSTEM PRIVATE ${EMBREE_INCLUDE_DIRS})
+target_link_libraries(sharplines_synth PRIVATE OpenMP::OpenMP_CXX ${CMAKE_DL_LIBS})
 sharplines_component(eval sharplines_io nanoflann::nanoflann)
 sharplines_component(pipeline sharplines_core nanoflann::nanoflann OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 # stb's imported target is pkg-config's, which an installed package cannot name: there the

@@ -15,8 +15,9 @@ namespace sharplines {
 // Flags the outliers: the points off the surface (farther than params.off_surface_noise x
 // noise + params.off_surface_spacing x spacing from the plane through their neighbours;
 // spacing 0 turns this test off), and the points of parts of fewer than params.min_part
-// points once the edges of `adjacency` longer than params.edge_factor median edges are cut;
-// the largest part never is. Exact duplicates count once (pass first_copy from step 1,
+// points once the edges of `adjacency` longer than params.edge_factor median edges are cut
+// (the largest part never is), and the sparse points (second shortest edge above
+// params.sparse_factor median edges) in connected sets of fewer than params.sparse_region. Exact duplicates count once (pass first_copy from step 1,
 // or empty). Deterministic; linear in points + adjacency entries.
 //
 // Inputs:  points      working points (P)

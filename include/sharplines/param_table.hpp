@@ -69,6 +69,12 @@ void for_each_param(P& p, F&& f) {
   f(ParamSpec{"outliers.off_surface_spacing", "--outlier-off-spacing", segment, 0, inf, false, false, "at least 0",
               "See --outlier-off-noise (edge spacings)"},
     p.outliers.off_surface_spacing);
+  f(ParamSpec{"outliers.sparse_factor", "--outlier-sparse-factor", segment, 0, inf, false, false, "at least 0 (0: off)",
+              "Points whose second shortest edge is this many times the cloud's median edge are sparse; small sets of them (mixed pixels) are outliers"},
+    p.outliers.sparse_factor);
+  f(ParamSpec{"outliers.sparse_region", "--outlier-sparse-region", segment, 1, inf, false, false, "at least 1",
+              "Connected sparse points fewer than this are outliers; more are a sparsely sampled region, kept"},
+    p.outliers.sparse_region);
   f(ParamSpec{"prune.d_max", "--dmax", detect, 1, inf, false, false, "at least 1",
               "Branch depth below which side branches are pruned (step 5)"},
     p.prune.d_max);

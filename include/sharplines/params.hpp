@@ -44,6 +44,13 @@ struct OutlierParams {
   // part that no edge is long enough to cut off.
   double off_surface_noise = 3.0;
   double off_surface_spacing = 1.5;
+  // Sparse points: a point whose second shortest adjacency edge is longer than sparse_factor x
+  // the cloud's median edge is sparse; sparse points in a connected set (over their edges) of
+  // fewer than sparse_region points are outliers: a scanner's mixed pixels, strewn thinly
+  // behind every silhouette, where a real region sampled sparsely (a far side, grazing
+  // views) is large and kept. sparse_factor 0: off.
+  double sparse_factor = 2.5;
+  int sparse_region = 100;
 };
 
 // Step 5 (prune.hpp); d_max also sets the border lines' pruning and the closing's gap rule.

@@ -30,7 +30,8 @@ std::vector<std::uint8_t> find_outliers(const WorkingPoints& points, const Adjac
   if (sample.empty()) return {};
   auto mid = sample.begin() + static_cast<std::ptrdiff_t>(sample.size() / 2);
   std::nth_element(sample.begin(), mid, sample.end());
-  const double cut2 = static_cast<double>(*mid) * params.edge_factor * params.edge_factor;
+  const double median2 = static_cast<double>(*mid);  // squared median edge
+  const double cut2 = median2 * params.edge_factor * params.edge_factor;
   std::vector<float>().swap(sample);
 
   // Parts: the components of the edges no longer than the cut, each rooted at its smallest
@@ -65,6 +66,43 @@ std::vector<std::uint8_t> find_outliers(const WorkingPoints& points, const Adjac
         any = true;
       }
     }
+  }
+  // Sparse points in small sets: mixed pixels (outliers.hpp, OutlierParams::sparse_factor).
+  // Measured on noisy scans of 4 corpus parts (range noise 0.5 s, 2% mixed pixels, 4 views):
+  // mean F1 0.66 -> 0.81, the line length more than 1 s off the surface 9.8% -> 3.7%; their
+  // clean scans within 0.016 either way; uniform samples (clean to 1.0 s) and the analytic
+  // shapes unchanged but opencube's scanner sampling (0.904 -> 0.889: one point flagged).
+  if (params.sparse_factor > 0) {
+    // Tried and dropped: growing the sets over the points above 0.6 of the mark (hysteresis, so
+    // that a sparsely sampled region's few points above it go with their region): the noisy
+    // scans' F1 gain fell from +0.15 to +0.09 (mixed pixels joined larger sets), and the one
+    // shape it was meant for (opencube, scanner sampling: 0.904 -> 0.889 here) lost as much,
+    // from a single point either way.
+    const double sparse2 = median2 * params.sparse_factor * params.sparse_factor;
+    std::vector<std::uint8_t> sparse(n, 0);
+#pragma omp parallel
+    {
+      std::vector<float> edges;
+#pragma omp for schedule(dynamic, 4096)
+      for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
+        edges.clear();
+        for (std::uint32_t j : adjacency[static_cast<std::size_t>(i)])
+          if (const float l2 = length2(static_cast<std::size_t>(i), j); l2 > 0.0f) edges.push_back(l2);
+        if (edges.empty()) continue;
+        // The second shortest edge: about the distance to the second nearest point. Not the
+        // median: a point on the border of a part has ring edges along the border that reach far.
+        auto m = edges.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(1, edges.size() - 1));
+        std::nth_element(edges.begin(), m, edges.end());
+        sparse[static_cast<std::size_t>(i)] = static_cast<double>(*m) > sparse2;
+      }
+    }
+    const std::vector<std::uint32_t> sparse_root = detail::component_roots(
+        adjacency, [&](std::uint32_t i, std::uint32_t j) { return sparse[i] && sparse[j]; });
+    std::vector<std::uint32_t> region(n, 0);
+    for (std::size_t i = 0; i < n; ++i)
+      if (sparse[i] && (first_copy.empty() || first_copy[i] == i)) ++region[sparse_root[i]];
+    for (std::size_t i = 0; i < n; ++i)
+      if (sparse[i] && region[sparse_root[i]] < static_cast<std::uint32_t>(params.sparse_region)) outlier[i] = 1, any = true;
   }
   // The largest part is never an outlier: a cloud smaller than min_part is still a cloud.
   std::uint32_t largest = 0;

@@ -4,6 +4,9 @@
 // Embree rather than a BVH of our own: it is packaged, fast (millions of rays a second on one
 // core) and exact enough (float, like the working coordinates). Every ray's mask is set to all
 // ones: Debian's Embree is built with ray masks, and a ray whose mask is left 0 hits nothing.
+// Embree is loaded (dlopen) the first time a scan is made, not linked: its 44 MB library (and
+// TBB's) would otherwise be mapped at every start of the tool, which then could not run under
+// a small ulimit -v (tests/e2e/test_exit_codes.cpp), for a feature most runs never use.
 #include "sharplines/scan.hpp"
 
 #include "sharplines/error.hpp"
@@ -12,6 +15,8 @@
 #include "core/point_tree.hpp"
 
 #include <embree3/rtcore.h>
+
+#include <dlfcn.h>
 
 #include <Eigen/Geometry>
 
@@ -46,29 +51,65 @@ double hash_normal(std::uint64_t k) {  // Box-Muller on two hashed uniforms
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
+// The Embree functions scan_mesh calls, from libembree3.so.3 (Debian's libembree3-3).
+struct EmbreeApi {
+  decltype(&::rtcNewDevice) newDevice;
+  decltype(&::rtcReleaseDevice) releaseDevice;
+  decltype(&::rtcNewScene) newScene;
+  decltype(&::rtcReleaseScene) releaseScene;
+  decltype(&::rtcCommitScene) commitScene;
+  decltype(&::rtcNewGeometry) newGeometry;
+  decltype(&::rtcSetNewGeometryBuffer) setNewGeometryBuffer;
+  decltype(&::rtcCommitGeometry) commitGeometry;
+  decltype(&::rtcAttachGeometry) attachGeometry;
+  decltype(&::rtcReleaseGeometry) releaseGeometry;
+  decltype(&::rtcIntersect1) intersect1;
+};
+
+// Loaded once (thread-safe static); throws InputError when Embree cannot be loaded.
+const EmbreeApi& embree() {
+  static const EmbreeApi api = [] {
+    void* lib = ::dlopen("libembree3.so.3", RTLD_NOW | RTLD_LOCAL);
+    if (!lib)
+      throw InputError("", std::string("the scanner simulator needs Embree 3 (Debian: libembree3-3): ") + ::dlerror());
+    const auto get = [lib](auto& fn, const char* name) {
+      fn = reinterpret_cast<std::remove_reference_t<decltype(fn)>>(::dlsym(lib, name));
+      if (!fn) throw InputError("", std::string("the scanner simulator: libembree3.so.3 lacks ") + name);
+    };
+    EmbreeApi a{};
+    get(a.newDevice, "rtcNewDevice"), get(a.releaseDevice, "rtcReleaseDevice");
+    get(a.newScene, "rtcNewScene"), get(a.releaseScene, "rtcReleaseScene"), get(a.commitScene, "rtcCommitScene");
+    get(a.newGeometry, "rtcNewGeometry"), get(a.setNewGeometryBuffer, "rtcSetNewGeometryBuffer");
+    get(a.commitGeometry, "rtcCommitGeometry"), get(a.attachGeometry, "rtcAttachGeometry");
+    get(a.releaseGeometry, "rtcReleaseGeometry"), get(a.intersect1, "rtcIntersect1");
+    return a;
+  }();
+  return api;
+}
+
 class Scene {
  public:
-  Scene(const TriangleMesh& mesh, const Vec3& centre) : centre_(centre) {
-    device_ = rtcNewDevice(nullptr);
+  Scene(const TriangleMesh& mesh, const Vec3& centre) : rtc_(embree()), centre_(centre) {
+    device_ = rtc_.newDevice(nullptr);
     if (!device_) throw std::runtime_error("Embree: cannot create a device");
-    scene_ = rtcNewScene(device_);
-    RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+    scene_ = rtc_.newScene(device_);
+    RTCGeometry g = rtc_.newGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* v = static_cast<float*>(rtc_.setNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                           3 * sizeof(float), mesh.positions.size()));
     for (std::size_t i = 0; i < mesh.positions.size(); ++i)
       for (int k = 0; k < 3; ++k) v[3 * i + static_cast<std::size_t>(k)] = static_cast<float>(mesh.positions[i][k] - centre[k]);
-    auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+    auto* t = static_cast<unsigned*>(rtc_.setNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                                              3 * sizeof(unsigned), mesh.triangles.size()));
     for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
       for (int k = 0; k < 3; ++k) t[3 * f + static_cast<std::size_t>(k)] = mesh.triangles[f][static_cast<std::size_t>(k)];
-    rtcCommitGeometry(g);
-    rtcAttachGeometry(scene_, g);
-    rtcReleaseGeometry(g);
-    rtcCommitScene(scene_);
+    rtc_.commitGeometry(g);
+    rtc_.attachGeometry(scene_, g);
+    rtc_.releaseGeometry(g);
+    rtc_.commitScene(scene_);
   }
   ~Scene() {
-    rtcReleaseScene(scene_);
-    rtcReleaseDevice(device_);
+    rtc_.releaseScene(scene_);
+    rtc_.releaseDevice(device_);
   }
   Scene(const Scene&) = delete;
   Scene& operator=(const Scene&) = delete;
@@ -88,13 +129,14 @@ class Scene {
     rh.ray.flags = 0;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(scene_, &context, &rh);
+    rtc_.intersect1(scene_, &context, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return kMiss;
     t = rh.ray.tfar;
     return rh.hit.primID;
   }
 
  private:
+  const EmbreeApi& rtc_;
   Vec3 centre_;
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;

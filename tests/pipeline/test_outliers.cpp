@@ -140,10 +140,31 @@ TEST(Outliers, PointsAFewSpacingsOffTheSurfaceAreFlaggedWhenTheSpacingIsKnown) {
   const std::size_t surface = p.size();
   for (int i = 0; i < 5; ++i) p.push_back(V3(0.1f + 0.08f * static_cast<float>(i), 0.3f, 0.03f + 0.01f * static_cast<float>(i)));
   const Cloud c = with_step1(p);
-  EXPECT_TRUE(outliers_of(c).empty());  // connected by edges of 3 to 7 spacings: no cut
-  const auto flags = outliers_of(c, {}, 0.0, 0.01);  // the spacing known
+  OutlierParams plane_test;  // this rule alone: the five are sparse points too
+  plane_test.sparse_factor = 0;
+  EXPECT_TRUE(outliers_of(c, plane_test).empty());  // connected by edges of 3 to 7 spacings: no cut
+  const auto flags = outliers_of(c, plane_test, 0.0, 0.01);  // the spacing known
   ASSERT_EQ(flags.size(), p.size());
   for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(flags[i], i >= surface ? 1 : 0) << i;
   // 3 x noise + 1.5 x spacing = 7.5 spacings: within the noise's reach
-  EXPECT_TRUE(outliers_of(c, {}, 0.02, 0.01).empty());
+  EXPECT_TRUE(outliers_of(c, plane_test, 0.02, 0.01).empty());
+  EXPECT_EQ(count(outliers_of(c)), 5u);  // and sparse, in a set of 5: outliers whatever the noise
+}
+
+// A scanner's mixed pixels: a few points strewn thinly in a sheet standing on the plate's edge,
+// each a few spacings from the next, are outliers; the plate keeps every point.
+TEST(Outliers, ThinlyStrewnPointsBehindAnEdgeAreFlaggedAndTheSurfaceKept) {
+  std::mt19937 rng(8);
+  std::vector<V3> p = grid(60, 0.01f, V3::Zero(), rng);
+  const std::size_t plate = p.size();
+  std::uniform_real_distribution<float> along(0.0f, 0.59f), depth(0.01f, 0.2f);
+  for (int i = 0; i < 40; ++i) p.push_back(V3(along(rng), 0.595f, -depth(rng)));  // behind the edge y = 0.59
+  const Cloud c = with_step1(p);
+  const std::vector<std::uint8_t> flags = outliers_of(c);
+  ASSERT_FALSE(flags.empty());
+  EXPECT_EQ(count(std::vector<std::uint8_t>(flags.begin(), flags.begin() + static_cast<std::ptrdiff_t>(plate))), 0u);
+  OutlierParams off;
+  off.sparse_factor = 0;
+  EXPECT_GE(count(flags), 24u);  // most of the 40 (27 measured; the others lie close to the plate)
+  EXPECT_LT(count(outliers_of(c, off)), 10u);  // the rule is what finds them
 }
