@@ -21,11 +21,20 @@ struct CloudMeasure {
   std::size_t samples = 0; // points the estimates were taken at
 };
 
-// The noise is the median, over sampled points, of the residual RMS of the least-squares
-// plane through the point's 2-ring (about 19 points within 2 spacings), corrected for the
-// degrees of freedom of the fit; the median ignores the minority of points on creases. The
-// spacing is the median edge, less the noise's share of it (edge^2 = spacing^2 + 1.75 sigma^2,
-// measured). Every decision of the pipeline reads `spacing` (about 2.2 s) and `noise`.
+// The noise: at each sampled point, its 2-ring (about 19 points within 2 spacings) cut down
+// to the point's own sheet (the other side of a thin wall left out: offsets from the plane of
+// the point's nearest neighbours, cut at gaps wider than the distance to its neighbours), a
+// least-squares quadric height fitted to that sheet (so that curvature, fillets and cylinders
+// leave no residual), and its sum of squared residuals divided by the 15th percentile of
+// chi^2 with (points - 6) degrees of freedom; the noise is the square root of the 15th
+// percentile of these over the samples. Creases and facet edges of tessellated parts leave
+// large residuals at a minority of points, which a low percentile ignores; the chi^2 divisor
+// makes it unbiased for Gaussian noise. Measured (scripts and figures: docs/REAL_PARTS.md):
+// clean corpus parts 0.000-0.014 s (the 2-ring plane median gave 0.03-1.8 s), noisy ones
+// within 3% of the truth at 0.1-1.0 s except the two thin-walled parts at 1.0 s (1.37, 1.54),
+// the generated parts within 3%. The spacing is the median edge, less the noise's share of
+// it (edge^2 = spacing^2 + 1.75 sigma^2, measured). Every decision of the pipeline reads
+// `spacing` (about 2.2 s) and `noise`.
 // Reported only, the unit s (spacing.hpp), over the same sampled points and their 2-rings
 // (which hold the nearest neighbour) at no extra cost; an exact KD-tree pass over all points
 // (mean_nearest_neighbour_distance) took 11 s of CPU at 1M random-order points on this
@@ -34,7 +43,7 @@ struct CloudMeasure {
 //               of mean_nearest_neighbour_distance of all points on every generated part,
 //               clean and noisy (0.992-1.003); noise makes it grow (1.24 s at 0.6 s of
 //               noise, 1.76 s at 2 s);
-//   s           the same distance taken within the plane fitted to the 2-ring, which noise
+//   s           the same distance taken within the plane of the point's sheet, which noise
 //               along the normal does not move: an estimate of the clean cloud's s (spacing.hpp),
 //               0.98-1.01 of it on every generated part from 0 to 2 s of noise (uniform and
 //               scanner sampling; tests/pipeline/test_measure.cpp).

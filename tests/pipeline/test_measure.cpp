@@ -8,6 +8,8 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -109,4 +111,59 @@ TEST(Measure, NearestNeighbourSpacingIsTheExactOneAndSIgnoresTheNoise) {
         EXPECT_GT(m.nn_spacing, 1.3 * s.spacing);  // noise lengthens the raw distances
       }
     }
+}
+
+namespace {
+
+// A jittered grid of spacing h bent onto a cylinder of radius `radius` (around the y axis,
+// n rows long; the grid's columns go all the way round, or n of them where that is less),
+// plus, when `wall` > 0, a second sheet `wall` inside it (a thin wall); Gaussian noise sigma
+// along the normal on both.
+WorkingPoints bent_sheets(double h, double radius, double wall, double sigma, unsigned seed, int n = 100) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  std::normal_distribution<double> noise(0.0, sigma);
+  WorkingPoints w;
+  for (int sheet = 0; sheet < (wall > 0 ? 2 : 1); ++sheet) {
+    const double r = radius - sheet * wall;
+    const int columns = std::min(n, static_cast<int>(2.0 * 3.141592653589793 * r / h));
+    for (int i = 0; i < columns; ++i)
+      for (int j = 0; j < n; ++j) {
+        const double a = h * (i + jitter(rng)) / r, y = h * (j + jitter(rng));
+        const double rr = r + noise(rng);
+        w.p.emplace_back(static_cast<float>(rr * std::cos(a)), static_cast<float>(y), static_cast<float>(rr * std::sin(a)));
+      }
+  }
+  return w;
+}
+
+}  // namespace
+
+// Curvature is not noise: a clean cylinder of radius 4 spacings measured 0.21 h with the
+// 2-ring plane fit; the quadric leaves nothing.
+TEST(Measure, CurvatureIsNotNoise) {
+  const double h = 0.01;
+  const WorkingPoints w = bent_sheets(h, 4 * h, 0.0, 0.0, 5, 300);
+  ASSERT_GT(w.size(), 5000u);
+  const CloudMeasure m = measure_cloud(w, run_step1(w, Params{}).adjacency);
+  EXPECT_LT(m.noise, 0.01 * h);
+  const WorkingPoints noisy = bent_sheets(h, 4 * h, 0.0, 0.3 * h, 6, 300);
+  EXPECT_NEAR(measure_cloud(noisy, run_step1(noisy, Params{}).adjacency).noise / (0.3 * h), 1.0, 0.1);
+}
+
+// A thin wall is not noise: two sheets 2 spacings apart (the 20 nearest neighbours reach
+// both), clean and noisy; the other sheet is left out of each point's fit (the 2-ring plane
+// fit measured 0.98 h on the clean wall).
+TEST(Measure, ThinWallIsNotNoise) {
+  const double h = 0.01;
+  for (double sigma : {0.0, 0.05, 0.2}) {
+    SCOPED_TRACE(sigma);
+    const WorkingPoints w = bent_sheets(h, 40 * h, 2 * h, sigma * h, 7);
+    const CloudMeasure m = measure_cloud(w, run_step1(w, Params{}).adjacency);
+    if (sigma == 0.0) {
+      EXPECT_LT(m.noise, 0.01 * h);
+    } else {
+      EXPECT_NEAR(m.noise / (sigma * h), 1.0, 0.15);
+    }
+  }
 }
