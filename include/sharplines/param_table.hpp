@@ -103,11 +103,14 @@ void for_each_param(P& p, F&& f) {
               "Min path length, in edges, between vertices that get joined (0: automatic)"},
     p.close.d);
   f(ParamSpec{"close.keep_open_lines", "--keep-open-lines", detect, 0, 0, false, false, "",
-              "Keep open pieces at least --min-open-length long that the closing would delete"},
+              "Keep open pieces at least --min-open-length long that the closing would delete (default on)"},
     p.close.keep_open_lines);
   f(ParamSpec{"close.min_open_length", "--min-open-length", detect, 0, inf, false, false, "at least 0",
-              "With --keep-open-lines: the shortest open piece kept (mean edges)"},
+              "With --keep-open-lines: the shortest open piece kept (mean edges, about 2.2 s each)"},
     p.close.min_open_length);
+  f(ParamSpec{"close.closed_only", "--closed-only", detect, 0, 0, false, false, "",
+              "Closed lines only, as the paper: every open piece is deleted (overrides --keep-open-lines)"},
+    p.close.closed_only);
   f(ParamSpec{"smooth.method", "--smooth", detect, 0, 0, false, false, "none, taubin or snap",
               "Line smoothing: none, taubin, or snap (onto the fitted faces' intersection)"},
     p.smooth.method);

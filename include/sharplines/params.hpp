@@ -71,11 +71,15 @@ struct BorderParams {
 struct CloseParams {
   int n = 0;  // vertices searched around an endpoint (nearest, representative positions)
   int d = 0;  // a join p-q is refused when a path of d or fewer edges already links them
-  // Known weakness of the method: an open line (a crease fading out) is deleted whole by the
-  // final pruning. With this on, a deleted piece at least min_open_length long (sum of its
-  // edge lengths, in mean edges) is put back and stays open. Off by default.
-  bool keep_open_lines = false;
-  double min_open_length = 0.0;
+  // The method as published deletes every open line (a crease fading out, where two equal
+  // cylinders meet; a shallow rim) in the final pruning. With keep_open_lines (the default), a
+  // deleted piece at least min_open_length long (sum of its edge lengths, in mean edges,
+  // about 2.2 s each) is put back and stays open; shorter spurs still go. closed_only gives
+  // the paper's strict behaviour, every line closed, whatever keep_open_lines says.
+  // (30: measured on the corpus and the generated parts, docs/REAL_PARTS.md.)
+  bool keep_open_lines = true;
+  double min_open_length = 30.0;
+  bool closed_only = false;
 };
 
 enum class SmoothMethod { none, taubin, snap };

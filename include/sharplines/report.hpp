@@ -5,6 +5,7 @@
 
 #include "sharplines/params.hpp"
 
+#include <array>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -71,6 +72,10 @@ struct Report {
     std::size_t curves = 0, closed_loops = 0, endpoints = 0, junctions = 0, cycles = 0;
     std::size_t border_curves = 0;
     double length = 0.0;
+    // Open lines (params.close.keep_open_lines): the pieces step 6 put back open, and every
+    // endpoint of the final lines (degree 1), in input coordinates, in vertex order.
+    std::size_t kept_open_pieces = 0;
+    std::vector<std::array<double, 3>> endpoint_positions;
   } lines;
 
   std::string to_json(int indent = 2) const;

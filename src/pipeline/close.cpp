@@ -110,7 +110,7 @@ LineGraph close_lines(const LineGraph& pruned, const CloseParams& params, double
     for (std::uint32_t w : g.neighbours[v])
       if (alive[w] && --deg[w] < 2) alive[w] = 0, queue.push_back(w);
   }
-  if (params.keep_open_lines) st.kept_open_pieces = restore_long_pieces(g, alive, params.min_open_length * unit);
+  if (params.keep_open_lines && !params.closed_only) st.kept_open_pieces = restore_long_pieces(g, alive, params.min_open_length * unit);
   for (std::uint32_t v = 0; v < nv; ++v) {
     if (alive[v]) continue;
     ++st.removed_vertices;

@@ -45,7 +45,7 @@ auto timed(double& seconds, F&& make) {
 }
 
 // Counts of the final line graph for the report: degree classes and independent cycles.
-Report::Lines count_lines(const ClusterGraph& g, const Curves& curves) {
+Report::Lines count_lines(const ClusterGraph& g, const Curves& curves, const Vec3& origin) {
   Report::Lines out;
   detail::DisjointSets sets(g.vertex_count());
   std::size_t vertices = 0, components = 0;
@@ -54,6 +54,10 @@ Report::Lines count_lines(const ClusterGraph& g, const Curves& curves) {
     if (deg == 0) continue;
     ++vertices;
     out.endpoints += deg == 1;
+    if (deg == 1) {
+      const Vec3 x = g.position[v] + origin;
+      out.endpoint_positions.push_back({x.x(), x.y(), x.z()});
+    }
     out.junctions += deg >= 3;
     for (std::uint32_t w : g.neighbours[v]) sets.unite(v, w);
   }
@@ -307,7 +311,8 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   report.n_auto = params.close.n == 0;
   report.d_auto = params.close.d == 0;
   report.params.close = close;
-  const LineGraph& closed = stage("G_closed", [&] { return close_lines(*to_close, close, edge); });
+  CloseStats close_stats;
+  const LineGraph& closed = stage("G_closed", [&] { return close_lines(*to_close, close, edge, &close_stats); });
 
   const SmoothParams& smooth = params.smooth;
   stage("G_smooth", [&] {
@@ -323,7 +328,8 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   result.origin = surface.points.origin;
   result.labels = to_input_order(labels_of(surface, std::move(border), params.border.enabled), order, report);
   result.curves = to_curves(stages.back().graph(), result.origin);
-  report.lines = count_lines(stages.back().graph(), result.curves);
+  report.lines = count_lines(stages.back().graph(), result.curves, result.origin);
+  report.lines.kept_open_pieces = close_stats.kept_open_pieces;
   report.timings.total = seconds_since(t_total);  // the command line adds reading and writing
   return result;
 }

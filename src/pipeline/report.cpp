@@ -55,7 +55,9 @@ std::string Report::to_json(int indent) const {
                 {"junctions", lines.junctions},
                 {"cycles", lines.cycles},
                 {"border_curves", lines.border_curves},
-                {"length", lines.length}};
+                {"length", lines.length},
+                {"kept_open_pieces", lines.kept_open_pieces},
+                {"endpoint_positions", lines.endpoint_positions}};
   return j.dump(indent);
 }
 

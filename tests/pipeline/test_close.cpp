@@ -134,6 +134,29 @@ TEST(CloseLines, KeepsLongOpenLinesOnRequest) {
   EXPECT_DOUBLE_EQ(st.removed_length, 27.0);
 }
 
+TEST(CloseLines, LongOpenLinesStayByDefaultUnlessClosedOnly) {
+  LineGraph g;
+  polyline(g, square_ring(), true);
+  std::vector<Vec3> tail, spur;
+  for (int i = 1; i <= 12; ++i) tail.emplace_back(10 + 3 * i, 0, 0);  // 3 apart, never joined
+  const std::uint32_t t0 = polyline(g, tail, false);
+  g.add_edge(10, t0);  // hangs from (10,0): length 36, above the default 30 mean edges
+  for (int i = 1; i <= 4; ++i) spur.emplace_back(0, -3.0 * i, 0);
+  const std::uint32_t s0 = polyline(g, spur, false);
+  g.add_edge(0, s0);  // a spur from (0,0): length 12, below it
+  const CloseParams p{2, 3};
+  ASSERT_TRUE(p.keep_open_lines);
+  ASSERT_EQ(p.min_open_length, 30.0);
+  CloseStats st;
+  EXPECT_EQ(close_lines(g, p, 1.0, &st).vertex_count(), 40u + 12u);  // the tail kept, the spur gone
+  EXPECT_EQ(st.kept_open_pieces, 1u);
+  EXPECT_DOUBLE_EQ(st.removed_length, 12.0);
+  CloseParams strict = p;
+  strict.closed_only = true;
+  EXPECT_EQ(close_lines(g, strict, 1.0, &st).vertex_count(), 40u);
+  EXPECT_EQ(st.kept_open_pieces, 0u);
+}
+
 TEST(CloseLines, RandomGraphsEndWithMinimumDegreeTwo) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0.0, 20.0);
@@ -141,7 +164,9 @@ TEST(CloseLines, RandomGraphsEndWithMinimumDegreeTwo) {
     LineGraph g;
     for (int i = 0; i < 200; ++i) g.add_vertex(Vec3(u(rng), u(rng), 0), 1);
     for (int k = 0; k < 180; ++k) g.add_edge(static_cast<std::uint32_t>(rng() % 200), static_cast<std::uint32_t>(rng() % 200));
-    const LineGraph c = close_lines(g, {8, 4});
+    CloseParams strict{8, 4};
+    strict.closed_only = true;  // the paper's closing; by default long open pieces stay
+    const LineGraph c = close_lines(g, strict);
     if (c.vertex_count() > 0) {
       EXPECT_GE(min_degree(c), 2u);
     }

@@ -97,7 +97,7 @@ TEST(Params, EveryParameterIsInTheReportAndAReportFedBackGivesTheSameParameters)
         }
     });
   });
-  EXPECT_EQ(compared, std::size_t{35});
+  EXPECT_EQ(compared, std::size_t{36});  // 36: close.closed_only
 }
 
 TEST(Params, AnObjectOfSomeParametersKeepsTheRestAtTheirDefaults) {
