@@ -111,6 +111,9 @@ void for_each_param(P& p, F&& f) {
   f(ParamSpec{"close.closed_only", "--closed-only", detect, 0, 0, false, false, "",
               "Closed lines only, as the paper: every open piece is deleted (overrides --keep-open-lines)"},
     p.close.closed_only);
+  f(ParamSpec{"sharp.angle_deg", "--sharp-angle", detect, 0, 90, false, true, "between 0 and 90 degrees (0: no check)",
+              "Lines whose two fitted sides meet below this angle (degrees) are dropped (0: keep all)"},
+    p.sharp.angle_deg);
   f(ParamSpec{"smooth.method", "--smooth", detect, 0, 0, false, false, "none, taubin or snap",
               "Line smoothing: none, taubin, or snap (onto the fitted faces' intersection)"},
     p.smooth.method);

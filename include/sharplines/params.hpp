@@ -101,6 +101,12 @@ struct SmoothParams {
   int light_iterations = 2;    // Taubin passes over all line vertices after snapping
 };
 
+// The sharpness check on G_closed (sharp_filter.hpp): a piece of line whose two fitted sides
+// meet below angle_deg (unoriented normals, degrees; 0: no check) is not a sharp line.
+struct SharpParams {
+  double angle_deg = 30.0;
+};
+
 struct Params {
   Step1Params step1;
   NoiseParams noise;
@@ -109,6 +115,7 @@ struct Params {
   BorderParams border;
   CloseParams close;
   SmoothParams smooth;
+  SharpParams sharp;
   int threads = 0;  // 0: all cores; every stage. Results do not depend on it.
 
   // Throws InputError (with an empty file name) naming the first invalid parameter by its

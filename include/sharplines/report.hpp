@@ -75,6 +75,10 @@ struct Report {
     // Open lines (params.close.keep_open_lines): the pieces step 6 put back open, and every
     // endpoint of the final lines (degree 1), in input coordinates, in vertex order.
     std::size_t kept_open_pieces = 0;
+    // The sharpness check (sharp_filter.hpp): pieces of G_closed dropped, their sides
+    // meeting below params.sharp.angle_deg, and their length (input units).
+    std::size_t dropped_not_sharp = 0;
+    double dropped_not_sharp_length = 0.0;
     std::vector<std::array<double, 3>> endpoint_positions;
   } lines;
 

@@ -16,6 +16,7 @@
 #include "sharplines/outliers.hpp"
 #include "sharplines/prune.hpp"
 #include "sharplines/segmentation.hpp"
+#include "sharplines/sharp_filter.hpp"
 #include "sharplines/smooth.hpp"
 #include "sharplines/subset.hpp"
 
@@ -312,7 +313,11 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   report.d_auto = params.close.d == 0;
   report.params.close = close;
   CloseStats close_stats;
-  const LineGraph& closed = stage("G_closed", [&] { return close_lines(*to_close, close, edge, &close_stats); });
+  SharpFilterStats sharp_stats;  // the sharpness check runs within step 6 (sharp_filter.hpp)
+  const LineGraph& closed = stage("G_closed", [&] {
+    return drop_shallow_lines(close_lines(*to_close, close, edge, &close_stats), all, points, step1.clustering, edge,
+                              params, &sharp_stats);
+  });
 
   const SmoothParams& smooth = params.smooth;
   stage("G_smooth", [&] {
@@ -330,6 +335,8 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   result.curves = to_curves(stages.back().graph(), result.origin);
   report.lines = count_lines(stages.back().graph(), result.curves, result.origin);
   report.lines.kept_open_pieces = close_stats.kept_open_pieces;
+  report.lines.dropped_not_sharp = sharp_stats.dropped_pieces;
+  report.lines.dropped_not_sharp_length = sharp_stats.dropped_length;
   report.timings.total = seconds_since(t_total);  // the command line adds reading and writing
   return result;
 }

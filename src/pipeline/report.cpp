@@ -57,6 +57,8 @@ std::string Report::to_json(int indent) const {
                 {"border_curves", lines.border_curves},
                 {"length", lines.length},
                 {"kept_open_pieces", lines.kept_open_pieces},
+                {"dropped_not_sharp", lines.dropped_not_sharp},
+                {"dropped_not_sharp_length", lines.dropped_not_sharp_length},
                 {"endpoint_positions", lines.endpoint_positions}};
   return j.dump(indent);
 }

@@ -1,0 +1,46 @@
+// A line exists only where its two sides really meet at an angle (issue 21, item 4): on
+// fillets, dimples and thin columns the segmentation breaks smooth faces into small clusters
+// that steps 2-6 connect into lines across faces whose sides meet at a few degrees. This
+// check, run on G_closed before smoothing, fits the two sides of every line vertex (the two
+// large clusters beside its cluster with the most points within a radius, each a PCA
+// plane, as smooth_snap finds them) and drops each piece of line (a chain between vertices
+// of degree other than 2, or a closed loop) whose median side angle, over its interior
+// vertices with two sides (its two ends when it is a single edge), is below params.sharp.angle_deg. Pieces
+// none of whose vertices has two sides are kept. What a dropped piece leaves dangling goes
+// as step 6 would have it (params.close: every dangling chain with closed_only, else those
+// shorter than min_open_length); vertices left with no edge go too.
+#pragma once
+
+#include "sharplines/graph.hpp"
+#include "sharplines/params.hpp"
+#include "sharplines/types.hpp"
+
+#include <cstddef>
+#include <vector>
+
+namespace sharplines {
+
+struct SharpFilterStats {
+  std::size_t checked_pieces = 0;   // pieces with at least one vertex of two sides
+  std::size_t dropped_pieces = 0;   // ... of which dropped: sides meeting below the angle
+  std::size_t dropped_vertices = 0;
+  double dropped_length = 0.0;      // sum of the dropped edges' lengths, graph units
+};
+
+// The angle in degrees (unoriented normals, [0, 90]) between the two sides of each vertex of
+// `lines`, or a negative value where fewer than two sides have `min_points` points within
+// `radius` (graph units). Shared by the filter and its tests.
+std::vector<double> side_angles_deg(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
+                                    const Clustering& clustering, double radius, int min_points);
+
+// Inputs:  lines       G_closed; all: G_all (its vertices are the clustering's clusters)
+//          points, clustering  the points steps 2-7 saw and their clusters
+//          spacing     the mean edge (the unit of smooth.radius)
+//          params      params.sharp (angle_deg; 0 turns the check off), smooth.radius and
+//                      smooth.min_points for the side fits
+// Output:  lines without the pieces whose sides meet below the angle, renumbered
+LineGraph drop_shallow_lines(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
+                             const Clustering& clustering, double spacing, const Params& params,
+                             SharpFilterStats* stats = nullptr);
+
+}  // namespace sharplines

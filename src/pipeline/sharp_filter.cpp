@@ -1,0 +1,199 @@
+#include "sharplines/sharp_filter.hpp"
+
+#include "sharplines/normals.hpp"
+
+#include "pipeline/spatial_order.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sharplines {
+
+std::vector<double> side_angles_deg(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
+                                    const Clustering& clustering, double radius, int min_points) {
+  std::vector<double> angle(lines.vertex_count(), -1.0);
+  if (!(radius > 0.0) || points.size() == 0 || clustering.label.size() != points.size() ||
+      all.vertex_count() != clustering.count())
+    return angle;
+  // Points within the radius: by ranges of the Morton order when the points are in it
+  // (run_pipeline's), else by a scan of all (tests' small clouds).
+  const detail::MortonRanges ranges(points.p);
+  const float r2 = static_cast<float>(radius * radius);
+  std::vector<std::uint32_t> found;
+  const auto within_radius = [&](const Eigen::Vector3f& q) {
+    found.clear();
+    const auto test = [&](std::size_t i) {
+      if ((points.p[i] - q).squaredNorm() < r2) found.push_back(static_cast<std::uint32_t>(i));
+    };
+    if (ranges.valid()) {
+      const Eigen::Vector3f half = Eigen::Vector3f::Constant(static_cast<float>(radius));
+      ranges.for_each_in_box(q - half, q + half, test);
+    } else {
+      for (std::size_t i = 0; i < points.size(); ++i) test(i);
+    }
+    std::sort(found.begin(), found.end());
+  };
+  std::vector<std::int32_t> slot(all.vertex_count(), -1);
+  std::vector<std::uint32_t> candidates;
+  std::vector<std::vector<std::uint32_t>> members;
+  std::vector<std::uint32_t> order;
+  const std::size_t need = static_cast<std::size_t>(std::max(min_points, 3));
+  for (std::uint32_t v = 0; v < lines.vertex_count(); ++v) {
+    const std::int32_t c = lines.cluster[v];
+    if (c < 0 || static_cast<std::size_t>(c) >= all.vertex_count()) continue;
+    // The large clusters beside c, or beside its small neighbours (as smooth_snap).
+    candidates.clear();
+    const auto add = [&](std::uint32_t w) {
+      if (all.large[w] && slot[w] < 0) slot[w] = 0, candidates.push_back(w);
+    };
+    if (all.large[static_cast<std::size_t>(c)]) add(static_cast<std::uint32_t>(c));
+    for (std::uint32_t w : all.neighbours[static_cast<std::size_t>(c)]) {
+      add(w);
+      if (!all.large[w])
+        for (std::uint32_t x : all.neighbours[w]) add(x);
+    }
+    std::sort(candidates.begin(), candidates.end());
+    for (std::uint32_t k = 0; k < candidates.size(); ++k) slot[candidates[k]] = static_cast<std::int32_t>(k);
+    members.assign(candidates.size(), {});
+    within_radius(lines.position[v].cast<float>());
+    for (std::uint32_t i : found) {
+      const std::int32_t s = slot[static_cast<std::size_t>(clustering.label[i])];
+      if (s >= 0) members[static_cast<std::size_t>(s)].push_back(i);
+    }
+    for (std::uint32_t w : candidates) slot[w] = -1;
+    order.clear();
+    for (std::uint32_t k = 0; k < candidates.size(); ++k)
+      if (members[k].size() >= need) order.push_back(k);
+    if (order.size() < 2) continue;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return members[a].size() > members[b].size(); });
+    const auto normal_of = [&](const std::vector<std::uint32_t>& ids) {
+      const std::vector<std::uint32_t> rest(ids.begin() + 1, ids.end());
+      return fit_local_plane(points.p[ids.front()], points.p, rest).normal.cast<float>().eval();
+    };
+    angle[v] = normal_angle_deg(normal_of(members[order[0]]), normal_of(members[order[1]]));
+  }
+  return angle;
+}
+
+LineGraph drop_shallow_lines(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
+                             const Clustering& clustering, double spacing, const Params& params,
+                             SharpFilterStats* stats) {
+  SharpFilterStats local;
+  SharpFilterStats& st = stats ? *stats : local;
+  st = SharpFilterStats{};
+  const double threshold = params.sharp.angle_deg;
+  const std::size_t n = lines.vertex_count();
+  if (!(threshold > 0.0) || n == 0) return lines;
+  const std::vector<double> angle =
+      side_angles_deg(lines, all, points, clustering, params.smooth.radius * spacing, params.smooth.min_points);
+
+  // Pieces: walk from every vertex of degree other than 2 along each edge until the next
+  // such vertex; then the loops left (every vertex of degree 2).
+  std::vector<std::uint8_t> keep(n, 1), interior_seen(n, 0);
+  std::vector<std::vector<std::uint8_t>> edge_dropped(n);
+  for (std::uint32_t v = 0; v < n; ++v) edge_dropped[v].assign(lines.degree(v), 0);
+  const auto slot_of = [&](std::uint32_t a, std::uint32_t b) {
+    const auto& nb = lines.neighbours[a];
+    return static_cast<std::size_t>(std::lower_bound(nb.begin(), nb.end(), b) - nb.begin());
+  };
+  std::vector<std::uint32_t> path;
+  std::vector<double> known;
+  const auto judge = [&](bool loop) {
+    // The piece's own vertices: its interior (ends of degree 3 or more sit between several
+    // faces), or its two ends when it is a single edge.
+    known.clear();
+    for (std::size_t k = loop ? 0 : 1; k + 1 < path.size(); ++k)
+      if (angle[path[k]] >= 0.0) known.push_back(angle[path[k]]);
+    if (path.size() == 2)
+      for (std::uint32_t v : {path.front(), path.back()})
+        if (angle[v] >= 0.0) known.push_back(angle[v]);
+    if (known.empty()) return;
+    ++st.checked_pieces;
+    auto mid = known.begin() + static_cast<std::ptrdiff_t>(known.size() / 2);
+    std::nth_element(known.begin(), mid, known.end());
+    if (*mid >= threshold) return;
+    ++st.dropped_pieces;
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+      const std::uint32_t a = path[k], b = path[k + 1];
+      edge_dropped[a][slot_of(a, b)] = edge_dropped[b][slot_of(b, a)] = 1;
+      st.dropped_length += (lines.position[a] - lines.position[b]).norm();
+    }
+    // Interior vertices (degree 2) go with their piece; ends stay unless left bare below.
+    for (std::size_t k = loop ? 0 : 1; k + 1 < path.size(); ++k) keep[path[k]] = 0;
+  };
+  for (std::uint32_t s = 0; s < n; ++s) {
+    if (lines.degree(s) == 2 || lines.degree(s) == 0) continue;
+    for (std::uint32_t first : lines.neighbours[s]) {
+      if (s > first && lines.degree(first) != 2) continue;  // a direct edge between ends: once
+      path.assign({s, first});
+      std::uint32_t prev = s, cur = first;
+      while (lines.degree(cur) == 2) {
+        if (interior_seen[cur]) break;
+        interior_seen[cur] = 1;
+        const std::uint32_t next = lines.neighbours[cur][0] == prev ? lines.neighbours[cur][1] : lines.neighbours[cur][0];
+        prev = cur, cur = next;
+        path.push_back(cur);
+      }
+      if (lines.degree(cur) == 2) continue;  // met from its other end already
+      judge(false);
+    }
+  }
+  for (std::uint32_t s = 0; s < n; ++s) {
+    if (lines.degree(s) != 2 || interior_seen[s]) continue;
+    path.assign({s});
+    interior_seen[s] = 1;
+    std::uint32_t prev = s, cur = lines.neighbours[s][0];
+    while (cur != s) {
+      interior_seen[cur] = 1;
+      path.push_back(cur);
+      const std::uint32_t next = lines.neighbours[cur][0] == prev ? lines.neighbours[cur][1] : lines.neighbours[cur][0];
+      prev = cur, cur = next;
+    }
+    path.push_back(s);
+    judge(true);
+  }
+  if (st.dropped_pieces == 0) return lines;
+  LineGraph g = lines;
+  for (std::uint32_t v = 0; v < n; ++v)
+    for (std::size_t k = 0; k < edge_dropped[v].size(); ++k)
+      if (edge_dropped[v][k] && v < lines.neighbours[v][k]) g.remove_edge(v, lines.neighbours[v][k]);
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (!keep[v])
+      while (g.degree(v) > 0) g.remove_edge(v, g.neighbours[v].front());
+  // What a dropped piece leaves hanging from the lines it met goes as step 6 would have it:
+  // every dangling chain with params.close.closed_only (or without keep_open_lines), else
+  // those shorter than min_open_length (sum of their edges, in mean edges).
+  const bool strict = params.close.closed_only || !params.close.keep_open_lines;
+  const double min_length = params.close.min_open_length * spacing;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::uint32_t e = 0; e < n; ++e) {
+      if (g.degree(e) != 1 || lines.degree(e) == 1) continue;  // only ends the check made
+      path.assign({e});
+      double length = 0.0;
+      std::uint32_t prev = e, cur = g.neighbours[e][0];
+      length += (g.position[e] - g.position[cur]).norm();
+      while (g.degree(cur) == 2) {
+        path.push_back(cur);
+        const std::uint32_t next = g.neighbours[cur][0] == prev ? g.neighbours[cur][1] : g.neighbours[cur][0];
+        length += (g.position[cur] - g.position[next]).norm();
+        prev = cur, cur = next;
+      }
+      if (g.degree(cur) == 1) path.push_back(cur);  // an isolated chain: both ends go
+      if (!strict && length >= min_length) continue;
+      for (std::size_t k = 0; k + 1 < path.size(); ++k) g.remove_edge(path[k], path[k + 1]);
+      if (path.back() != cur) g.remove_edge(path.back(), cur);
+      for (std::uint32_t v : path) keep[v] = 0;
+      st.dropped_length += length;
+      changed = true;
+    }
+  }
+  for (std::uint32_t v = 0; v < n; ++v) {
+    if (g.degree(v) == 0 && lines.degree(v) > 0) keep[v] = 0;
+    st.dropped_vertices += keep[v] == 0 && lines.degree(v) > 0;
+  }
+  return g.induced(keep);
+}
+
+}  // namespace sharplines

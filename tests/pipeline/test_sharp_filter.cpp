@@ -1,0 +1,106 @@
+#include "sharplines/sharp_filter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+using namespace sharplines;
+
+namespace {
+
+// Two faces meeting along the x axis at `angle_deg` between their normals: face 0 the
+// half-plane z = 0, y > 0; face 1 turned up about the axis by the angle. Points 1 apart; the
+// points on the axis are small clusters of 4 (clusters 2, 3, ...), each touching both faces
+// and its neighbours along the axis. The line: those small clusters as one open chain.
+struct Crease {
+  WorkingPoints points;
+  Clustering clustering;
+  ClusterGraph all;
+  LineGraph line;
+};
+
+Crease crease(double angle_deg, int length = 40) {
+  const double a = angle_deg * std::numbers::pi / 180.0;
+  Crease c;
+  const int small = length / 4;
+  c.clustering.size.assign(2 + static_cast<std::size_t>(small), 0);
+  const auto add = [&](const Vec3& x, int label) {
+    c.points.p.push_back(x.cast<float>());
+    c.clustering.label.push_back(label);
+    ++c.clustering.size[static_cast<std::size_t>(label)];
+  };
+  for (int x = 0; x < length; ++x) {
+    add(Vec3(x, 0, 0), 2 + x / 4);
+    for (int t = 1; t <= 10; ++t) {
+      add(Vec3(x, t, 0), 0);
+      add(Vec3(x, -t * std::cos(a), t * std::sin(a)), 1);
+    }
+  }
+  c.all.add_vertex(Vec3(length / 2.0, 5, 0), c.clustering.size[0], true, 0);
+  c.all.add_vertex(Vec3(length / 2.0, -5 * std::cos(a), 5 * std::sin(a)), c.clustering.size[1], true, 1);
+  for (int k = 0; k < small; ++k) {
+    const std::uint32_t v = c.all.add_vertex(Vec3(4.0 * k + 1.5, 0, 0), 4, false, 2 + k);
+    c.all.add_edge(v, 0);
+    c.all.add_edge(v, 1);
+    if (k > 0) c.all.add_edge(v, v - 1);
+    const std::uint32_t w = c.line.add_vertex(c.all.position[v], 4, false, 2 + k);
+    if (k > 0) c.line.add_edge(w, w - 1);
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST(SharpFilter, SideAnglesAreTheFacesAngle) {
+  for (double angle : {15.0, 45.0, 90.0}) {
+    SCOPED_TRACE(angle);
+    const Crease c = crease(angle);
+    const std::vector<double> sides = side_angles_deg(c.line, c.all, c.points, c.clustering, 3.0, 6);
+    ASSERT_EQ(sides.size(), c.line.vertex_count());
+    for (double s : sides) EXPECT_NEAR(s, angle, 1.0);
+  }
+}
+
+TEST(SharpFilter, DropsLinesWhoseSidesMeetBelowTheAngle) {
+  Params p;  // sharp.angle_deg 30 by default
+  for (double angle : {10.0, 20.0, 40.0, 90.0}) {
+    SCOPED_TRACE(angle);
+    const Crease c = crease(angle);
+    SharpFilterStats st;
+    const LineGraph out = drop_shallow_lines(c.line, c.all, c.points, c.clustering, 1.0, p, &st);
+    EXPECT_EQ(st.checked_pieces, 1u);
+    if (angle < 30.0) {
+      EXPECT_EQ(out.vertex_count(), 0u);
+      EXPECT_EQ(st.dropped_pieces, 1u);
+      EXPECT_EQ(st.dropped_vertices, c.line.vertex_count());
+      EXPECT_NEAR(st.dropped_length, 36.0, 1e-9);  // 10 vertices 4 apart
+    } else {
+      EXPECT_EQ(out.vertex_count(), c.line.vertex_count());
+      EXPECT_EQ(st.dropped_pieces, 0u);
+    }
+  }
+  p.sharp.angle_deg = 0;  // no check
+  const Crease c = crease(10.0);
+  EXPECT_EQ(drop_shallow_lines(c.line, c.all, c.points, c.clustering, 1.0, p).vertex_count(), c.line.vertex_count());
+}
+
+// A shallow chain hanging between two sharp loops: dropped, and what it leaves is no spur.
+TEST(SharpFilter, ADroppedPieceLeavesNoShortSpur) {
+  const Crease shallow = crease(10.0);
+  LineGraph g = shallow.line;
+  // A spur of 3 vertices with no side fits (cluster -1) hung from the chain's middle: checked
+  // with nothing, it is kept as a piece of its own, then left dangling when the chain goes.
+  const std::uint32_t mid = 5;
+  std::uint32_t prev = mid;
+  for (int k = 1; k <= 3; ++k) {
+    const std::uint32_t v = g.add_vertex(g.position[mid] + Vec3(0, 0, -2.0 * k));
+    g.add_edge(prev, v);
+    prev = v;
+  }
+  Params p;
+  SharpFilterStats st;
+  const LineGraph out = drop_shallow_lines(g, shallow.all, shallow.points, shallow.clustering, 1.0, p, &st);
+  EXPECT_EQ(out.vertex_count(), 0u);  // the spur (6 long) is below min_open_length (30 mean edges)
+  EXPECT_EQ(st.dropped_pieces, 2u);   // the chain's two halves either side of the junction
+}
