@@ -97,7 +97,7 @@ TEST(Params, EveryParameterIsInTheReportAndAReportFedBackGivesTheSameParameters)
         }
     });
   });
-  EXPECT_EQ(compared, std::size_t{36});  // 36: close.closed_only
+  EXPECT_EQ(compared, std::size_t{37});  // 37: close.closed_only and sharp.angle_deg
 }
 
 TEST(Params, AnObjectOfSomeParametersKeepsTheRestAtTheirDefaults) {
