@@ -4,6 +4,8 @@
 
 #include "pipeline/spatial_order.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 
@@ -64,14 +66,31 @@ std::vector<double> side_angles_deg(const LineGraph& lines, const ClusterGraph& 
     order.clear();
     for (std::uint32_t k = 0; k < candidates.size(); ++k)
       if (members[k].size() >= need) order.push_back(k);
-    if (order.size() < 2) continue;
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::uint32_t a, std::uint32_t b) { return members[a].size() > members[b].size(); });
     const auto normal_of = [&](const std::vector<std::uint32_t>& ids) {
       const std::vector<std::uint32_t> rest(ids.begin() + 1, ids.end());
       return fit_local_plane(points.p[ids.front()], points.p, rest).normal.cast<float>().eval();
     };
-    angle[v] = normal_angle_deg(normal_of(members[order[0]]), normal_of(members[order[1]]));
+    if (order.size() >= 2) {
+      std::stable_sort(order.begin(), order.end(),
+                       [&](std::uint32_t a, std::uint32_t b) { return members[a].size() > members[b].size(); });
+      angle[v] = normal_angle_deg(normal_of(members[order[0]]), normal_of(members[order[1]]));
+      continue;
+    }
+    // One face beside the line (a crease fading out grows both sides into one cluster, and
+    // so does a smooth face a line wanders across): its points within the radius, split by
+    // the plane through the line's tangent and their mean normal, one side each.
+    if (order.empty() || lines.degree(v) == 0) continue;
+    const std::vector<std::uint32_t>& face = members[order[0]];
+    const auto& nb = lines.neighbours[v];
+    const Vec3 tangent = nb.size() >= 2 ? Vec3(lines.position[nb[1]] - lines.position[nb[0]])
+                                        : Vec3(lines.position[nb[0]] - lines.position[v]);
+    const Vec3 normal = normal_of(face).cast<double>();
+    const Vec3 across = tangent.cross(normal);
+    if (!(across.norm() > 0.0)) continue;
+    std::vector<std::uint32_t> side[2];
+    for (std::uint32_t i : face) side[(points.p[i].cast<double>() - lines.position[v]).dot(across) > 0.0].push_back(i);
+    if (side[0].size() < need || side[1].size() < need) continue;
+    angle[v] = normal_angle_deg(normal_of(side[0]), normal_of(side[1]));
   }
   return angle;
 }
@@ -108,11 +127,14 @@ LineGraph drop_shallow_lines(const LineGraph& lines, const ClusterGraph& all, co
     if (path.size() == 2)
       for (std::uint32_t v : {path.front(), path.back()})
         if (angle[v] >= 0.0) known.push_back(angle[v]);
-    if (known.empty()) return;
+    // An open piece (an end of degree 1: kept open by step 6) stays only when clearly sharp:
+    // sides found and meeting at the angle or more. Others stay unless shown shallow.
+    const bool open = !loop && (lines.degree(path.front()) == 1 || lines.degree(path.back()) == 1);
+    if (known.empty() && !open) return;
     ++st.checked_pieces;
     auto mid = known.begin() + static_cast<std::ptrdiff_t>(known.size() / 2);
-    std::nth_element(known.begin(), mid, known.end());
-    if (*mid >= threshold) return;
+    if (!known.empty()) std::nth_element(known.begin(), mid, known.end());
+    if (!known.empty() && *mid >= threshold) return;
     ++st.dropped_pieces;
     for (std::size_t k = 0; k + 1 < path.size(); ++k) {
       const std::uint32_t a = path[k], b = path[k + 1];
