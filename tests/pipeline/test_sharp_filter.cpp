@@ -20,7 +20,8 @@ struct Crease {
   LineGraph line;
 };
 
-Crease crease(double angle_deg, int length = 40) {
+// merged: both faces one cluster (0), as where a crease fades out.
+Crease crease(double angle_deg, int length = 40, bool merged = false) {
   const double a = angle_deg * std::numbers::pi / 180.0;
   Crease c;
   const int small = length / 4;
@@ -34,7 +35,7 @@ Crease crease(double angle_deg, int length = 40) {
     add(Vec3(x, 0, 0), 2 + x / 4);
     for (int t = 1; t <= 10; ++t) {
       add(Vec3(x, t, 0), 0);
-      add(Vec3(x, -t * std::cos(a), t * std::sin(a)), 1);
+      add(Vec3(x, -t * std::cos(a), t * std::sin(a)), merged ? 0 : 1);
     }
   }
   c.all.add_vertex(Vec3(length / 2.0, 5, 0), c.clustering.size[0], true, 0);
@@ -62,6 +63,16 @@ TEST(SharpFilter, SideAnglesAreTheFacesAngle) {
   }
 }
 
+// One face on both sides: split by the plane through the line's tangent.
+TEST(SharpFilter, OneFaceOnBothSidesIsSplitAlongTheLine) {
+  for (double angle : {15.0, 60.0}) {
+    SCOPED_TRACE(angle);
+    const Crease c = crease(angle, 40, true);
+    const std::vector<double> sides = side_angles_deg(c.line, c.all, c.points, c.clustering, 3.0, 6);
+    for (double s : sides) EXPECT_NEAR(s, angle, 1.0);
+  }
+}
+
 TEST(SharpFilter, DropsLinesWhoseSidesMeetBelowTheAngle) {
   Params p;  // sharp.angle_deg 30 by default
   for (double angle : {10.0, 20.0, 40.0, 90.0}) {
@@ -85,12 +96,12 @@ TEST(SharpFilter, DropsLinesWhoseSidesMeetBelowTheAngle) {
   EXPECT_EQ(drop_shallow_lines(c.line, c.all, c.points, c.clustering, 1.0, p).vertex_count(), c.line.vertex_count());
 }
 
-// A shallow chain hanging between two sharp loops: dropped, and what it leaves is no spur.
-TEST(SharpFilter, ADroppedPieceLeavesNoShortSpur) {
+// A shallow chain with an open spur hung from its middle: the chain's two halves are dropped
+// (sides at 10 degrees), and the spur, open and with no sides found (cluster -1), is not
+// clearly sharp: dropped too, nothing is left.
+TEST(SharpFilter, OpenPiecesStayOnlyWhenClearlySharp) {
   const Crease shallow = crease(10.0);
   LineGraph g = shallow.line;
-  // A spur of 3 vertices with no side fits (cluster -1) hung from the chain's middle: checked
-  // with nothing, it is kept as a piece of its own, then left dangling when the chain goes.
   const std::uint32_t mid = 5;
   std::uint32_t prev = mid;
   for (int k = 1; k <= 3; ++k) {
@@ -101,6 +112,10 @@ TEST(SharpFilter, ADroppedPieceLeavesNoShortSpur) {
   Params p;
   SharpFilterStats st;
   const LineGraph out = drop_shallow_lines(g, shallow.all, shallow.points, shallow.clustering, 1.0, p, &st);
-  EXPECT_EQ(out.vertex_count(), 0u);  // the spur (6 long) is below min_open_length (30 mean edges)
-  EXPECT_EQ(st.dropped_pieces, 2u);   // the chain's two halves either side of the junction
+  EXPECT_EQ(out.vertex_count(), 0u);
+  EXPECT_EQ(st.dropped_pieces, 3u);
+  // A sharp open chain stays open.
+  const Crease sharp = crease(60.0);
+  EXPECT_EQ(drop_shallow_lines(sharp.line, sharp.all, sharp.points, sharp.clustering, 1.0, p).vertex_count(),
+            sharp.line.vertex_count());
 }
