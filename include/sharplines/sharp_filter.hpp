@@ -2,13 +2,17 @@
 // fillets, dimples and thin columns the segmentation breaks smooth faces into small clusters
 // that steps 2-6 connect into lines across faces whose sides meet at a few degrees. This
 // check, run on G_closed before smoothing, fits the two sides of every line vertex (the two
-// large clusters beside its cluster with the most points within a radius, each a PCA
-// plane, as smooth_snap finds them) and drops each piece of line (a chain between vertices
-// of degree other than 2, or a closed loop) whose median side angle, over its interior
-// vertices with two sides (its two ends when it is a single edge), is below params.sharp.angle_deg. Pieces
-// none of whose vertices has two sides are kept. What a dropped piece leaves dangling goes
-// as step 6 would have it (params.close: every dangling chain with closed_only, else those
-// shorter than min_open_length); vertices left with no edge go too.
+// large clusters beside its cluster with the most points within a radius, each a PCA plane,
+// as smooth_snap finds them; with one such cluster only, as where a crease fades out or a
+// line wanders over a smooth face, its points split by the plane through the line's tangent)
+// and drops each piece of line (a chain between vertices of degree other than 2, or a closed
+// loop) whose median side angle, over its interior vertices with two sides (its two ends when
+// it is a single edge), is below params.sharp.angle_deg. A closed piece none of whose
+// vertices has two sides is kept; an open one (kept open by step 6) is not: it must be
+// clearly sharp (border lines included: exempting them cost brick 0.836 -> 0.754 at 0.3 s).
+// What a dropped piece leaves dangling goes as step 6 would have it (params.close: every
+// dangling chain with closed_only, else those shorter than min_open_length); vertices left
+// with no edge go too.
 #pragma once
 
 #include "sharplines/graph.hpp"
