@@ -73,16 +73,29 @@ TEST(DetectShapes, ConeFindsEveryCircle) {
 
 TEST(DetectShapes, EqualRadiiCylindersLoseTheCreaseWhereItFades) {
   // ALGORITHM.md, step 6: where the crease between the two lateral faces fades to zero the
-  // region growing joins them and no line is found there. Measured, not fixed: the share of
-  // the true length lost is printed, and the cap circles must still be found and closed.
+  // region growing joins them and no line is found there. By default the arcs that fade out
+  // are kept open (measured: recall 0.841, precision 0.991, 10 endpoints; 0.622 with
+  // --closed-only, which deletes them, as the paper); one arc is not in the graph at all.
   SynthOptions options;
   options.equal_radii = true;
   const DetectRun r = detect("cylinders", options);
   std::printf("equal-radii cylinders: %.1f%% of the true sharp length lost (recall %.3f)\n", 100 * (1 - r.sharp.recall),
               r.sharp.recall);
-  EXPECT_EQ(r.report.lines.endpoints, 0u);
+  EXPECT_GT(r.report.lines.endpoints, 0u);
+  EXPECT_EQ(r.report.lines.endpoint_positions.size(), r.report.lines.endpoints);
   EXPECT_GE(r.sharp.precision, 0.95);
-  EXPECT_GE(r.sharp.recall, 0.55);
+  EXPECT_GE(r.sharp.recall, 0.78);
+  Params strict;
+  strict.close.closed_only = true;
+  Report strict_report;
+  const PipelineResult closed = run_pipeline(r.shape.cloud, strict, strict_report);
+  EvalOptions eval;
+  eval.which = CurveKind::sharp;
+  const EvalResult e = evaluate_curves(closed.curves, r.shape.ground_truth, eval);
+  EXPECT_EQ(strict_report.lines.endpoints, 0u);
+  EXPECT_GE(e.precision, 0.95);
+  EXPECT_GE(e.recall, 0.55);
+  EXPECT_LT(e.recall, r.sharp.recall);
 }
 
 TEST(DetectShapes, FeaturelessPartsGiveNoSharpLines) {

@@ -114,9 +114,16 @@ TEST(OpenScans, NoisyOpenScansStayClosedAndKeepTheirBorder) {
     EXPECT_GE(plane.border.f1, 0.95);
   }
   const OpenRun brick = detect("brick", Sampling::uniform, {}, 0.6);
-  EXPECT_EQ(brick.report.lines.endpoints, 0u);
   EXPECT_GE(brick.sharp.f1, 0.6);
   EXPECT_GE(brick.border.f1, 0.7);
+  // Every crease of the brick closes (through the border), yet by default step 6 keeps long
+  // open pieces and the sharpness check leaves some open: 5 endpoints measured at 0.6 s
+  // (F1 0.87 against 0.83 with --closed-only; docs/REAL_PARTS.md). The paper's strict
+  // closing still closes everything.
+  EXPECT_LE(brick.report.lines.endpoints, 8u);
+  Params strict;
+  strict.close.closed_only = true;
+  EXPECT_EQ(detect("brick", Sampling::uniform, strict, 0.6).report.lines.endpoints, 0u);
 }
 
 TEST(OpenScans, ClosedSolidsHaveNoBorderAndUnchangedLines) {
