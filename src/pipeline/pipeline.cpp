@@ -16,6 +16,7 @@
 #include "sharplines/outliers.hpp"
 #include "sharplines/prune.hpp"
 #include "sharplines/segmentation.hpp"
+#include "sharplines/sharp_filter.hpp"
 #include "sharplines/smooth.hpp"
 #include "sharplines/subset.hpp"
 
@@ -45,7 +46,7 @@ auto timed(double& seconds, F&& make) {
 }
 
 // Counts of the final line graph for the report: degree classes and independent cycles.
-Report::Lines count_lines(const ClusterGraph& g, const Curves& curves) {
+Report::Lines count_lines(const ClusterGraph& g, const Curves& curves, const Vec3& origin) {
   Report::Lines out;
   detail::DisjointSets sets(g.vertex_count());
   std::size_t vertices = 0, components = 0;
@@ -54,6 +55,10 @@ Report::Lines count_lines(const ClusterGraph& g, const Curves& curves) {
     if (deg == 0) continue;
     ++vertices;
     out.endpoints += deg == 1;
+    if (deg == 1) {
+      const Vec3 x = g.position[v] + origin;
+      out.endpoint_positions.push_back({x.x(), x.y(), x.z()});
+    }
     out.junctions += deg >= 3;
     for (std::uint32_t w : g.neighbours[v]) sets.unite(v, w);
   }
@@ -307,7 +312,12 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   report.n_auto = params.close.n == 0;
   report.d_auto = params.close.d == 0;
   report.params.close = close;
-  const LineGraph& closed = stage("G_closed", [&] { return close_lines(*to_close, close, edge); });
+  CloseStats close_stats;
+  SharpFilterStats sharp_stats;  // the sharpness check runs within step 6 (sharp_filter.hpp)
+  const LineGraph& closed = stage("G_closed", [&] {
+    return drop_shallow_lines(close_lines(*to_close, close, edge, &close_stats), all, points, step1.clustering, edge,
+                              params, &sharp_stats);
+  });
 
   const SmoothParams& smooth = params.smooth;
   stage("G_smooth", [&] {
@@ -323,7 +333,10 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   result.origin = surface.points.origin;
   result.labels = to_input_order(labels_of(surface, std::move(border), params.border.enabled), order, report);
   result.curves = to_curves(stages.back().graph(), result.origin);
-  report.lines = count_lines(stages.back().graph(), result.curves);
+  report.lines = count_lines(stages.back().graph(), result.curves, result.origin);
+  report.lines.kept_open_pieces = close_stats.kept_open_pieces;
+  report.lines.dropped_not_sharp = sharp_stats.dropped_pieces;
+  report.lines.dropped_not_sharp_length = sharp_stats.dropped_length;
   report.timings.total = seconds_since(t_total);  // the command line adds reading and writing
   return result;
 }

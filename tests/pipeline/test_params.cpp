@@ -97,7 +97,7 @@ TEST(Params, EveryParameterIsInTheReportAndAReportFedBackGivesTheSameParameters)
         }
     });
   });
-  EXPECT_EQ(compared, std::size_t{37});
+  EXPECT_EQ(compared, std::size_t{39});  // 35 + outliers.sparse_factor, sparse_region, close.closed_only, sharp.angle_deg
 }
 
 TEST(Params, AnObjectOfSomeParametersKeepsTheRestAtTheirDefaults) {
