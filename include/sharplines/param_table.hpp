@@ -137,6 +137,33 @@ void for_each_param(P& p, F&& f) {
   f(ParamSpec{"smooth.light_iterations", "--snap-light-iterations", detect, 0, inf, false, false, "at least 0",
               "Taubin passes over every line vertex after snapping"},
     p.smooth.light_iterations);
+  f(ParamSpec{"localise.enabled", "--localise", detect, 0, 0, false, false, "",
+              "Move the line vertices onto the intersection of the faces fitted beside them (--no-localise: do not)"},
+    p.localise.enabled);
+  f(ParamSpec{"localise.radius", "--localise-radius", detect, 0, inf, true, false, "positive",
+              "Radius of the local face fits of the localisation on clean clouds (mean edges)"},
+    p.localise.radius);
+  f(ParamSpec{"localise.noisy_radius", "--localise-noisy-radius", detect, 0, inf, true, false, "positive",
+              "Radius of the local face fits on noisy clouds (mean edges)"},
+    p.localise.noisy_radius);
+  f(ParamSpec{"localise.exclude", "--localise-exclude", detect, 0, inf, false, false, "at least 0",
+              "Face points this close (mean edges) to another fitted face are left out of its fit"},
+    p.localise.exclude);
+  f(ParamSpec{"localise.max_move", "--localise-max-move", detect, 0, inf, true, false, "positive",
+              "A vertex the localisation would move further (mean edges) stays where it is"},
+    p.localise.max_move);
+  f(ParamSpec{"localise.min_angle_deg", "--localise-min-angle", detect, 0, 90, false, true, "between 0 and 90 degrees",
+              "Faces closer to parallel than this (degrees) are not intersected"},
+    p.localise.min_angle_deg);
+  f(ParamSpec{"localise.min_points", "--localise-min-points", detect, 6, inf, false, false, "at least 6",
+              "Points of a face within the radius needed for its fit"},
+    p.localise.min_points);
+  f(ParamSpec{"localise.curved_f", "--localise-curved-f", detect, 0, inf, false, false, "at least 0",
+              "F statistic (quadric against plane) above which a face is fitted as curved"},
+    p.localise.curved_f);
+  f(ParamSpec{"localise.smooth_iterations", "--localise-smooth-iterations", detect, 0, inf, false, false, "at least 0",
+              "Taubin passes moving the vertices the localisation left, the others fixed"},
+    p.localise.smooth_iterations);
   f(ParamSpec{"threads", "--threads", segment, 0, inf, false, false, "at least 0 (0: all cores)",
               "Worker threads (0: all cores); results do not depend on it"},
     p.threads);

@@ -97,6 +97,23 @@ struct SmoothParams {
   int light_iterations = 2;    // Taubin passes over all line vertices after snapping
 };
 
+// After step 7 (localise.hpp): line vertices moved onto the fitted faces' intersection.
+struct LocaliseParams {
+  bool enabled = true;
+  // Radius of the local face fits, in mean edges, on clean clouds and on noisy ones (the noise
+  // path ran: noise.hpp). Noisy: 4, 6, 8, 10 took the median line-to-edge distance on the cube
+  // at noise 0.3 s from 0.48 to 0.20, 0.13, 0.09 s, on the cylinders from 0.93 to 0.58, 0.35,
+  // 0.23 s (docs/LOCALISATION.md). Clean: 6 fits no worse than 8 and reaches fewer faces.
+  double radius = 6.0;
+  double noisy_radius = 10.0;
+  double exclude = 1.0;         // face points this close (mean edges) to another face are left out
+  double max_move = 3.0;        // a vertex that would move further (mean edges) stays
+  double min_angle_deg = 10.0;  // faces closer to parallel than this are not intersected
+  int min_points = 10;          // points of a face within the radius needed for a fit
+  double curved_f = 10.0;       // F statistic above which a face is fitted by a quadric
+  int smooth_iterations = 10;   // Taubin passes moving the unfitted vertices only
+};
+
 struct Params {
   Step1Params step1;
   NoiseParams noise;
@@ -105,6 +122,7 @@ struct Params {
   BorderParams border;
   CloseParams close;
   SmoothParams smooth;
+  LocaliseParams localise;
   int threads = 0;  // 0: all cores; every stage. Results do not depend on it.
 
   // Throws InputError (with an empty file name) naming the first invalid parameter by its

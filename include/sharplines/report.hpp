@@ -67,6 +67,11 @@ struct Report {
     double border = 0, graph = 0, write = 0, total = 0;
   } timings;
 
+  struct Localise {            // localise.hpp, run inside the G_smooth stage after the smoothing
+    std::size_t moved = 0, junctions = 0, quadrics = 0, unfitted = 0;
+    double seconds = 0;
+  } localise;
+
   struct Lines {
     std::size_t curves = 0, closed_loops = 0, endpoints = 0, junctions = 0, cycles = 0;
     std::size_t border_curves = 0;

@@ -10,6 +10,7 @@
 #include "sharplines/curves.hpp"
 #include "sharplines/extend.hpp"
 #include "sharplines/join_border.hpp"
+#include "sharplines/localise.hpp"
 #include "sharplines/measure.hpp"
 #include "sharplines/mst.hpp"
 #include "sharplines/noise.hpp"
@@ -310,13 +311,24 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   const LineGraph& closed = stage("G_closed", [&] { return close_lines(*to_close, close, edge); });
 
   const SmoothParams& smooth = params.smooth;
-  stage("G_smooth", [&] {
+  const auto smoothed = [&] {
     switch (smooth.method) {
       case SmoothMethod::none: return closed;
       case SmoothMethod::snap: return smooth_snap(closed, all, points, step1.clustering, edge, smooth);
       case SmoothMethod::taubin: break;
     }
     return smooth_taubin(closed, smooth.lambda, smooth.mu, smooth.iterations);
+  };
+  // The localisation (localise.hpp) finishes step 7's graph, timed and counted apart.
+  stage("G_smooth", [&] {
+    if (!params.localise.enabled) return smoothed();
+    const LineGraph s = smoothed();
+    LocaliseStats ls;
+    LineGraph out = timed(report.localise.seconds, [&] {
+      return localise_lines(s, all, points, step1.clustering, edge, params.localise, report.measure.filtered, &ls);
+    });
+    report.localise = {ls.moved, ls.junctions, ls.quadrics, ls.unfitted, report.localise.seconds};
+    return out;
   });
   report.timings.graph = graph_seconds;
 

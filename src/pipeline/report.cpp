@@ -49,6 +49,11 @@ std::string Report::to_json(int indent) const {
                   {"graph", timings.graph},
                   {"write", timings.write},
                   {"total", timings.total}};
+  j["localise"] = {{"moved", localise.moved},
+                   {"junctions", localise.junctions},
+                   {"quadrics", localise.quadrics},
+                   {"unfitted", localise.unfitted},
+                   {"seconds", localise.seconds}};
   j["lines"] = {{"curves", lines.curves},
                 {"closed_loops", lines.closed_loops},
                 {"endpoints", lines.endpoints},

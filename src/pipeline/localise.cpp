@@ -1,0 +1,400 @@
+#include "sharplines/localise.hpp"
+
+#include "pipeline/parallel_error.hpp"
+#include "pipeline/spatial_order.hpp"
+
+#include <Eigen/Dense>
+#include <nanoflann.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+
+namespace sharplines {
+
+namespace {
+
+struct CloudAdaptor {
+  const WorkingPoints* pts;
+  std::size_t kdtree_get_point_count() const { return pts->size(); }
+  float kdtree_get_pt(std::size_t i, std::size_t dim) const { return pts->p[i][static_cast<Eigen::Index>(dim)]; }
+  template <class BBox> bool kdtree_get_bbox(BBox&) const { return false; }
+};
+using PointTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, CloudAdaptor>, CloudAdaptor,
+                                                      3, std::uint32_t>;
+
+// A face near a vertex: the height h(u, w) = a0 + a1 u + a2 w + a3 u^2 + a4 u w + a5 w^2
+// over the frame (e1, e2, n) at c; a plane has a3 = a4 = a5 = 0. f(x) = n.(x-c) - h: zero
+// on the surface, about the signed distance near it.
+struct Face {
+  Vec3 c, e1, e2, n;
+  std::array<double, 6> a{};
+  bool quadric = false;
+  double sigma = 0.0;  // robust spread of the points about the fit
+
+  double value(const Vec3& x) const {
+    const Vec3 d = x - c;
+    const double u = d.dot(e1), w = d.dot(e2);
+    return d.dot(n) - (a[0] + a[1] * u + a[2] * w + a[3] * u * u + a[4] * u * w + a[5] * w * w);
+  }
+  Vec3 gradient(const Vec3& x) const {
+    const Vec3 d = x - c;
+    const double u = d.dot(e1), w = d.dot(e2);
+    return n - (a[1] + 2 * a[3] * u + a[4] * w) * e1 - (a[2] + a[4] * u + 2 * a[5] * w) * e2;
+  }
+  double distance(const Vec3& x) const { return std::abs(value(x)) / gradient(x).norm(); }
+};
+
+double median_of(std::vector<double>& v) {
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+// Principal-axes plane through `pts` (relative coordinates).
+std::optional<Face> fit_plane(const std::vector<Vec3>& pts) {
+  if (pts.size() < 3) return std::nullopt;
+  Vec3 centre = Vec3::Zero();
+  for (const Vec3& p : pts) centre += p;
+  centre /= static_cast<double>(pts.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const Vec3& p : pts) cov += (p - centre) * (p - centre).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  const Eigen::Vector3d ev = eig.eigenvalues();
+  if (!(ev[1] > 0.0) || ev[0] > 0.5 * ev[1]) return std::nullopt;  // a line of points, or no plane
+  Face f;
+  f.c = centre;
+  f.n = eig.eigenvectors().col(0);
+  f.e1 = eig.eigenvectors().col(2);
+  f.e2 = f.n.cross(f.e1);
+  return f;
+}
+
+// Least squares of the height over the plane's frame: 3 terms (plane) or 6 (quadric).
+// Returns the sum of squared residuals; false when singular.
+bool fit_height(Face& f, const std::vector<Vec3>& pts, int terms, double& ss) {
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(pts.size()), terms);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(pts.size()));
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Vec3 d = pts[i] - f.c;
+    const double u = d.dot(f.e1), w = d.dot(f.e2);
+    const Eigen::Index r = static_cast<Eigen::Index>(i);
+    A(r, 0) = 1, A(r, 1) = u, A(r, 2) = w;
+    if (terms == 6) A(r, 3) = u * u, A(r, 4) = u * w, A(r, 5) = w * w;
+    b[r] = d.dot(f.n);
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
+  if (qr.rank() < terms) return false;
+  const Eigen::VectorXd x = qr.solve(b);
+  ss = (A * x - b).squaredNorm();
+  f.a.fill(0.0);
+  for (int k = 0; k < terms; ++k) f.a[static_cast<std::size_t>(k)] = x[k];
+  f.quadric = terms == 6;
+  return true;
+}
+
+// A robust fit of one face to `pts`: the plane, its points beyond 3 robust sigmas dropped
+// (twice), then the quadric when the F-test prefers it. `kept` receives the points used.
+std::optional<Face> fit_face(const std::vector<Vec3>& pts, const LocaliseParams& params, std::vector<Vec3>& kept) {
+  const std::size_t min_points = static_cast<std::size_t>(params.min_points);
+  kept = pts;
+  std::optional<Face> f = fit_plane(kept);
+  if (!f) return std::nullopt;
+  std::vector<double> r;
+  for (int pass = 0; pass < 2; ++pass) {
+    r.clear();
+    for (const Vec3& p : kept) r.push_back(std::abs(f->value(p)));
+    std::vector<double> sorted = r;
+    const double cut = 3.0 * 1.4826 * median_of(sorted);
+    std::vector<Vec3> next;
+    for (std::size_t i = 0; i < kept.size(); ++i)
+      if (r[i] <= cut) next.push_back(kept[i]);
+    if (next.size() < min_points || next.size() == kept.size()) break;
+    kept.swap(next);
+    f = fit_plane(kept);
+    if (!f) return std::nullopt;
+  }
+  if (kept.size() < min_points) return std::nullopt;
+  double ss_plane = 0.0, ss_quadric = 0.0;
+  Face plane = *f;
+  if (!fit_height(plane, kept, 3, ss_plane)) return std::nullopt;
+  Face best = plane;
+  const double n = static_cast<double>(kept.size());
+  if (kept.size() >= 12) {
+    Face quad = *f;
+    if (fit_height(quad, kept, 6, ss_quadric) && ss_quadric > 0.0) {
+      const double F = ((ss_plane - ss_quadric) / 3.0) / (ss_quadric / (n - 6.0));
+      if (F > params.curved_f) best = quad;
+    } else if (ss_quadric == 0.0 && ss_plane > 0.0) {
+      best = quad;  // exact quadric
+    }
+  }
+  r.clear();
+  for (const Vec3& p : kept) r.push_back(std::abs(best.value(p)));
+  best.sigma = 1.4826 * median_of(r);
+  return best;
+}
+
+// The point nearest `v` on all the faces (two: their intersection), by Gauss-Newton on
+// their tangent planes; three or more: least squares. nullopt when it does not settle.
+std::optional<Vec3> meet(const std::vector<const Face*>& faces, const Vec3& v, double min_sin, double tol) {
+  const Eigen::Index k = static_cast<Eigen::Index>(faces.size());
+  Vec3 x = v;
+  for (int it = 0; it < 20; ++it) {
+    Eigen::MatrixXd G(k, 3);
+    Eigen::VectorXd f(k);
+    for (Eigen::Index i = 0; i < k; ++i) {
+      const Vec3 g = faces[static_cast<std::size_t>(i)]->gradient(x);
+      const double len = g.norm();
+      if (!(len > 0.0)) return std::nullopt;
+      G.row(i) = g.transpose() / len;
+      f[i] = faces[static_cast<std::size_t>(i)]->value(x) / len;
+    }
+    Vec3 y;
+    if (k == 2) {
+      if (Vec3(G.row(0).transpose()).cross(Vec3(G.row(1).transpose())).norm() < min_sin) return std::nullopt;
+      // Closest point of {G (y - x) + f = 0} to v.
+      const Eigen::Matrix2d gram = G * G.transpose();
+      const Eigen::Vector2d lambda = gram.ldlt().solve(G * (v - x) + f);
+      y = v - G.transpose() * lambda;
+    } else {
+      const Eigen::Matrix3d M = G.transpose() * G;
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(M);
+      if (eig.eigenvalues()[0] < min_sin * min_sin) return std::nullopt;
+      y = x + M.ldlt().solve(-G.transpose() * f);
+    }
+    if (!y.allFinite()) return std::nullopt;
+    const double step = (y - x).norm();
+    x = y;
+    if (step < tol) return x;
+  }
+  return std::nullopt;
+}
+
+void taubin_free(LineGraph& g, const std::vector<std::uint8_t>& fixed, int iterations) {
+  std::vector<Vec3> next;
+  for (int it = 0; it < iterations; ++it)
+    for (double factor : {0.5, -0.53}) {
+      next = g.position;
+      for (std::uint32_t v = 0; v < g.vertex_count(); ++v) {
+        if (g.degree(v) != 2 || fixed[v]) continue;
+        const Vec3 mean = 0.5 * (g.position[g.neighbours[v][0]] + g.position[g.neighbours[v][1]]);
+        next[v] += factor * (mean - g.position[v]);
+      }
+      g.position.swap(next);
+    }
+}
+
+}  // namespace
+
+LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
+                         const Clustering& clustering, double spacing, const LocaliseParams& params,
+                         bool noisy, LocaliseStats* stats) {
+  if (clustering.label.size() != points.size() || all.vertex_count() != clustering.count())
+    throw std::invalid_argument("localise_lines: G_all, points and clustering do not match");
+  LocaliseStats local;
+  LocaliseStats& st = stats ? *stats : local;
+  st = LocaliseStats{};
+  LineGraph g = lines;
+  const std::size_t nv = g.vertex_count();
+  if (!(spacing > 0.0) || points.size() == 0 || nv == 0) {
+    st.unfitted = nv;
+    return g;
+  }
+  const double radius = (noisy ? params.noisy_radius : params.radius) * spacing, max_move = params.max_move * spacing;
+  const double exclude = params.exclude * spacing;
+  const double min_sin = std::sin(params.min_angle_deg * std::numbers::pi / 180.0);
+  const std::size_t min_points = static_cast<std::size_t>(std::max(params.min_points, 6));
+
+  // Points within the radius: by ranges of the Morton order when the points are in it (the
+  // pipeline's), else through a tree. Members are sorted by index before use.
+  const detail::MortonRanges ranges(points.p);
+  CloudAdaptor cloud{&points};
+  std::optional<PointTree> tree;
+  if (!ranges.valid()) {
+    tree.emplace(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  }
+  const float r2 = static_cast<float>(radius * radius);
+
+  enum Outcome : std::uint8_t { kept = 0, moved = 1, moved_junction = 2 };
+  std::vector<Vec3> target(nv);
+  std::vector<std::uint8_t> outcome(nv, kept);
+  std::vector<std::uint8_t> quadrics(nv, 0);
+  detail::ParallelError error;
+
+#pragma omp parallel
+  {
+    std::vector<std::pair<std::uint32_t, float>> found;
+    std::vector<std::uint32_t> labels;
+    std::vector<std::vector<Vec3>> side_points;
+    std::vector<Vec3> kept_points;
+    std::vector<Face> faces;
+#pragma omp for schedule(dynamic, 64)
+    for (std::int64_t vi = 0; vi < static_cast<std::int64_t>(nv); ++vi) {
+      error.run([&] {
+        const std::uint32_t v = static_cast<std::uint32_t>(vi);
+        const Vec3 pv = g.position[v];
+        const Eigen::Vector3f q = pv.cast<float>();
+        found.clear();
+        if (tree) {
+          tree->radiusSearch(q.data(), r2, found, nanoflann::SearchParams(32, 0.0f, false));
+        } else {
+          const Eigen::Vector3f half = Eigen::Vector3f::Constant(static_cast<float>(radius));
+          ranges.for_each_in_box(q - half, q + half, [&](std::size_t i) {
+            const float d2 = (points.p[i] - q).squaredNorm();
+            if (d2 < r2) found.emplace_back(static_cast<std::uint32_t>(i), d2);
+          });
+        }
+        std::sort(found.begin(), found.end());
+        // The large clusters in the ball, by points (most first; ties by id).
+        labels.clear();
+        for (const auto& hit : found) {
+          const std::int32_t c = clustering.label[hit.first];
+          if (c >= 0 && all.large[static_cast<std::size_t>(c)]) labels.push_back(static_cast<std::uint32_t>(c));
+        }
+        std::sort(labels.begin(), labels.end());
+        std::vector<std::pair<std::size_t, std::uint32_t>> counts;  // (count, cluster)
+        for (std::size_t i = 0; i < labels.size();) {
+          std::size_t j = i;
+          while (j < labels.size() && labels[j] == labels[i]) ++j;
+          if (j - i >= min_points) counts.emplace_back(j - i, labels[i]);
+          i = j;
+        }
+        std::stable_sort(counts.begin(), counts.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+        const bool border = g.kind[v] == CurveKind::border;
+        const bool junction = !border && g.degree(v) >= 3;
+        // Faces: the large clusters in the ball, most populated first, a cluster joining
+        // the first face whose surface its points lie on (noisy clouds split a curved face
+        // into many large clusters, and two pieces of one face do not make a crease).
+        side_points.clear();
+        faces.clear();
+        std::vector<Vec3> pts;
+        for (std::size_t k = 0; k < counts.size() && k < 8; ++k) {
+          pts.clear();
+          for (const auto& hit : found)
+            if (clustering.label[hit.first] == static_cast<std::int32_t>(counts[k].second))
+              pts.push_back(points.p[hit.first].cast<double>() - pv);  // relative to v: precision
+          const std::optional<Face> f = fit_face(pts, params, kept_points);
+          if (!f) continue;
+          bool joined = false;
+          for (std::size_t j = 0; j < faces.size() && !joined; ++j) {
+            std::vector<double> d;
+            for (const Vec3& p : pts) d.push_back(faces[j].distance(p));
+            if (median_of(d) > 3.0 * std::max(faces[j].sigma, f->sigma) + 0.05 * spacing) continue;
+            side_points[j].insert(side_points[j].end(), pts.begin(), pts.end());
+            if (const std::optional<Face> merged = fit_face(side_points[j], params, kept_points)) faces[j] = *merged;
+            joined = true;
+          }
+          if (!joined) side_points.push_back(pts), faces.push_back(*f);
+        }
+        {
+          std::vector<std::size_t> by_size(faces.size());
+          for (std::size_t k = 0; k < by_size.size(); ++k) by_size[k] = k;
+          std::stable_sort(by_size.begin(), by_size.end(), [&](std::size_t x, std::size_t y) {
+            return side_points[x].size() > side_points[y].size();
+          });
+          const std::size_t want = border ? 1 : junction ? std::min<std::size_t>(g.degree(v), 4) : 3;
+          if (by_size.size() > want) by_size.resize(want);
+          std::vector<std::vector<Vec3>> sp;
+          std::vector<Face> fs;
+          for (std::size_t k : by_size) sp.push_back(std::move(side_points[k])), fs.push_back(faces[k]);
+          side_points.swap(sp);
+          faces.swap(fs);
+        }
+        if (faces.size() < (border ? 1u : junction ? 3u : 2u)) return;
+        std::vector<std::uint8_t> ok(faces.size(), 1);
+        const std::size_t nf = faces.size();
+        // The crease's own points left out: those whose projection onto their face lies
+        // within `exclude` of its intersection with another face. Measured along the face,
+        // not off it: a cut by the distance to the other face would keep the points the
+        // noise pushed away from it and drop the others, and bias the fit.
+        if (nf > 1 && exclude > 0.0) {
+          std::vector<Face> refit = faces;
+          std::vector<std::pair<Vec3, Vec3>> crease;  // point and direction, per pair (k, j)
+          crease.assign(nf * nf, {Vec3::Zero(), Vec3::Zero()});
+          for (std::size_t k = 0; k < nf; ++k)
+            for (std::size_t j = k + 1; j < nf; ++j) {
+              if (!ok[k] || !ok[j]) continue;
+              const std::optional<Vec3> x = meet({&faces[k], &faces[j]}, Vec3::Zero(), min_sin, 1e-6 * spacing);
+              if (!x || x->norm() > radius) continue;
+              const Vec3 t = faces[k].gradient(*x).cross(faces[j].gradient(*x)).normalized();
+              crease[k * nf + j] = crease[j * nf + k] = {*x, t};
+            }
+          for (std::size_t k = 0; k < nf; ++k) {
+            if (!ok[k]) continue;
+            std::vector<Vec3> away;
+            for (const Vec3& p : side_points[k]) {
+              bool near = false;
+              for (std::size_t j = 0; j < nf && !near; ++j) {
+                const auto& [x, t] = crease[k * nf + j];
+                if (j == k || t.isZero()) continue;
+                const Vec3 nk = faces[k].gradient(x).normalized();
+                Vec3 d = p - x;
+                d -= d.dot(nk) * nk;
+                d -= d.dot(t) * t;
+                near = d.norm() < exclude;
+              }
+              if (!near) away.push_back(p);
+            }
+            const std::optional<Face> f = fit_face(away, params, kept_points);
+            if (f) refit[k] = *f;  // else: the first fit
+          }
+          faces.swap(refit);
+        }
+        const Vec3 origin = Vec3::Zero();  // v, in the relative coordinates
+        std::optional<Vec3> best;
+        std::uint8_t quads = 0;
+        if (border) {
+          if (!ok[0]) return;
+          Vec3 x = origin;  // Newton projection onto the surface
+          for (int it = 0; it < 10; ++it) {
+            const Vec3 gr = faces[0].gradient(x);
+            x -= faces[0].value(x) * gr / gr.squaredNorm();
+          }
+          if (x.allFinite()) best = x;
+          quads = faces[0].quadric;
+        } else if (junction) {
+          std::vector<const Face*> use;
+          for (std::size_t k = 0; k < faces.size(); ++k)
+            if (ok[k]) use.push_back(&faces[k]), quads += faces[k].quadric;
+          if (use.size() >= 3) best = meet(use, origin, min_sin, 1e-6 * spacing);
+        } else {
+          for (std::size_t a = 0; a < faces.size(); ++a)
+            for (std::size_t b = a + 1; b < faces.size(); ++b) {
+              if (!ok[a] || !ok[b]) continue;
+              const std::optional<Vec3> x = meet({&faces[a], &faces[b]}, origin, min_sin, 1e-6 * spacing);
+              if (x && (!best || x->norm() < best->norm())) {
+                best = x;
+                quads = static_cast<std::uint8_t>(faces[a].quadric + faces[b].quadric);
+              }
+            }
+        }
+        if (!best || best->norm() > max_move) return;
+        target[v] = pv + *best;
+        outcome[v] = junction ? moved_junction : moved;
+        quadrics[v] = quads;
+      });
+    }
+  }
+  error.rethrow();
+
+  std::vector<std::uint8_t> fixed(nv, 0);
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    if (outcome[v] == kept) {
+      ++st.unfitted;
+      continue;
+    }
+    g.position[v] = target[v];
+    fixed[v] = 1;
+    ++st.moved;
+    st.junctions += outcome[v] == moved_junction;
+    st.quadrics += quadrics[v];
+  }
+  taubin_free(g, fixed, params.smooth_iterations);
+  return g;
+}
+
+}  // namespace sharplines
