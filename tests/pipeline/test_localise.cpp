@@ -1,0 +1,234 @@
+#include "sharplines/localise.hpp"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+using namespace sharplines;
+
+namespace {
+
+constexpr double pi = 3.141592653589793;
+
+// Points on faces with Gaussian noise along each face's normal: face k is cluster k (large),
+// the points within `crease` of the edge are single-point (small) clusters, as step 1
+// leaves them. `all` has a vertex per cluster (only `large` matters to the stage).
+struct Scene {
+  WorkingPoints points;
+  Clustering clustering;
+  ClusterGraph all;
+  LineGraph line;
+  int faces = 0;
+
+  void add(const Vec3& p, int face, bool near_crease) {
+    points.p.push_back(p.cast<float>());
+    if (near_crease) {
+      clustering.label.push_back(static_cast<std::int32_t>(clustering.size.size()));
+      clustering.size.push_back(1);
+    } else {
+      clustering.label.push_back(face);
+      ++clustering.size[static_cast<std::size_t>(face)];
+    }
+  }
+  void finish() {
+    for (std::size_t c = 0; c < clustering.count(); ++c)
+      all.add_vertex(Vec3::Zero(), clustering.size[c], static_cast<int>(c) < faces, static_cast<std::int32_t>(c));
+  }
+  std::uint32_t vertex(const Vec3& p) { return line.add_vertex(p, 1, false, static_cast<std::int32_t>(faces)); }
+};
+
+Scene start(int faces) {
+  Scene s;
+  s.faces = faces;
+  s.clustering.size.assign(static_cast<std::size_t>(faces), 0);
+  return s;
+}
+
+// Two half planes meeting at the x axis at dihedral angle `angle`: A = {(x, t, 0)}, B =
+// {(x, t cos a, t sin a)}, t > 0, sampled uniformly at density 1/h^2 over x in [-12h, 32h],
+// t < 12h, noise sigma along each normal. The line: 21 vertices along x in [0, 20h], off the
+// axis by 0.3-0.6 h in random directions.
+Scene wedge(double angle, double h, double sigma, std::uint32_t seed) {
+  Scene s = start(2);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ux(-12 * h, 32 * h), ut(0, 12 * h), u01(0, 1);
+  std::normal_distribution<double> noise(0.0, sigma);
+  const Vec3 da(0, 1, 0), db(0, std::cos(angle), std::sin(angle));
+  const Vec3 na(0, 0, 1), nb = Vec3(1, 0, 0).cross(db);
+  for (int i = 0; i < 2 * 44 * 12; ++i) {
+    const int face = i % 2;
+    const double x = ux(rng), t = ut(rng);
+    const Vec3 p = Vec3(x, 0, 0) + t * (face ? db : da) + noise(rng) * (face ? nb : na);
+    s.add(p, face, t < 1.5 * h);
+  }
+  s.finish();
+  for (int k = 0; k <= 20; ++k) {
+    const double a = 2 * pi * u01(rng), r = h * (0.3 + 0.3 * u01(rng));
+    const std::uint32_t v = s.vertex(Vec3(k * h, r * std::cos(a), r * std::sin(a)));
+    if (k > 0) s.line.add_edge(v - 1, v);
+  }
+  return s;
+}
+
+double axis_distance(const Vec3& p) { return p.tail<2>().norm(); }
+
+double max_axis_distance(const ClusterGraph& g) {
+  double d = 0;
+  for (const Vec3& p : g.position) d = std::max(d, axis_distance(p));
+  return d;
+}
+
+}  // namespace
+
+// h: the spacing the stage is given (the pipeline's mean edge, about 2.2 s), density 1/h^2;
+// noise 0.15 h (about 0.3 s), the noisy radius of 10 h. Measured: the vertices end within
+// 0.10 h (90 deg) and 0.09 h (45 deg) of the edge, from 0.3-0.6 h before.
+TEST(LocaliseLines, TwoPlanesAt90DegreesWithNoise) {
+  const double h = 0.1;
+  const Scene s = wedge(pi / 2, h, 0.15 * h, 3);
+  LocaliseStats st;
+  const LineGraph out = localise_lines(s.line, s.all, s.points, s.clustering, h, LocaliseParams{}, true, &st);
+  EXPECT_EQ(st.moved, 21u);
+  EXPECT_EQ(st.unfitted, 0u);
+  EXPECT_GT(max_axis_distance(s.line), 0.29 * h);
+  EXPECT_LT(max_axis_distance(out), 0.15 * h);
+  for (std::uint32_t v = 0; v < out.vertex_count(); ++v)  // moved across the edge, not along it
+    EXPECT_NEAR(out.position[v].x(), s.line.position[v].x(), 0.6 * h) << v;
+}
+
+TEST(LocaliseLines, TwoPlanesAt45DegreesWithNoise) {
+  const double h = 0.1;
+  const Scene s = wedge(pi / 4, h, 0.15 * h, 4);
+  LocaliseStats st;
+  const LineGraph out = localise_lines(s.line, s.all, s.points, s.clustering, h, LocaliseParams{}, true, &st);
+  EXPECT_EQ(st.moved, 21u);
+  EXPECT_LT(max_axis_distance(out), 0.15 * h);
+}
+
+// A closed cylinder side x^2 + y^2 = 1, z in (0, 0.4), meeting its bottom disc z = 0: the
+// edge is the unit circle. Spacing h = 0.02, noise 0.1 h, the noisy radius (10 h): over it a
+// plane misses the side by 1 h. Measured: every vertex within 0.16 h of the circle (0.57 h
+// with planes only), from 0.3-0.6 h before.
+TEST(LocaliseLines, CylinderMeetingAPlaneLandsOnTheCircle) {
+  const double h = 0.02, sigma = 0.1 * h;
+  Scene s = start(2);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u01(0, 1);
+  std::normal_distribution<double> noise(0.0, sigma);
+  const int side = static_cast<int>(2 * pi * 0.4 / (h * h)), disc = static_cast<int>(pi / (h * h));
+  for (int i = 0; i < side; ++i) {
+    const double a = 2 * pi * u01(rng), z = 0.4 * u01(rng), r = 1 + noise(rng);
+    s.add(Vec3(r * std::cos(a), r * std::sin(a), z), 0, z < 1.5 * h);
+  }
+  for (int i = 0; i < disc; ++i) {
+    const double a = 2 * pi * u01(rng), r = std::sqrt(u01(rng));
+    s.add(Vec3(r * std::cos(a), r * std::sin(a), noise(rng)), 1, r > 1 - 1.5 * h);
+  }
+  s.finish();
+  const int n = 100;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * pi * k / n, off = h * (0.3 + 0.3 * u01(rng)), b = 2 * pi * u01(rng);
+    const double r = 1 + off * std::cos(b), z = off * std::sin(b);
+    const std::uint32_t v = s.vertex(Vec3(r * std::cos(a), r * std::sin(a), z));
+    if (k > 0) s.line.add_edge(v - 1, v);
+  }
+  s.line.add_edge(0, n - 1);
+  LocaliseStats st;
+  const LineGraph out = localise_lines(s.line, s.all, s.points, s.clustering, h, LocaliseParams{}, true, &st);
+  LocaliseParams planes;
+  planes.curved_f = std::numeric_limits<double>::infinity();
+  const LineGraph flat = localise_lines(s.line, s.all, s.points, s.clustering, h, planes, true);
+  const auto circle_distance = [](const Vec3& p) { return std::hypot(p.head<2>().norm() - 1.0, p.z()); };
+  double before = 0, after = 0, with_planes = 0;
+  for (std::uint32_t v = 0; v < out.vertex_count(); ++v) {
+    before = std::max(before, circle_distance(s.line.position[v]));
+    after = std::max(after, circle_distance(out.position[v]));
+    with_planes = std::max(with_planes, circle_distance(flat.position[v]));
+  }
+  EXPECT_EQ(st.moved, static_cast<std::size_t>(n));
+  EXPECT_GT(st.quadrics, 0u);
+  EXPECT_GT(before, 0.29 * h);
+  EXPECT_LT(after, 0.25 * h);
+  EXPECT_GT(with_planes, 0.4 * h);  // the quadric is what places it
+}
+
+// The corner of three faces x = 0, y = 0, z = 0 (each a quarter plane, points with the two
+// other coordinates positive), noise 0.15 h; a junction 0.7 h off the corner with three lines
+// along the edges. Measured: the junction ends 0.14 h from the corner, the others within
+// 0.11 h of their edge.
+TEST(LocaliseLines, JunctionMovesToTheCornerOfThreeFaces) {
+  const double h = 0.1, sigma = 0.15 * h;
+  Scene s = start(3);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 14 * h);
+  std::normal_distribution<double> noise(0.0, sigma);
+  for (int i = 0; i < 3 * 14 * 14; ++i) {
+    const int face = i % 3;
+    Vec3 p;
+    p[face] = noise(rng);
+    p[(face + 1) % 3] = u(rng);
+    p[(face + 2) % 3] = u(rng);
+    s.add(p, face, std::min(p[(face + 1) % 3], p[(face + 2) % 3]) < 1.5 * h);
+  }
+  s.finish();
+  const std::uint32_t j = s.vertex(Vec3(0.4 * h, 0.3 * h, 0.5 * h));
+  for (int axis = 0; axis < 3; ++axis) {
+    std::uint32_t prev = j;
+    for (int k = 1; k <= 8; ++k) {
+      Vec3 p = Vec3::Constant(0.3 * h);
+      p[axis] = k * h;
+      const std::uint32_t v = s.vertex(p);
+      s.line.add_edge(prev, v);
+      prev = v;
+    }
+  }
+  LocaliseStats st;
+  const LineGraph out = localise_lines(s.line, s.all, s.points, s.clustering, h, LocaliseParams{}, true, &st);
+  EXPECT_EQ(st.junctions, 1u);
+  EXPECT_GT(s.line.position[j].norm(), 0.7 * h);
+  EXPECT_LT(out.position[j].norm(), 0.2 * h);
+  double worst = 0;
+  for (std::uint32_t v = 1; v < out.vertex_count(); ++v) {  // the others onto their edge
+    const Vec3& p = out.position[v];
+    double off = 0;
+    for (int a = 0; a < 3; ++a)
+      if (std::abs(p[a]) > std::abs(p[(a + 1) % 3]) && std::abs(p[a]) > std::abs(p[(a + 2) % 3]))
+        off = std::hypot(p[(a + 1) % 3], p[(a + 2) % 3]);
+    worst = std::max(worst, off);
+    EXPECT_LT(off, 0.2 * h) << v;
+  }
+}
+
+TEST(LocaliseLines, AVertexWithOneFaceStaysAndIsCounted) {
+  const double h = 0.1;
+  Scene s = wedge(pi / 2, h, 0.0, 5);
+  // Another face's vertex far from the edge, over face A only.
+  const std::uint32_t v = s.line.add_vertex(Vec3(10 * h, 8 * h, 0.5 * h), 1, false, 2);
+  LocaliseStats st;
+  const LineGraph out = localise_lines(s.line, s.all, s.points, s.clustering, h, LocaliseParams{}, false, &st);
+  EXPECT_EQ(st.unfitted, 1u);
+  EXPECT_EQ(out.position[v], s.line.position[v]);
+}
+
+TEST(LocaliseLines, OneAndTwoThreadsGiveTheSameBits) {
+  const double h = 0.1;
+  const Scene s = wedge(pi / 3, h, 0.3 * h, 6);
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const LineGraph one = localise_lines(s.line, s.all, s.points, s.clustering, h, LocaliseParams{}, true);
+  omp_set_num_threads(2);
+  const LineGraph two = localise_lines(s.line, s.all, s.points, s.clustering, h, LocaliseParams{}, true);
+  omp_set_num_threads(saved);
+  ASSERT_EQ(one.vertex_count(), two.vertex_count());
+  for (std::uint32_t v = 0; v < one.vertex_count(); ++v) EXPECT_EQ(one.position[v], two.position[v]) << v;
+}
+
+TEST(LocaliseLines, MismatchedInputsAreRefused) {
+  Scene s = wedge(pi / 2, 0.1, 0.0, 1);
+  s.clustering.label.pop_back();
+  EXPECT_THROW(localise_lines(s.line, s.all, s.points, s.clustering, 0.1, LocaliseParams{}, false), std::invalid_argument);
+}
