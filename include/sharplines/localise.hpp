@@ -32,8 +32,9 @@ struct LocaliseStats {
 // - a junction (degree >= 3) moves to the least-squares common point of its three or four
 //   most populated faces (Gauss-Newton on their tangent planes);
 // - a border vertex (kind border) moves onto the surface of its most populated face.
-// A vertex whose faces cannot be fitted, are within min_angle_deg of parallel, or would move
-// more than max_move stays where it is and is counted unfitted. Then `smooth_iterations`
+// A vertex whose faces cannot be fitted, are within min_angle_deg of parallel, do not both
+// come within max_gap (noisy_max_gap) of the point found, or would move more than max_move
+// stays where it is and is counted unfitted. Then `smooth_iterations`
 // Taubin passes (lambda, mu of SmoothParams' defaults) move the unfitted degree-2 vertices
 // only, the others fixed, so that they follow their neighbours. Each vertex is computed from
 // the input alone: the result does not depend on the thread count.

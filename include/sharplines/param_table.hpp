@@ -152,6 +152,12 @@ void for_each_param(P& p, F&& f) {
   f(ParamSpec{"localise.max_move", "--localise-max-move", detect, 0, inf, true, false, "positive",
               "A vertex the localisation would move further (mean edges) stays where it is"},
     p.localise.max_move);
+  f(ParamSpec{"localise.max_gap", "--localise-max-gap", detect, 0, inf, true, false, "positive",
+              "A vertex moves only where both faces come this close (mean edges) to where it would go"},
+    p.localise.max_gap);
+  f(ParamSpec{"localise.noisy_max_gap", "--localise-noisy-max-gap", detect, 0, inf, true, false, "positive",
+              "The same on noisy clouds (mean edges)"},
+    p.localise.noisy_max_gap);
   f(ParamSpec{"localise.min_angle_deg", "--localise-min-angle", detect, 0, 90, false, true, "between 0 and 90 degrees",
               "Faces closer to parallel than this (degrees) are not intersected"},
     p.localise.min_angle_deg);

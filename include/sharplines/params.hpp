@@ -108,6 +108,12 @@ struct LocaliseParams {
   double noisy_radius = 10.0;
   double exclude = 1.0;         // face points this close (mean edges) to another face are left out
   double max_move = 3.0;        // a vertex that would move further (mean edges) stays
+  // A vertex moves only where both faces come within this (mean edges, clean; noisy) of the
+  // point it moves to: two faces that meet through a fillet or a shallow crease intersect
+  // where neither is. On creases the distance measured was at most 2.2 (97%) clean, 3.5
+  // noisy (0.3 s); on the bearing's fillets 3.9 in the median (docs/LOCALISATION.md).
+  double max_gap = 3.0;
+  double noisy_max_gap = 5.0;
   double min_angle_deg = 10.0;  // faces closer to parallel than this are not intersected
   int min_points = 10;          // points of a face within the radius needed for a fit
   double curved_f = 10.0;       // F statistic above which a face is fitted by a quadric

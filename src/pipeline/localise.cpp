@@ -174,6 +174,13 @@ std::optional<Vec3> meet(const std::vector<const Face*>& faces, const Vec3& v, d
   return std::nullopt;
 }
 
+// The distance from x to the nearest of `pts`.
+double nearest(const std::vector<Vec3>& pts, const Vec3& x) {
+  double best = INFINITY;
+  for (const Vec3& p : pts) best = std::min(best, (p - x).squaredNorm());
+  return std::sqrt(best);
+}
+
 void taubin_free(LineGraph& g, const std::vector<std::uint8_t>& fixed, int iterations) {
   std::vector<Vec3> next;
   for (int it = 0; it < iterations; ++it)
@@ -206,6 +213,7 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
   }
   const double radius = (noisy ? params.noisy_radius : params.radius) * spacing, max_move = params.max_move * spacing;
   const double exclude = params.exclude * spacing;
+  const double max_gap = (noisy ? params.noisy_max_gap : params.max_gap) * spacing;
   const double min_sin = std::sin(params.min_angle_deg * std::numbers::pi / 180.0);
   const std::size_t min_points = static_cast<std::size_t>(std::max(params.min_points, 6));
 
@@ -361,11 +369,14 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
           for (std::size_t k = 0; k < faces.size(); ++k)
             if (ok[k]) use.push_back(&faces[k]), quads += faces[k].quadric;
           if (use.size() >= 3) best = meet(use, origin, min_sin, 1e-6 * spacing);
+          for (std::size_t k = 0; k < faces.size() && best; ++k)
+            if (ok[k] && nearest(side_points[k], *best) > max_gap) best.reset();
         } else {
           for (std::size_t a = 0; a < faces.size(); ++a)
             for (std::size_t b = a + 1; b < faces.size(); ++b) {
               if (!ok[a] || !ok[b]) continue;
               const std::optional<Vec3> x = meet({&faces[a], &faces[b]}, origin, min_sin, 1e-6 * spacing);
+              if (x && (nearest(side_points[a], *x) > max_gap || nearest(side_points[b], *x) > max_gap)) continue;
               if (x && (!best || x->norm() < best->norm())) {
                 best = x;
                 quads = static_cast<std::uint8_t>(faces[a].quadric + faces[b].quadric);

@@ -206,11 +206,14 @@ TEST(LocaliseLines, JunctionMovesToTheCornerOfThreeFaces) {
 TEST(LocaliseLines, AVertexWithOneFaceStaysAndIsCounted) {
   const double h = 0.1;
   Scene s = wedge(pi / 2, h, 0.0, 5);
-  // Another face's vertex far from the edge, over face A only.
+  LocaliseStats edge_only;
+  localise_lines(s.line, s.all, s.points, s.clustering, h, LocaliseParams{}, false, &edge_only);
+  // Another vertex far from the edge, over face A only.
   const std::uint32_t v = s.line.add_vertex(Vec3(10 * h, 8 * h, 0.5 * h), 1, false, 2);
   LocaliseStats st;
   const LineGraph out = localise_lines(s.line, s.all, s.points, s.clustering, h, LocaliseParams{}, false, &st);
-  EXPECT_EQ(st.unfitted, 1u);
+  EXPECT_EQ(st.unfitted, edge_only.unfitted + 1);
+  EXPECT_EQ(st.moved, edge_only.moved);
   EXPECT_EQ(out.position[v], s.line.position[v]);
 }
 
