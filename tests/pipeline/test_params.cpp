@@ -97,7 +97,7 @@ TEST(Params, EveryParameterIsInTheReportAndAReportFedBackGivesTheSameParameters)
         }
     });
   });
-  EXPECT_EQ(compared, std::size_t{35});
+  EXPECT_EQ(compared, std::size_t{46});
 }
 
 TEST(Params, AnObjectOfSomeParametersKeepsTheRestAtTheirDefaults) {
