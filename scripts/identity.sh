@@ -18,6 +18,7 @@ r = json.load(open(sys.argv[1]))
 r.pop("timings", None)
 r.get("input", {}).pop("file", None)
 for s in r.get("stages", []): s.pop("seconds", None)
+r.get("localise", {}).pop("seconds", None)
 json.dump(r, sys.stdout, sort_keys=True, indent=1)' "$1"
 }
 # A generated cloud with 1% exact copies and 0.5% far outliers mixed in, as text: the path of
