@@ -22,30 +22,33 @@ struct LocaliseStats {
 // Moves each vertex v of `lines` onto the surfaces of the large clusters (faces) around it.
 // The faces are the large clusters (all.large) with at least min_points points within
 // `radius` (`noisy_radius` when `noisy`) of v, a cluster joining the first face whose fitted
-// surface its points lie on (a noisy cloud's segmentation splits curved faces); each is fitted by a plane (principal axes), made robust by dropping the
-// points farther than 3 robust sigmas from it and those within `exclude` (plus 3 sigmas of
-// the other face) of another fitted face (the crease's own points, whose clusters and
-// positions are the least certain), then refined to a quadric height field over that plane
-// when an F-test says the face is curved (circles, cylinders). Then:
+// surface its points lie on (a noisy cloud's segmentation splits curved faces into many
+// large clusters). Each face is fitted by a plane (principal axes), made robust by dropping
+// the points farther than 3 robust sigmas from it, refitted without the points whose
+// projection onto it lies within `exclude` of its crease with another face (the crease's own
+// points, whose clusters and positions are the least certain; measured along the face, so
+// that the cut does not truncate the noise and bias the fit), then refined to a quadric
+// height field over that plane when an F-test (curved_f) says the face is curved (circles,
+// cylinders). Then:
 // - a vertex of degree 1 or 2 moves to the closest point of the intersection of two faces:
 //   of the three most populated faces, the pair whose intersection is closest to v;
 // - a junction (degree >= 3) moves to the least-squares common point of its three or four
 //   most populated faces (Gauss-Newton on their tangent planes);
 // - a border vertex (kind border) moves onto the surface of its most populated face.
-// A vertex whose faces cannot be fitted, are within min_angle_deg of parallel, do not both
+// A vertex whose faces cannot be fitted, are within min_angle_deg of parallel, do not all
 // come within max_gap (noisy_max_gap) of the point found, or would move more than max_move
-// stays where it is and is counted unfitted. Then `smooth_iterations`
-// Taubin passes (lambda, mu of SmoothParams' defaults) move the unfitted degree-2 vertices
-// only, the others fixed, so that they follow their neighbours. Each vertex is computed from
-// the input alone: the result does not depend on the thread count.
+// stays where it is and is counted unfitted. Then `smooth_iterations` Taubin passes
+// (lambda 0.5, mu -0.53) move the unfitted degree-2 vertices only, the others fixed, so that
+// they follow their neighbours. Each vertex is computed from the input alone: the result
+// does not depend on the thread count.
 //
 // Inputs:  lines       G_smooth (or any line graph over the same points)
 //          all         G_all: all.large says which clusters are faces
 //          points      working points; clustering  their labels (clusters of G_all)
-//          spacing     the length radius, exclude and max_move are counted in (the pipeline
+//          spacing     the length radius, exclude, max_gap and max_move are counted in (the pipeline
 //                      passes the mean Delaunay edge); 0 or less: nothing moves
 //          params      params.localise
-//          noisy       the cloud is noisy (Report::Measure::filtered): params.noisy_radius
+//          noisy       the cloud is noisy (Report::Measure::filtered): noisy_radius, noisy_max_gap
 // Output:  the same graph with moved positions; *stats filled when given
 // Throws std::invalid_argument when `all`, `points` and `clustering` do not match.
 LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,

@@ -147,7 +147,7 @@ void for_each_param(P& p, F&& f) {
               "Radius of the local face fits on noisy clouds (mean edges)"},
     p.localise.noisy_radius);
   f(ParamSpec{"localise.exclude", "--localise-exclude", detect, 0, inf, false, false, "at least 0",
-              "Face points this close (mean edges) to another fitted face are left out of its fit"},
+              "Face points whose projection lies this close (mean edges) to a crease with another face are left out of its fit"},
     p.localise.exclude);
   f(ParamSpec{"localise.max_move", "--localise-max-move", detect, 0, inf, true, false, "positive",
               "A vertex the localisation would move further (mean edges) stays where it is"},

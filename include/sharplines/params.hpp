@@ -106,7 +106,9 @@ struct LocaliseParams {
   // 0.23 s (docs/LOCALISATION.md). Clean: 6 fits no worse than 8 and reaches fewer faces.
   double radius = 6.0;
   double noisy_radius = 10.0;
-  double exclude = 1.0;         // face points this close (mean edges) to another face are left out
+  // A face's points whose projection onto it lies this close (mean edges) to its crease with
+  // another face are left out of its fit (1 measured neutral to slightly better than 0).
+  double exclude = 1.0;
   double max_move = 3.0;        // a vertex that would move further (mean edges) stays
   // A vertex moves only where both faces come within this (mean edges, clean; noisy) of the
   // point it moves to: two faces that meet through a fillet or a shallow crease intersect

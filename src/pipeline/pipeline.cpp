@@ -321,13 +321,15 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   };
   // The localisation (localise.hpp) finishes step 7's graph, timed and counted apart.
   stage("G_smooth", [&] {
+    report.localise = {};
     if (!params.localise.enabled) return smoothed();
     const LineGraph s = smoothed();
     LocaliseStats ls;
-    LineGraph out = timed(report.localise.seconds, [&] {
+    double seconds = 0.0;
+    LineGraph out = timed(seconds, [&] {
       return localise_lines(s, all, points, step1.clustering, edge, params.localise, report.measure.filtered, &ls);
     });
-    report.localise = {ls.moved, ls.junctions, ls.quadrics, ls.unfitted, report.localise.seconds};
+    report.localise = {ls.moved, ls.junctions, ls.quadrics, ls.unfitted, seconds};
     return out;
   });
   report.timings.graph = graph_seconds;
