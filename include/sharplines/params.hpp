@@ -114,6 +114,31 @@ struct SharpParams {
   double angle_deg = 30.0;
 };
 
+// After step 7 (localise.hpp): line vertices moved onto the fitted faces' intersection.
+struct LocaliseParams {
+  bool enabled = true;
+  // Radius of the local face fits, in mean edges, on clean clouds and on noisy ones (the noise
+  // path ran: noise.hpp). Noisy: 4, 6, 8, 10 took the median line-to-edge distance on the cube
+  // at noise 0.3 s from 0.48 to 0.20, 0.13, 0.09 s, on the cylinders from 0.93 to 0.58, 0.35,
+  // 0.23 s (docs/LOCALISATION.md). Clean: 6 fits no worse than 8 and reaches fewer faces.
+  double radius = 6.0;
+  double noisy_radius = 10.0;
+  // A face's points whose projection onto it lies this close (mean edges) to its crease with
+  // another face are left out of its fit (1 measured neutral to slightly better than 0).
+  double exclude = 1.0;
+  double max_move = 3.0;        // a vertex that would move further (mean edges) stays
+  // A vertex moves only where both faces come within this (mean edges, clean; noisy) of the
+  // point it moves to: two faces that meet through a fillet or a shallow crease intersect
+  // where neither is. On creases the distance measured was at most 2.2 (97%) clean, 3.5
+  // noisy (0.3 s); on the bearing's fillets 3.9 in the median (docs/LOCALISATION.md).
+  double max_gap = 3.0;
+  double noisy_max_gap = 5.0;
+  double min_angle_deg = 10.0;  // faces closer to parallel than this are not intersected
+  int min_points = 10;          // points of a face within the radius needed for a fit
+  double curved_f = 10.0;       // F statistic above which a face is fitted by a quadric
+  int smooth_iterations = 10;   // Taubin passes moving the unfitted vertices only
+};
+
 struct Params {
   Step1Params step1;
   NoiseParams noise;
@@ -123,6 +148,7 @@ struct Params {
   CloseParams close;
   SmoothParams smooth;
   SharpParams sharp;
+  LocaliseParams localise;
   int threads = 0;  // 0: all cores; every stage. Results do not depend on it.
 
   // Throws InputError (with an empty file name) naming the first invalid parameter by its

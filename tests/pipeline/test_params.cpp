@@ -97,7 +97,8 @@ TEST(Params, EveryParameterIsInTheReportAndAReportFedBackGivesTheSameParameters)
         }
     });
   });
-  EXPECT_EQ(compared, std::size_t{39});  // 35 + outliers.sparse_factor, sparse_region, close.closed_only, sharp.angle_deg
+  // 35 + outliers.sparse_factor, sparse_region, close.closed_only, sharp.angle_deg + 11 of localise
+  EXPECT_EQ(compared, std::size_t{50});
 }
 
 TEST(Params, AnObjectOfSomeParametersKeepsTheRestAtTheirDefaults) {
