@@ -2,6 +2,7 @@
 
 #include "pipeline/parallel_error.hpp"
 #include "pipeline/spatial_order.hpp"
+#include "pipeline/taubin.hpp"
 
 #include <Eigen/Dense>
 #include <nanoflann.hpp>
@@ -181,19 +182,6 @@ double nearest(const std::vector<Vec3>& pts, const Vec3& x) {
   return std::sqrt(best);
 }
 
-void taubin_free(LineGraph& g, const std::vector<std::uint8_t>& fixed, int iterations) {
-  std::vector<Vec3> next;
-  for (int it = 0; it < iterations; ++it)
-    for (double factor : {0.5, -0.53}) {
-      next = g.position;
-      for (std::uint32_t v = 0; v < g.vertex_count(); ++v) {
-        if (g.degree(v) != 2 || fixed[v]) continue;
-        const Vec3 mean = 0.5 * (g.position[g.neighbours[v][0]] + g.position[g.neighbours[v][1]]);
-        next[v] += factor * (mean - g.position[v]);
-      }
-      g.position.swap(next);
-    }
-}
 
 }  // namespace
 
@@ -404,7 +392,8 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
     st.junctions += outcome[v] == moved_junction;
     st.quadrics += quadrics[v];
   }
-  taubin_free(g, fixed, params.smooth_iterations);
+  const SmoothParams taubin_steps;  // the Taubin steps of smooth_taubin's defaults
+  detail::taubin(g, fixed, taubin_steps.lambda, taubin_steps.mu, params.smooth_iterations);
   return g;
 }
 

@@ -1,6 +1,7 @@
 #include "sharplines/smooth.hpp"
 
 #include "pipeline/spatial_order.hpp"
+#include "pipeline/taubin.hpp"
 
 #include <Eigen/Dense>
 #include <nanoflann.hpp>
@@ -13,10 +14,10 @@
 
 namespace sharplines {
 
-namespace {
+namespace detail {
 
 // One umbrella step on the degree-2 vertices that are not fixed (Jacobi: all from old positions).
-void umbrella_step(ClusterGraph& g, const std::vector<std::uint8_t>& fixed, double factor,
+static void umbrella_step(ClusterGraph& g, const std::vector<std::uint8_t>& fixed, double factor,
                    std::vector<Vec3>& next) {
   next = g.position;
   for (std::uint32_t v = 0; v < g.vertex_count(); ++v) {
@@ -34,6 +35,12 @@ void taubin(ClusterGraph& g, const std::vector<std::uint8_t>& fixed, double lamb
     umbrella_step(g, fixed, mu, next);
   }
 }
+
+}  // namespace detail
+
+namespace {
+
+using detail::taubin;
 
 struct PointCloudAdaptor {
   const WorkingPoints* pts;

@@ -2,6 +2,7 @@
 // that can be sampled uniformly by area, and a builder for ground-truth curves.
 #pragma once
 
+#include "sharplines/mesh_sample.hpp"
 #include "sharplines/synth.hpp"
 
 #include <Eigen/Geometry>
@@ -13,6 +14,10 @@
 #include <vector>
 
 namespace sharplines::synth_detail {
+
+// The repaired mesh sample_mesh and scan_mesh draw from (kept in `repaired`), with its counts
+// in `out`; InputError when no triangle is left.
+const TriangleMesh& repair_for_sampling(const TriangleMesh& input, RepairedMesh& repaired, MeshSample& out);
 
 // mt19937_64's output sequence is fixed by the standard; the std distributions are not, so
 // the transforms are our own.

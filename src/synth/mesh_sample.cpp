@@ -256,16 +256,25 @@ void check_sample_options(const MeshSampleOptions& options) {
   check_angles(options.creases);
 }
 
+namespace synth_detail {
+
+const TriangleMesh& repair_for_sampling(const TriangleMesh& input, RepairedMesh& repaired, MeshSample& out) {
+  repaired = repair_mesh(input);
+  out.repair = repaired.repair;
+  if (repaired.mesh.triangles.empty()) throw InputError("", "no triangle left after repair (all degenerate)");
+  out.triangles = repaired.mesh.triangles.size();
+  out.vertices = repaired.mesh.positions.size();
+  return repaired.mesh;
+}
+
+}  // namespace synth_detail
+
 MeshSample sample_mesh(const TriangleMesh& input, const MeshSampleOptions& options) {
   check_sample_options(options);
 
   MeshSample out;
-  RepairedMesh repaired = repair_mesh(input);
-  out.repair = repaired.repair;
-  const TriangleMesh& mesh = repaired.mesh;
-  if (mesh.triangles.empty()) throw InputError("", "no triangle left after repair (all degenerate)");
-  out.triangles = mesh.triangles.size();
-  out.vertices = mesh.positions.size();
+  RepairedMesh repaired;
+  const TriangleMesh& mesh = synth_detail::repair_for_sampling(input, repaired, out);
 
   std::vector<double> cdf(mesh.triangles.size());
   double sum = 0.0;

@@ -13,6 +13,7 @@
 #include "sharplines/spacing.hpp"
 
 #include "core/point_tree.hpp"
+#include "synth/detail.hpp"
 
 #include <embree3/rtcore.h>
 
@@ -327,12 +328,8 @@ ScanResult scan_mesh(const TriangleMesh& input, const ScanOptions& o) {
   check_scan_options(o);
   ScanResult out;
   MeshSample& sample = out.sample;
-  RepairedMesh repaired = repair_mesh(input);
-  sample.repair = repaired.repair;
-  const TriangleMesh& mesh = repaired.mesh;
-  if (mesh.triangles.empty()) throw InputError("", "no triangle left after repair (all degenerate)");
-  sample.triangles = mesh.triangles.size();
-  sample.vertices = mesh.positions.size();
+  RepairedMesh repaired;
+  const TriangleMesh& mesh = synth_detail::repair_for_sampling(input, repaired, sample);
   MeshFeatures features = mesh_feature_curves(mesh, o.creases);  // first: it checks the angles
 
   Vec3 lo = mesh.positions[0], hi = lo;
