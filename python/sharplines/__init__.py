@@ -135,7 +135,7 @@ def detect(points, *, progress: Optional[Callable[[str, int, int], bool]] = None
     config: a dict of parameters nested as a report's "parameters" ({"prune": {"d_max": 6}}), a
       whole report, or the path of such a JSON file (detect --config); keywords win over it.
     progress: called as progress(stage, done, total) now and then on this thread; return False
-      to stop the run (raises sharplines.Cancelled).
+      to stop the run (raises sharplines.Cancelled); None (no return value) goes on.
     name: what error messages call the input.
     Raises ValueError for bad input (too few points, NaN, a parameter out of range), TypeError
     for an unknown keyword or a value of the wrong type.

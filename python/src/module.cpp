@@ -205,7 +205,11 @@ py::dict detect(const py::handle& points, const py::dict& keywords, const std::o
     py::gil_scoped_acquire gil;
     try {
       if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-      if (!progress.is_none() && !progress(std::string(stage), done, total).cast<bool>()) declined = true;
+      if (!progress.is_none()) {
+        // Only a false value stops the run: a callback returning None (print, a logger) goes on.
+        const py::object answer = progress(std::string(stage), done, total);
+        if (!answer.is_none() && PyObject_IsTrue(answer.ptr()) == 0) declined = true;
+      }
     } catch (py::error_already_set& e) {
       raised.emplace(std::move(e));
     }

@@ -145,8 +145,9 @@ def test_bad_input_raises_with_the_command_lines_message(tmp_path, cube):
 
 def test_progress_hears_the_stages_and_false_cancels(cube):
     seen = []
-    sharplines.detect(cube.points, progress=lambda stage, done, total: seen.append(stage) or True)
+    r = sharplines.detect(cube.points, progress=lambda stage, done, total: seen.append(stage))  # None: go on
     assert seen[0] == "order" and "step 1" in seen and seen[-1] == "graph"
+    assert len(r.lines) == 12
     told = []
 
     def stop_in_step1(stage, done, total):
