@@ -153,21 +153,33 @@ def print_pictures(parts):
         print()
 
 
-def main(argv):
-    args = argv[1:]
-    opts = {"--parts": None, "--noise": "0,0.1,0.3,1.0", "--sampling": "uniform,scanner"}
+def parse_args(argv, defaults, positional, usage):
+    """`--name value` options over `defaults` (a dict), and exactly `positional` other
+    arguments; exits with `usage` otherwise. Returns (options, positional arguments)."""
+    args, opts = argv[1:], dict(defaults)
     for k in list(opts):
         if k in args:
             i = args.index(k)
             opts[k] = args[i + 1]
             del args[i:i + 2]
-    if len(args) != 3:
-        sys.exit(__doc__)
-    exe, corpus, images = args
+    if len(args) != positional:
+        sys.exit(usage)
+    return opts, args
+
+
+def corpus_parts(corpus, wanted=None):
+    """The manifest's parts extracted into `corpus` (NAME.stl), only those named in the
+    comma-separated `wanted` when given."""
     parts = [p for p in manifest() if os.path.exists(os.path.join(corpus, p["name"] + ".stl"))]
-    if opts["--parts"]:
-        want = opts["--parts"].split(",")
-        parts = [p for p in parts if p["name"] in want]
+    if wanted:
+        parts = [p for p in parts if p["name"] in wanted.split(",")]
+    return parts
+
+
+def main(argv):
+    opts, (exe, corpus, images) = parse_args(
+        argv, {"--parts": None, "--noise": "0,0.1,0.3,1.0", "--sampling": "uniform,scanner"}, 3, __doc__)
+    parts = corpus_parts(corpus, opts["--parts"])
     if not parts:
         sys.exit(f"corpus_quality: no part of the manifest in {corpus}: run scripts/corpus.sh first")
     print_parts(parts)

@@ -16,20 +16,9 @@ import corpus_quality as cq  # noqa: E402
 
 
 def main(argv):
-    args = argv[1:]
-    opts = {"--parts": None, "--noise": "0,0.3", "--sampling": "uniform"}
-    for k in list(opts):
-        if k in args:
-            i = args.index(k)
-            opts[k] = args[i + 1]
-            del args[i:i + 2]
-    if len(args) != 2:
-        sys.exit(__doc__)
-    exe, corpus = args
-    parts = [p for p in cq.manifest() if os.path.exists(os.path.join(corpus, p["name"] + ".stl"))]
-    if opts["--parts"]:
-        want = opts["--parts"].split(",")
-        parts = [p for p in parts if p["name"] in want]
+    opts, (exe, corpus) = cq.parse_args(argv, {"--parts": None, "--noise": "0,0.3", "--sampling": "uniform"}, 2,
+                                        __doc__)
+    parts = cq.corpus_parts(corpus, opts["--parts"])
     print("| part | sampling | noise | localise | F1 | F1 at 1 s | chamfer | median | curves | junctions | cycles | "
           "endpoints | unfitted | localise s | detect s |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")

@@ -28,7 +28,8 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from corpus_quality import fmt, gt_spacing, manifest, read_obj_lines, run, sample_segments  # noqa: E402
+from corpus_quality import (corpus_parts, fmt, gt_spacing, parse_args, read_obj_lines, run,  # noqa: E402
+                            sample_segments)
 
 VARIANTS = {
     "clean": ["--range-noise", "0.1"],
@@ -62,19 +63,8 @@ def off_surface(lines, surface_tree, s):
 
 
 def main(argv):
-    args = argv[1:]
-    opts = {"--parts": None, "--variants": "clean,noisy,misregistered"}
-    for k in list(opts):
-        if k in args:
-            i = args.index(k)
-            opts[k] = args[i + 1]
-            del args[i:i + 2]
-    if len(args) != 2:
-        sys.exit(__doc__)
-    exe, corpus = args
-    parts = [p for p in manifest() if os.path.exists(os.path.join(corpus, p["name"] + ".stl"))]
-    if opts["--parts"]:
-        parts = [p for p in parts if p["name"] in opts["--parts"].split(",")]
+    opts, (exe, corpus) = parse_args(argv, {"--parts": None, "--variants": "clean,noisy,misregistered"}, 2, __doc__)
+    parts = corpus_parts(corpus, opts["--parts"])
     if not parts:
         sys.exit(f"scan_quality: no part of the manifest in {corpus}: run scripts/corpus.sh first")
     variants = opts["--variants"].split(",")

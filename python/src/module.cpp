@@ -246,6 +246,19 @@ py::list parameters() {
   return out;
 }
 
+// make(mesh) on the mesh read from `path`, with the GIL released; the options are checked
+// before, so an InputError of make's is the mesh's and names its file, as `sample` says it.
+template <class Make>
+auto from_mesh(const std::string& path, Make&& make) {
+  py::gil_scoped_release release;
+  const sl::TriangleMesh mesh = sl::read_mesh(path);
+  try {
+    return make(mesh);
+  } catch (const sl::InputError& e) {
+    throw sl::InputError(path, e.reason());
+  }
+}
+
 py::dict shape_to_dict(const sl::PointCloud& cloud, const sl::Curves& gt, double spacing) {
   py::dict d;
   d["points"] = rows_of(cloud.points);
@@ -322,16 +335,7 @@ PYBIND11_MODULE(_sharplines, m) {
     o.points = points, o.noise = noise, o.seed = seed, o.sampling = sl::sampling_from_name(sampling);
     o.creases.sharp_angle = sharp_angle, o.creases.ambiguous_angle = ambiguous_angle;
     sl::check_sample_options(o);
-    sl::MeshSample s;
-    {
-      py::gil_scoped_release release;
-      const sl::TriangleMesh mesh = sl::read_mesh(mesh_path);
-      try {
-        s = sl::sample_mesh(mesh, o);
-      } catch (const sl::InputError& e) {
-        throw sl::InputError(mesh_path, e.reason());
-      }
-    }
+    const sl::MeshSample s = from_mesh(mesh_path, [&](const sl::TriangleMesh& mesh) { return sl::sample_mesh(mesh, o); });
     return shape_to_dict(s.cloud, s.ground_truth, s.spacing);
   });
   m.def("scan", [](const std::string& mesh_path, std::size_t points, int views, const py::object& positions,
@@ -343,16 +347,7 @@ PYBIND11_MODULE(_sharplines, m) {
     o.creases.sharp_angle = sharp_angle, o.creases.ambiguous_angle = ambiguous_angle;
     if (!positions.is_none()) o.positions = to_cloud(positions, "positions").points;
     sl::check_scan_options(o);
-    sl::ScanResult r;
-    {
-      py::gil_scoped_release release;
-      const sl::TriangleMesh mesh = sl::read_mesh(mesh_path);
-      try {
-        r = sl::scan_mesh(mesh, o);
-      } catch (const sl::InputError& e) {
-        throw sl::InputError(mesh_path, e.reason());
-      }
-    }
+    const sl::ScanResult r = from_mesh(mesh_path, [&](const sl::TriangleMesh& mesh) { return sl::scan_mesh(mesh, o); });
     py::dict d = shape_to_dict(r.sample.cloud, r.sample.ground_truth, r.sample.spacing);
     d["view"] = array_of(r.view);
     d["mixed"] = bools_of(r.mixed, r.mixed.size());
