@@ -8,7 +8,10 @@
 #include "sharplines/params.hpp"
 #include "sharplines/types.hpp"
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 namespace sharplines {
 
@@ -17,6 +20,22 @@ struct LocaliseStats {
   std::size_t junctions = 0;  // ... of them junctions, moved to the common point of 3 or more faces
   std::size_t quadrics = 0;   // side fits that were quadrics (curved faces); the rest were planes
   std::size_t unfitted = 0;   // vertices left where they were: too few faces could be fitted
+};
+
+// A fitted face beside a line vertex, as the localisation left the vertex (curve_geometry.hpp
+// turns these into each curve's faces, dihedral angle and convexity).
+struct VertexSide {
+  std::int32_t cluster = -1;   // the face's most populated cluster (a Clustering label)
+  Vec3 normal = Vec3::Zero();  // unit normal of its fitted surface at the vertex; sign arbitrary
+  Vec3 inward = Vec3::Zero();  // unit, along the face away from the line: towards its points
+};
+
+// The faces a vertex was placed on: two for a vertex of degree 1 or 2 (the pair it moved to
+// the intersection of), three or four for a junction, one for a border vertex; none for an
+// unfitted vertex.
+struct VertexSides {
+  std::array<VertexSide, 4> side;
+  std::uint8_t count = 0;
 };
 
 // Moves each vertex v of `lines` onto the surfaces of the large clusters (faces) around it.
@@ -49,10 +68,11 @@ struct LocaliseStats {
 //                      passes the mean Delaunay edge); 0 or less: nothing moves
 //          params      params.localise
 //          noisy       the cloud is noisy (Report::Measure::filtered): noisy_radius, noisy_max_gap
-// Output:  the same graph with moved positions; *stats filled when given
+// Output:  the same graph with moved positions; *stats filled when given; *sides (when given)
+//          one per vertex, the faces of each moved vertex at its new place
 // Throws std::invalid_argument when `all`, `points` and `clustering` do not match.
 LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
                          const Clustering& clustering, double spacing, const LocaliseParams& params,
-                         bool noisy, LocaliseStats* stats = nullptr);
+                         bool noisy, LocaliseStats* stats = nullptr, std::vector<VertexSides>* sides = nullptr);
 
 }  // namespace sharplines

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "sharplines/params.hpp"
+#include "sharplines/types.hpp"
 
 #include <array>
 #include <cstddef>
@@ -86,6 +87,20 @@ struct Report {
     double dropped_not_sharp_length = 0.0;
     std::vector<std::array<double, 3>> endpoint_positions;
   } lines;
+
+  // Per curve, in the order of the line files: kind, whether closed, vertices, length (input
+  // units) and what the faces beside it are (types.hpp CurveGeometry, curve_geometry.hpp:
+  // -1 / NaN / unknown when the localisation did not run), with the outward normals of its
+  // two faces at each of its vertices, in its order (zeros where unknown).
+  struct CurveEntry {
+    CurveKind kind = CurveKind::sharp;
+    bool closed = false;
+    std::size_t vertices = 0;
+    double length = 0.0;
+    CurveGeometry geometry;
+    std::vector<std::array<double, 6>> side_normals;
+  };
+  std::vector<CurveEntry> curves;
 
   std::string to_json(int indent = 2) const;
 };

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -66,9 +67,37 @@ struct Curve {
   CurveKind kind = CurveKind::sharp;
 };
 
+// What a surface fitter needs next about a curve (issue 20): the two faces it separates and
+// how they meet there, from the localisation's fits (localise.hpp, curve_geometry.hpp).
+enum class Convexity : std::uint8_t { unknown = 0, convex = 1, concave = 2 };
+
+const char* to_string(Convexity c);
+
+struct CurveGeometry {
+  // The two faces: cluster ids of the detection's per-point labels (PointLabels, --labels'
+  // `cluster`), face_a < face_b; -1 where not known (a border curve has face_a only).
+  std::int32_t face_a = -1, face_b = -1;
+  // Mean angle between the two faces as they leave the line, over its vertices: 90 at a
+  // cube's edge, 180 where they are flat; NaN where not known. 180 minus it is the angle
+  // between their normals, the measure of --sharp-angle.
+  double dihedral_deg = std::numeric_limits<double>::quiet_NaN();
+  // Convex: the faces meet at an outside edge (a cube's); concave: an inside one (the inner
+  // edge of an L). By the outward normals (see side_normal_a): unknown where not oriented.
+  Convexity convexity = Convexity::unknown;
+};
+
 struct Curves {
   std::vector<Vec3> positions;
   std::vector<Curve> curves;
+  // Empty, or one per curve: the faces each separates (detect fills it when the
+  // localisation runs; files keep it; code that makes or edits curves may leave it empty).
+  std::vector<CurveGeometry> geometry;
+  // Empty, or one per position: the unit normal of the surface of face_a (face_b) of the
+  // vertex's curve, at the vertex, oriented outward (away from the part: consistently over
+  // each connected set of faces, turned so that the faces' flux is positive, as a closed
+  // surface's outward normals make it); zero where not known: junctions (their curves'
+  // faces differ), border curves' face_b, vertices whose faces could not be fitted.
+  std::vector<Vec3> side_normal_a, side_normal_b;
   // s (mean nearest-neighbour distance) of the cloud the curves belong to; 0: unknown. Ground-truth
   // files record it so the evaluator can pick its tolerance.
   double spacing = 0.0;
@@ -76,6 +105,7 @@ struct Curves {
   // Total length of all curves (closing segments included), or of those of one kind.
   double length() const;
   double length(CurveKind kind) const;
+  double length_of(std::size_t curve) const;  // one curve's
   // Number of line segments (closing segments included).
   std::size_t segment_count() const;
 };

@@ -28,6 +28,7 @@ __all__ = ["detect", "Detection", "Lines", "Shape", "Scan", "read_points", "read
            "evaluate", "parameters", "Cancelled"]
 
 KINDS = ("sharp", "border", "ambiguous")
+CONVEXITY = ("unknown", "convex", "concave")
 
 
 class Lines:
@@ -37,24 +38,45 @@ class Lines:
     kinds[i]: "sharp", "border" or "ambiguous" (ground truth only); closed[i]: the last vertex
     joins the first (which is not repeated). len(lines) is the number of curves; lines[i] and
     iteration give each curve as an (M, 3) array. spacing: s of the cloud (ground truth), else 0.
+
+    What the faces beside each curve are (detect fills these when the localisation runs; None
+    when not known): faces (C, 2) int64, the two clusters (Detection.cluster ids) it separates,
+    -1 unknown (a border curve has one); dihedral (C,) float64, their mean angle in degrees (90
+    at a cube's edge, 180 flat; NaN unknown); convexity[i]: "convex", "concave" or "unknown";
+    side_normals (V, 6) float64: at each position the outward unit normals of its curve's two
+    faces (zeros at junctions and where unknown).
     """
 
-    def __init__(self, positions, vertices, offsets, kinds, closed, spacing=0.0):
+    def __init__(self, positions, vertices, offsets, kinds, closed, spacing=0.0,
+                 faces=None, dihedral=None, convexity=None, side_normals=None):
         self.positions = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
         self.vertices = np.asarray(vertices, dtype=np.int64)
         self.offsets = np.asarray(offsets, dtype=np.int64)
         self.kinds = [KINDS[k] if not isinstance(k, str) else k for k in kinds]
         self.closed = np.asarray(closed, dtype=bool)
         self.spacing = float(spacing)
+        self.faces = None if faces is None else np.asarray(faces, dtype=np.int64).reshape(-1, 2)
+        self.dihedral = None if dihedral is None else np.asarray(dihedral, dtype=np.float64)
+        self.convexity = None if convexity is None else [
+            CONVEXITY[k] if not isinstance(k, str) else k for k in convexity]
+        self.side_normals = None if side_normals is None else np.asarray(side_normals, dtype=np.float64).reshape(-1, 6)
 
     @classmethod
     def _from(cls, d: dict) -> "Lines":
-        return cls(d["positions"], d["vertices"], d["offsets"], d["kinds"], d["closed"], d["spacing"])
+        return cls(d["positions"], d["vertices"], d["offsets"], d["kinds"], d["closed"], d["spacing"],
+                   d.get("faces"), d.get("dihedral"), d.get("convexity"), d.get("side_normals"))
 
     def _to(self) -> dict:
-        return {"positions": self.positions, "vertices": self.vertices, "offsets": self.offsets,
-                "kinds": np.array([KINDS.index(k) for k in self.kinds], dtype=np.int64),
-                "closed": self.closed, "spacing": self.spacing}
+        d = {"positions": self.positions, "vertices": self.vertices, "offsets": self.offsets,
+             "kinds": np.array([KINDS.index(k) for k in self.kinds], dtype=np.int64),
+             "closed": self.closed, "spacing": self.spacing}
+        if self.faces is not None:
+            d["faces"] = self.faces
+            d["dihedral"] = self.dihedral
+            d["convexity"] = np.array([CONVEXITY.index(k) for k in self.convexity], dtype=np.int64)
+        if self.side_normals is not None:
+            d["side_normals"] = self.side_normals
+        return d
 
     def __len__(self) -> int:
         return len(self.offsets) - 1

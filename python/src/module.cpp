@@ -85,7 +85,8 @@ py::array bools_of(const std::vector<std::uint8_t>& v, std::size_t n) {
   return a;
 }
 
-// Curves <-> {"positions", "vertices", "offsets", "kinds", "closed", "spacing"}.
+// Curves <-> {"positions", "vertices", "offsets", "kinds", "closed", "spacing"} and, when
+// known, "faces", "dihedral", "convexity" (per curve) and "side_normals" (per position).
 py::dict curves_to_dict(const sl::Curves& c) {
   std::vector<std::int64_t> vertices, offsets{0};
   std::vector<std::uint8_t> kinds;
@@ -103,6 +104,27 @@ py::dict curves_to_dict(const sl::Curves& c) {
   d["kinds"] = array_of(kinds);
   d["closed"] = bools_of(closed, closed.size());
   d["spacing"] = c.spacing;
+  if (!c.geometry.empty()) {  // what the faces beside each curve are (curve_geometry.hpp)
+    py::array_t<std::int64_t> faces({static_cast<py::ssize_t>(c.geometry.size()), py::ssize_t{2}});
+    std::vector<double> dihedral;
+    std::vector<std::uint8_t> convexity;
+    std::int64_t* f = faces.mutable_data();
+    for (const sl::CurveGeometry& g : c.geometry) {
+      *f++ = g.face_a, *f++ = g.face_b;
+      dihedral.push_back(g.dihedral_deg);
+      convexity.push_back(static_cast<std::uint8_t>(g.convexity));
+    }
+    d["faces"] = faces;
+    d["dihedral"] = array_of(dihedral);
+    d["convexity"] = array_of(convexity);
+  }
+  if (!c.side_normal_a.empty()) {
+    py::array_t<double> n({static_cast<py::ssize_t>(c.positions.size()), py::ssize_t{6}});
+    double* out = n.mutable_data();
+    for (std::size_t i = 0; i < c.positions.size(); ++i)
+      for (const sl::Vec3* v : {&c.side_normal_a[i], &c.side_normal_b[i]}) *out++ = v->x(), *out++ = v->y(), *out++ = v->z();
+    d["side_normals"] = n;
+  }
   return d;
 }
 
@@ -134,6 +156,34 @@ sl::Curves curves_from_dict(const py::dict& d) {
     c.curves.push_back(std::move(curve));
   }
   if (d.contains("spacing")) c.spacing = d["spacing"].cast<double>();
+  if (d.contains("faces") && !d["faces"].is_none()) {
+    const auto faces = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(d["faces"]);
+    const auto dihedral = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(d["dihedral"]);
+    const auto convexity = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(d["convexity"]);
+    const auto n = static_cast<py::ssize_t>(c.curves.size());
+    if (!faces || !dihedral || !convexity || faces.size() != 2 * n || dihedral.size() != n || convexity.size() != n)
+      throw py::value_error("lines: faces (curves x 2), dihedral and convexity (one per curve) do not agree");
+    for (py::ssize_t i = 0; i < n; ++i) {
+      sl::CurveGeometry g;
+      const std::int64_t a = faces.data()[2 * i], b = faces.data()[2 * i + 1], k = convexity.data()[i];
+      if (a < -1 || b < -1 || a > INT32_MAX || b > INT32_MAX || k < 0 || k > 2)
+        throw py::value_error("lines: a face id below -1 or a convexity not 0, 1 or 2");
+      g.face_a = static_cast<std::int32_t>(a), g.face_b = static_cast<std::int32_t>(b);
+      g.dihedral_deg = dihedral.data()[i];
+      g.convexity = static_cast<sl::Convexity>(k);
+      c.geometry.push_back(g);
+    }
+  }
+  if (d.contains("side_normals") && !d["side_normals"].is_none()) {
+    const auto n = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(d["side_normals"]);
+    if (!n || n.size() != 6 * static_cast<py::ssize_t>(c.positions.size()))
+      throw py::value_error("lines: side_normals must be (positions, 6)");
+    for (std::size_t i = 0; i < c.positions.size(); ++i) {
+      const double* r = n.data() + 6 * i;
+      c.side_normal_a.emplace_back(r[0], r[1], r[2]);
+      c.side_normal_b.emplace_back(r[3], r[4], r[5]);
+    }
+  }
   return c;
 }
 

@@ -15,6 +15,15 @@ const char* to_string(CurveKind kind) {
   return "sharp";
 }
 
+const char* to_string(Convexity c) {
+  switch (c) {
+    case Convexity::convex: return "convex";
+    case Convexity::concave: return "concave";
+    case Convexity::unknown: break;
+  }
+  return "unknown";
+}
+
 std::uint32_t adjacency_offset(std::uint64_t entries) {
   if (entries > std::numeric_limits<std::uint32_t>::max())
     throw std::length_error("neighbour lists: " + std::to_string(entries) + " entries, above the 2^32 - 1 an Adjacency holds");
@@ -46,6 +55,8 @@ double curve_length(const std::vector<Vec3>& positions, const Curve& c) {
 }
 
 }  // namespace
+
+double Curves::length_of(std::size_t curve) const { return curve_length(positions, curves.at(curve)); }
 
 double Curves::length() const {
   double total = 0.0;

@@ -1,10 +1,17 @@
 // Line files: OBJ (`v`, then `l` lines grouped under `g sharp` / `g border` /
 // `g ambiguous`) and PLY (vertex
 // element + edge element with a `kind` (0 sharp, 1 border, 2 ambiguous) and a `curve` index per edge).
+// The curves' geometry (types.hpp CurveGeometry, the side normals), when known, goes along
+// where other programs ignore it: PLY properties (edges: face_a face_b dihedral convexity,
+// each edge carrying its curve's; vertices: na_x .. nb_z), OBJ comment lines (`# faces A B
+// dihedral D convex` after a curve's `l`, `# sides ax ay az bx by bz` after a vertex's `v`).
 #include "io/io_util.hpp"
 #include "io/ply_format.hpp"
 
+#include <array>
+#include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 namespace sharplines {
 
@@ -13,6 +20,12 @@ namespace {
 using namespace io_detail;
 
 void check_indices(const Curves& curves) {
+  if (!curves.geometry.empty() && curves.geometry.size() != curves.curves.size())
+    throw std::invalid_argument("write_curves: " + std::to_string(curves.geometry.size()) + " geometries for " +
+                                std::to_string(curves.curves.size()) + " curves");
+  if (curves.side_normal_a.size() != curves.side_normal_b.size() ||
+      (!curves.side_normal_a.empty() && curves.side_normal_a.size() != curves.positions.size()))
+    throw std::invalid_argument("write_curves: side normals do not match the positions");
   for (const Curve& c : curves.curves)
     for (std::uint32_t v : c.vertices)
       if (v >= curves.positions.size())
@@ -28,7 +41,9 @@ std::string curves_obj(const Curves& curves) {
     append_double(out, curves.spacing);
     out += '\n';
   }
-  for (const Vec3& p : curves.positions) {
+  const bool normals = !curves.side_normal_a.empty();
+  for (std::size_t i = 0; i < curves.positions.size(); ++i) {
+    const Vec3& p = curves.positions[i];
     out += "v ";
     append_double(out, p.x());
     out += ' ';
@@ -36,6 +51,12 @@ std::string curves_obj(const Curves& curves) {
     out += ' ';
     append_double(out, p.z());
     out += '\n';
+    if (normals && !(curves.side_normal_a[i].isZero() && curves.side_normal_b[i].isZero())) {
+      out += "# sides";
+      for (const Vec3* n : {&curves.side_normal_a[i], &curves.side_normal_b[i]})
+        for (int k = 0; k < 3; ++k) out += ' ', append_double(out, (*n)[k]);
+      out += '\n';
+    }
   }
   for (CurveKind kind : {CurveKind::sharp, CurveKind::border, CurveKind::ambiguous}) {
     bool any = false;
@@ -44,7 +65,8 @@ std::string curves_obj(const Curves& curves) {
     out += "g ";
     out += to_string(kind);
     out += '\n';
-    for (const Curve& c : curves.curves) {
+    for (std::size_t ci = 0; ci < curves.curves.size(); ++ci) {
+      const Curve& c = curves.curves[ci];
       if (c.kind != kind || c.vertices.empty()) continue;
       out += 'l';
       for (std::uint32_t v : c.vertices) {
@@ -56,12 +78,21 @@ std::string curves_obj(const Curves& curves) {
         append_uint(out, std::uint64_t{c.vertices.front()} + 1);
       }
       out += '\n';
+      if (!curves.geometry.empty()) {
+        const CurveGeometry& geo = curves.geometry[ci];
+        out += "# faces " + std::to_string(geo.face_a) + ' ' + std::to_string(geo.face_b) + " dihedral ";
+        append_double(out, geo.dihedral_deg);
+        out += ' ';
+        out += to_string(geo.convexity);
+        out += '\n';
+      }
     }
   }
   return out;
 }
 
 std::string curves_ply(const Curves& curves, Precision precision) {
+  const bool geometry = !curves.geometry.empty(), normals = !curves.side_normal_a.empty();
   struct Edge { std::uint32_t a, b; CurveKind kind; std::int32_t curve; };
   std::vector<Edge> edges;
   for (std::size_t i = 0; i < curves.curves.size(); ++i) {
@@ -74,6 +105,10 @@ std::string curves_ply(const Curves& curves, Precision precision) {
   std::string out = "ply\nformat binary_little_endian 1.0\ncomment written by sharplines\n";
   // Viewers that drop the edge element (CloudCompare, MeshLab, meshio) show the header.
   out += "comment edge kind: 0 sharp, 1 border; edge curve: the curve it belongs to, 0-based\n";
+  if (geometry)
+    out += "comment edge face_a face_b: the clusters (faces) its curve separates, -1 unknown; dihedral: "
+           "their mean angle in degrees (90 at a cube edge); convexity: 0 unknown, 1 convex, 2 concave\n";
+  if (normals) out += "comment vertex na_* nb_*: outward unit normals of faces a and b at it, 0 unknown\n";
   if (curves.spacing > 0) {
     out += "comment spacing ";
     append_double(out, curves.spacing);
@@ -81,18 +116,35 @@ std::string curves_ply(const Curves& curves, Precision precision) {
   }
   out += "element vertex " + std::to_string(curves.positions.size()) + "\n";
   out += ply_xyz_properties(precision);
+  if (normals)
+    for (const char* name : {"na_x", "na_y", "na_z", "nb_x", "nb_y", "nb_z"}) out += "property float " + std::string(name) + "\n";
   out += "element edge " + std::to_string(edges.size()) + "\n";
-  out += "property int vertex1\nproperty int vertex2\nproperty uchar kind\nproperty int curve\nend_header\n";
+  out += "property int vertex1\nproperty int vertex2\nproperty uchar kind\nproperty int curve\n";
+  if (geometry) out += "property int face_a\nproperty int face_b\nproperty float dihedral\nproperty uchar convexity\n";
+  out += "end_header\n";
   const std::size_t head = out.size();
-  out.resize(head + curves.positions.size() * xyz_bytes(precision) + edges.size() * 13);
+  const std::size_t vertex_bytes = xyz_bytes(precision) + (normals ? 24 : 0), edge_bytes = geometry ? 26 : 13;
+  out.resize(head + curves.positions.size() * vertex_bytes + edges.size() * edge_bytes);
   char* p = out.data() + head;
-  for (const Vec3& q : curves.positions) p = store_xyz_le(p, q, precision);
+  for (std::size_t i = 0; i < curves.positions.size(); ++i) {
+    p = store_xyz_le(p, curves.positions[i], precision);
+    if (!normals) continue;
+    for (const Vec3* n : {&curves.side_normal_a[i], &curves.side_normal_b[i]})
+      for (int k = 0; k < 3; ++k, p += 4) store_le<float>(p, static_cast<float>((*n)[k]));
+  }
   for (const Edge& e : edges) {
     store_le<std::int32_t>(p, static_cast<std::int32_t>(e.a));
     store_le<std::int32_t>(p + 4, static_cast<std::int32_t>(e.b));
     p[8] = static_cast<char>(e.kind);
     store_le<std::int32_t>(p + 9, e.curve);
-    p += 13;
+    if (geometry) {
+      const CurveGeometry& geo = curves.geometry[static_cast<std::size_t>(e.curve)];
+      store_le<std::int32_t>(p + 13, geo.face_a);
+      store_le<std::int32_t>(p + 17, geo.face_b);
+      store_le<float>(p + 21, static_cast<float>(geo.dihedral_deg));
+      p[25] = static_cast<char>(geo.convexity);
+    }
+    p += edge_bytes;
   }
   return out;
 }
@@ -114,8 +166,22 @@ std::uint32_t obj_index(std::string_view token, std::size_t vertices_so_far,
   return static_cast<std::uint32_t>(zero_based);
 }
 
+// A face id read from a file: a whole number from -1 up; InputError otherwise (the cast of
+// a value out of range would be undefined).
+std::int32_t face_id(double x, const std::string& file, const std::string& where) {
+  if (!(x >= -1 && x <= std::numeric_limits<std::int32_t>::max()) || x != std::floor(x))
+    throw InputError(file, where + "bad face id");
+  return static_cast<std::int32_t>(x);
+}
+
+Convexity convexity_named(std::string_view word) {
+  return word == "convex" ? Convexity::convex : word == "concave" ? Convexity::concave : Convexity::unknown;
+}
+
 Curves read_curves_obj(std::string_view data, const std::string& file) {
   Curves out;
+  std::vector<std::pair<std::size_t, CurveGeometry>> geometry;      // (curve, its geometry)
+  std::vector<std::tuple<std::size_t, Vec3, Vec3>> normals;         // (position, a, b)
   CurveKind kind = CurveKind::sharp;
   std::size_t pos = 0;
   int line_no = 0;
@@ -132,6 +198,21 @@ Curves read_curves_obj(std::string_view data, const std::string& file) {
     if (w[0] == "#") {
       if (w.size() >= 3 && w[1] == "spacing" && !parse_double(w[2], out.spacing))
         throw InputError(file, where + "bad spacing '" + std::string(w[2]) + "'");
+      if (w.size() == 8 && w[1] == "sides" && !out.positions.empty()) {
+        std::array<double, 6> n{};
+        for (std::size_t k = 0; k < 6; ++k)
+          if (!parse_double(w[2 + k], n[k])) throw InputError(file, where + "bad side normal '" + std::string(w[2 + k]) + "'");
+        normals.emplace_back(out.positions.size() - 1, Vec3(n[0], n[1], n[2]), Vec3(n[3], n[4], n[5]));
+      }
+      if (w.size() == 7 && w[1] == "faces" && w[4] == "dihedral" && !out.curves.empty()) {
+        CurveGeometry geo;
+        double a = 0, b = 0;
+        if (!parse_double(w[2], a) || !parse_double(w[3], b) || !parse_double(w[5], geo.dihedral_deg))
+          throw InputError(file, where + "bad curve faces line");
+        geo.face_a = face_id(a, file, where), geo.face_b = face_id(b, file, where);
+        geo.convexity = convexity_named(w[6]);
+        geometry.emplace_back(out.curves.size() - 1, geo);
+      }
     } else if (w[0] == "v") {
       Vec3 p;
       if (w.size() < 4 || !parse_double(w[1], p.x()) || !parse_double(w[2], p.y()) ||
@@ -156,6 +237,15 @@ Curves read_curves_obj(std::string_view data, const std::string& file) {
       out.curves.push_back(std::move(c));
     }
   }
+  if (!geometry.empty()) {
+    out.geometry.assign(out.curves.size(), CurveGeometry{});
+    for (const auto& [c, geo] : geometry) out.geometry[c] = geo;
+  }
+  if (!normals.empty()) {
+    out.side_normal_a.assign(out.positions.size(), Vec3::Zero());
+    out.side_normal_b.assign(out.positions.size(), Vec3::Zero());
+    for (const auto& [i, a, b] : normals) out.side_normal_a[i] = a, out.side_normal_b[i] = b;
+  }
   return out;
 }
 
@@ -170,13 +260,23 @@ Curves read_curves_ply(std::string_view data, const std::string& file) {
   const int v = h.find_element("vertex");
   if (v < 0) throw InputError(file, "PLY has no vertex element");
   const PlyElement& ve = h.elements[static_cast<std::size_t>(v)];
-  const std::vector<int> xyz = {ve.find_scalar("x"), ve.find_scalar("y"), ve.find_scalar("z")};
+  std::vector<int> xyz = {ve.find_scalar("x"), ve.find_scalar("y"), ve.find_scalar("z")};
   if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0) throw InputError(file, "PLY vertex element lacks x, y or z");
+  bool normals = true;  // the side normals, when all six are there
+  for (const char* name : {"na_x", "na_y", "na_z", "nb_x", "nb_y", "nb_z"}) {
+    xyz.push_back(ve.find_scalar(name));
+    normals = normals && xyz.back() >= 0;
+  }
+  if (!normals) xyz.resize(3);
   const PlyTable vt = read_ply_element(h, data, static_cast<std::size_t>(v), xyz,
                                        std::numeric_limits<std::uint32_t>::max(), file, "vertices");
   out.positions.resize(static_cast<std::size_t>(vt.rows));
-  for (std::size_t i = 0; i < out.positions.size(); ++i)
-    out.positions[i] = Vec3(vt.values[3 * i], vt.values[3 * i + 1], vt.values[3 * i + 2]);
+  if (normals) out.side_normal_a.resize(out.positions.size()), out.side_normal_b.resize(out.positions.size());
+  for (std::size_t i = 0; i < out.positions.size(); ++i) {
+    const double* row = vt.values.data() + i * vt.width;
+    out.positions[i] = Vec3(row[0], row[1], row[2]);
+    if (normals) out.side_normal_a[i] = Vec3(row[3], row[4], row[5]), out.side_normal_b[i] = Vec3(row[6], row[7], row[8]);
+  }
 
   const int ei = h.find_element("edge");
   if (ei < 0) return out;  // points only: no lines
@@ -187,6 +287,13 @@ Curves read_curves_ply(std::string_view data, const std::string& file) {
   if (kind_col >= 0) cols.push_back(kind_col);
   const int curve_col = ee.find_scalar("curve");  // sharplines' curve id: runs split at a change
   if (curve_col >= 0) cols.push_back(curve_col);
+  const std::size_t geometry_col = cols.size();  // face_a face_b dihedral convexity, when all there
+  bool geometry = true;
+  for (const char* name : {"face_a", "face_b", "dihedral", "convexity"}) {
+    cols.push_back(ee.find_scalar(name));
+    geometry = geometry && cols.back() >= 0;
+  }
+  if (!geometry) cols.resize(geometry_col);
   const PlyTable et = read_ply_element(h, data, static_cast<std::size_t>(ei), cols,
                                        std::numeric_limits<std::uint32_t>::max(), file, "edges");
   // Consecutive edges that continue each other (same kind, b of one is a of the next) are
@@ -214,6 +321,16 @@ Curves read_curves_ply(std::string_view data, const std::string& file) {
     } else {
       out.curves.push_back(Curve{{a, b}, false, kind});
       run = &out.curves.back();
+      if (geometry) {
+        CurveGeometry geo;
+        const std::string where = "edge " + std::to_string(r) + ": ";
+        geo.face_a = face_id(row[geometry_col], file, where);
+        geo.face_b = face_id(row[geometry_col + 1], file, where);
+        geo.dihedral_deg = row[geometry_col + 2];
+        const double c = row[geometry_col + 3];
+        geo.convexity = c == 1 ? Convexity::convex : c == 2 ? Convexity::concave : Convexity::unknown;
+        out.geometry.push_back(geo);
+      }
     }
   }
   return out;

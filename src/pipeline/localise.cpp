@@ -182,12 +182,39 @@ double nearest(const std::vector<Vec3>& pts, const Vec3& x) {
   return std::sqrt(best);
 }
 
+// The faces `used` of a vertex placed at x (relative coordinates): cluster, unit normal at x,
+// and the direction along each face away from the line, towards its points' centre (across
+// the crease's tangent when there are two faces).
+VertexSides describe_sides(const std::vector<Face>& faces, const std::vector<std::vector<Vec3>>& side_points,
+                           const std::vector<std::int32_t>& face_cluster, const std::array<std::size_t, 4>& used,
+                           std::size_t count, const Vec3& x, bool crease) {
+  VertexSides out;
+  out.count = static_cast<std::uint8_t>(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    VertexSide& side = out.side[i];
+    const std::size_t k = used[i];
+    side.cluster = face_cluster[k];
+    side.normal = faces[k].gradient(x).normalized();
+  }
+  const Vec3 tangent = crease && count == 2 ? Vec3(out.side[0].normal.cross(out.side[1].normal).normalized()) : Vec3::Zero();
+  for (std::size_t i = 0; i < count; ++i) {
+    VertexSide& side = out.side[i];
+    Vec3 centre = Vec3::Zero();
+    for (const Vec3& p : side_points[used[i]]) centre += p;
+    Vec3 d = centre / static_cast<double>(std::max<std::size_t>(side_points[used[i]].size(), 1)) - x;
+    d -= d.dot(side.normal) * side.normal;
+    d -= d.dot(tangent) * tangent;
+    const double len = d.norm();
+    side.inward = len > 0.0 && std::isfinite(len) ? Vec3(d / len) : Vec3::Zero();
+  }
+  return out;
+}
 
 }  // namespace
 
 LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
                          const Clustering& clustering, double spacing, const LocaliseParams& params,
-                         bool noisy, LocaliseStats* stats) {
+                         bool noisy, LocaliseStats* stats, std::vector<VertexSides>* sides) {
   if (clustering.label.size() != points.size() || all.vertex_count() != clustering.count())
     throw std::invalid_argument("localise_lines: G_all, points and clustering do not match");
   LocaliseStats local;
@@ -195,6 +222,7 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
   st = LocaliseStats{};
   LineGraph g = lines;
   const std::size_t nv = g.vertex_count();
+  if (sides) sides->assign(nv, VertexSides{});
   if (!(spacing > 0.0) || points.size() == 0 || nv == 0) {
     st.unfitted = nv;
     return g;
@@ -228,6 +256,7 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
     std::vector<std::vector<Vec3>> side_points;
     std::vector<Vec3> kept_points;
     std::vector<Face> faces;
+    std::vector<std::int32_t> face_cluster;  // per face: its most populated cluster
 #pragma omp for schedule(dynamic, 64)
     for (std::int64_t vi = 0; vi < static_cast<std::int64_t>(nv); ++vi) {
       error.run([&] {
@@ -267,6 +296,7 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
         // into many large clusters, and two pieces of one face do not make a crease).
         side_points.clear();
         faces.clear();
+        face_cluster.clear();
         std::vector<Vec3> pts;
         for (std::size_t k = 0; k < counts.size() && k < 8; ++k) {
           pts.clear();
@@ -284,7 +314,10 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
             if (const std::optional<Face> merged = fit_face(side_points[j], params, kept_points)) faces[j] = *merged;
             joined = true;
           }
-          if (!joined) side_points.push_back(pts), faces.push_back(*f);
+          if (!joined) {
+            side_points.push_back(pts), faces.push_back(*f);
+            face_cluster.push_back(static_cast<std::int32_t>(counts[k].second));
+          }
         }
         {
           std::vector<std::size_t> by_size(faces.size());
@@ -296,9 +329,12 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
           if (by_size.size() > want) by_size.resize(want);
           std::vector<std::vector<Vec3>> sp;
           std::vector<Face> fs;
-          for (std::size_t k : by_size) sp.push_back(std::move(side_points[k])), fs.push_back(faces[k]);
+          std::vector<std::int32_t> fc;
+          for (std::size_t k : by_size)
+            sp.push_back(std::move(side_points[k])), fs.push_back(faces[k]), fc.push_back(face_cluster[k]);
           side_points.swap(sp);
           faces.swap(fs);
+          face_cluster.swap(fc);
         }
         if (faces.size() < (border ? 1u : junction ? 3u : 2u)) return;
         std::vector<std::uint8_t> ok(faces.size(), 1);
@@ -343,8 +379,11 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
         const Vec3 origin = Vec3::Zero();  // v, in the relative coordinates
         std::optional<Vec3> best;
         std::uint8_t quads = 0;
+        std::array<std::size_t, 4> used{};  // the faces the vertex is placed on
+        std::size_t used_count = 0;
         if (border) {
           if (!ok[0]) return;
+          used_count = 1;
           Vec3 x = origin;  // Newton projection onto the surface
           for (int it = 0; it < 10; ++it) {
             const Vec3 gr = faces[0].gradient(x);
@@ -355,7 +394,7 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
         } else if (junction) {
           std::vector<const Face*> use;
           for (std::size_t k = 0; k < faces.size(); ++k)
-            if (ok[k]) use.push_back(&faces[k]), quads += faces[k].quadric;
+            if (ok[k]) use.push_back(&faces[k]), quads += faces[k].quadric, used[used_count++] = k;
           if (use.size() >= 3) best = meet(use, origin, min_sin, 1e-6 * spacing);
           for (std::size_t k = 0; k < faces.size() && best; ++k)
             if (ok[k] && nearest(side_points[k], *best) > max_gap) best.reset();
@@ -368,10 +407,13 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
               if (x && (!best || x->norm() < best->norm())) {
                 best = x;
                 quads = static_cast<std::uint8_t>(faces[a].quadric + faces[b].quadric);
+                used = {a, b, 0, 0};
+                used_count = 2;
               }
             }
         }
         if (!best || best->norm() > max_move) return;
+        if (sides) (*sides)[v] = describe_sides(faces, side_points, face_cluster, used, used_count, *best, !border && !junction);
         target[v] = pv + *best;
         outcome[v] = junction ? moved_junction : moved;
         quadrics[v] = quads;

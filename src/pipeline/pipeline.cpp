@@ -10,6 +10,7 @@
 #include "sharplines/curves.hpp"
 #include "sharplines/extend.hpp"
 #include "sharplines/join_border.hpp"
+#include "sharplines/curve_geometry.hpp"
 #include "sharplines/localise.hpp"
 #include "sharplines/measure.hpp"
 #include "sharplines/mst.hpp"
@@ -47,6 +48,26 @@ auto timed(double& seconds, F&& make) {
 }
 
 // Counts of the final line graph for the report: degree classes and independent cycles.
+std::vector<Report::CurveEntry> curve_entries(const Curves& curves) {
+  std::vector<Report::CurveEntry> out;
+  const bool normals = !curves.side_normal_a.empty();
+  for (std::size_t i = 0; i < curves.curves.size(); ++i) {
+    const Curve& c = curves.curves[i];
+    Report::CurveEntry e;
+    e.kind = c.kind;
+    e.closed = c.closed;
+    e.vertices = c.vertices.size();
+    e.length = curves.length_of(i);
+    if (!curves.geometry.empty()) e.geometry = curves.geometry[i];
+    for (std::uint32_t v : c.vertices) {
+      const Vec3 a = normals ? curves.side_normal_a[v] : Vec3::Zero(), b = normals ? curves.side_normal_b[v] : Vec3::Zero();
+      e.side_normals.push_back({a.x(), a.y(), a.z(), b.x(), b.y(), b.z()});
+    }
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
 Report::Lines count_lines(const ClusterGraph& g, const Curves& curves, const Vec3& origin) {
   Report::Lines out;
   detail::DisjointSets sets(g.vertex_count());
@@ -329,7 +350,9 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
     }
     return smooth_taubin(closed, smooth.lambda, smooth.mu, smooth.iterations);
   };
-  // The localisation (localise.hpp) finishes step 7's graph, timed and counted apart.
+  // The localisation (localise.hpp) finishes step 7's graph, timed and counted apart; the
+  // faces it fitted describe the curves (curve_geometry.hpp).
+  std::vector<VertexSides> sides;
   stage("G_smooth", [&] {
     report.localise = {};
     if (!params.localise.enabled) return smoothed();
@@ -337,7 +360,8 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
     LocaliseStats ls;
     double seconds = 0.0;
     LineGraph out = timed(seconds, [&] {
-      return localise_lines(s, all, points, step1.clustering, edge, params.localise, report.measure.filtered, &ls);
+      return localise_lines(s, all, points, step1.clustering, edge, params.localise, report.measure.filtered, &ls,
+                            &sides);
     });
     report.localise = {ls.moved, ls.junctions, ls.quadrics, ls.unfitted, seconds};
     return out;
@@ -347,7 +371,13 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   result.origin = surface.points.origin;
   result.labels = to_input_order(labels_of(surface, std::move(border), params.border.enabled), order, report);
   result.curves = to_curves(stages.back().graph(), result.origin);
+  if (params.localise.enabled) {
+    const auto t = Clock::now();
+    describe_curves(result.curves, stages.back().graph(), sides);
+    report.localise.seconds += seconds_since(t);
+  }
   report.lines = count_lines(stages.back().graph(), result.curves, result.origin);
+  report.curves = curve_entries(result.curves);
   report.lines.kept_open_pieces = close_stats.kept_open_pieces;
   report.lines.dropped_not_sharp = sharp_stats.dropped_pieces;
   report.lines.dropped_not_sharp_length = sharp_stats.dropped_length;

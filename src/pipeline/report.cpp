@@ -65,6 +65,19 @@ std::string Report::to_json(int indent) const {
                 {"dropped_not_sharp", lines.dropped_not_sharp},
                 {"dropped_not_sharp_length", lines.dropped_not_sharp_length},
                 {"endpoint_positions", lines.endpoint_positions}};
+  ordered_json curve_list = ordered_json::array();
+  for (const CurveEntry& c : curves) {
+    const CurveGeometry& g = c.geometry;
+    curve_list.push_back({{"kind", to_string(c.kind)},
+                          {"closed", c.closed},
+                          {"vertices", c.vertices},
+                          {"length", c.length},
+                          {"faces", {g.face_a, g.face_b}},
+                          {"dihedral_deg", g.dihedral_deg},  // NaN: null
+                          {"convexity", to_string(g.convexity)},
+                          {"side_normals", c.side_normals}});
+  }
+  j["curves"] = std::move(curve_list);
   return j.dump(indent);
 }
 

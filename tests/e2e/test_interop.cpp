@@ -61,7 +61,8 @@ TEST(Interop, LinesAndLabelsAreFloatUnlessFloatWouldLose) {
 }
 
 // .vtp read back by VTK's own reader (Debian's python3-vtk9; skipped where it is missing):
-// one polyline per curve, the same points, kinds and curve ids as the OBJ of the same run.
+// one polyline per curve, the same points, kinds, curve ids and faces and convexity as the
+// OBJ of the same run, and the side normals as point data.
 TEST(Interop, VtpOpensInVtkWithEveryCurveAndItsKind) {
   if (std::system("/usr/bin/python3 -c 'import vtk' > /dev/null 2>&1") != 0)
     GTEST_SKIP() << "python3-vtk9 is not installed";
@@ -77,10 +78,14 @@ if r.GetErrorCode() != 0: sys.exit(3)
 d = r.GetOutput()
 kind = d.GetCellData().GetArray("kind")
 curve = d.GetCellData().GetArray("curve")
-print(d.GetNumberOfPoints(), d.GetNumberOfLines(), d.GetFieldData().GetArray("spacing") is not None)
+fa, fb, conv = (d.GetCellData().GetArray(n) for n in ("face_a", "face_b", "convexity"))
+na = d.GetPointData().GetArray("side_normal_a")
+print(d.GetNumberOfPoints(), d.GetNumberOfLines(), d.GetFieldData().GetArray("spacing") is not None,
+      na is not None and na.GetNumberOfTuples() == d.GetNumberOfPoints())
 for c in range(d.GetNumberOfCells()):
     ids = d.GetCell(c).GetPointIds()
-    print(int(kind.GetValue(c)), int(curve.GetValue(c)), *[ids.GetId(i) for i in range(ids.GetNumberOfIds())])
+    print(int(kind.GetValue(c)), int(curve.GetValue(c)), int(fa.GetValue(c)), int(fb.GetValue(c)), int(conv.GetValue(c)),
+          *[ids.GetId(i) for i in range(ids.GetNumberOfIds())])
 )";
   const CliResult py = [&] {
     CliResult r;
@@ -94,8 +99,10 @@ for c in range(d.GetNumberOfCells()):
   const sharplines::Curves obj = sharplines::read_curves(dir / "l.obj");
   std::istringstream in(py.out);
   std::size_t points = 0, lines = 0;
-  std::string has_spacing;
-  in >> points >> lines >> has_spacing;
+  std::string has_spacing, has_normals;
+  in >> points >> lines >> has_spacing >> has_normals;
+  EXPECT_EQ(has_normals, "True");
+  ASSERT_EQ(obj.geometry.size(), obj.curves.size());
   EXPECT_EQ(points, obj.positions.size());
   ASSERT_EQ(lines, obj.curves.size());
   ASSERT_GT(lines, 0u);
@@ -106,8 +113,8 @@ for c in range(d.GetNumberOfCells()):
   std::vector<bool> matched(obj.curves.size(), false);
   for (std::size_t c = 0; c < lines && std::getline(in, row); ++c) {
     std::istringstream w(row);
-    int kind = -1, id = -1;
-    w >> kind >> id;
+    int kind = -1, id = -1, face_a = -2, face_b = -2, convexity = -1;
+    w >> kind >> id >> face_a >> face_b >> convexity;
     std::vector<std::uint32_t> ids;
     for (std::uint32_t v; w >> v;) ids.push_back(v);
     borders += kind == 1;
@@ -116,7 +123,9 @@ for c in range(d.GetNumberOfCells()):
       const sharplines::Curve& cv = obj.curves[i];
       std::vector<std::uint32_t> expect = cv.vertices;
       if (cv.closed && expect.size() > 2) expect.push_back(expect.front());
-      if (!matched[i] && expect == ids && (kind == 1) == (cv.kind == sharplines::CurveKind::border))
+      const sharplines::CurveGeometry& g = obj.geometry[i];
+      if (!matched[i] && expect == ids && (kind == 1) == (cv.kind == sharplines::CurveKind::border) &&
+          g.face_a == face_a && g.face_b == face_b && static_cast<int>(g.convexity) == convexity)
         matched[i] = found = true;
     }
     EXPECT_TRUE(found) << "cell " << c << ": " << row;

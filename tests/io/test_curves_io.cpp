@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 #include <tuple>
 #include "sharplines/error.hpp"
 #include "sharplines/io.hpp"
@@ -213,4 +215,56 @@ TEST(CurvesIo, ExtensionsAreCheckedCaseInsensitively) {
   TempDir dir;
   test::expect_input_error([&] { write_curves(dir / "l.svg", sample_curves()); }, "unknown line format '.svg'");
   test::expect_input_error([&] { read_curves(dir / "missing.obj"); }, "does not exist");
+}
+
+// The curves' geometry (faces, dihedral angle, convexity; side normals per position) goes
+// along in both formats, each curve keeping its own; the values are exact in float.
+TEST(CurvesIo, GeometryAndSideNormalsSurviveObjAndPly) {
+  TempDir dir;
+  Curves c = sample_curves();
+  c.geometry = {{3, 7, 90.5, Convexity::convex},
+                {4, -1, std::numeric_limits<double>::quiet_NaN(), Convexity::unknown},
+                {2, 5, 45.25, Convexity::concave},
+                {-1, -1, 120.0, Convexity::unknown}};
+  c.side_normal_a.assign(c.positions.size(), Vec3::Zero());
+  c.side_normal_b.assign(c.positions.size(), Vec3::Zero());
+  c.side_normal_a[1] = {0, 0, 1}, c.side_normal_b[1] = {0.5, -0.75, 0.25};
+  c.side_normal_a[4] = {-1, 0, 0};
+  const auto by_content = [](const Curves& x) {
+    std::vector<std::tuple<std::vector<std::uint32_t>, int, int, std::string, int>> out;
+    for (std::size_t i = 0; i < x.curves.size(); ++i) {
+      const CurveGeometry& g = x.geometry.at(i);
+      out.emplace_back(x.curves[i].vertices, g.face_a, g.face_b, std::to_string(g.dihedral_deg), static_cast<int>(g.convexity));
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  for (const char* name : {"g.obj", "g.ply"}) {
+    write_curves(dir / name, c);
+    const Curves back = read_curves(dir / name);
+    ASSERT_EQ(back.geometry.size(), c.curves.size()) << name;
+    EXPECT_EQ(by_content(back), by_content(c)) << name;
+    EXPECT_EQ(back.side_normal_a, c.side_normal_a) << name;
+    EXPECT_EQ(back.side_normal_b, c.side_normal_b) << name;
+  }
+  // Without geometry, none is written or read back.
+  write_curves(dir / "plain.ply", sample_curves());
+  EXPECT_TRUE(read_curves(dir / "plain.ply").geometry.empty());
+  EXPECT_EQ(test::read_file(dir / "plain.ply").find("face_a"), std::string::npos);
+  // A geometry list of the wrong length is refused before anything is written.
+  c.geometry.pop_back();
+  EXPECT_THROW(write_curves(dir / "bad.ply", c), std::invalid_argument);
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad.ply"));
+}
+
+TEST(CurvesIo, BadFaceIdInObjCommentIsAnInputErrorNamingTheLine) {
+  TempDir dir;
+  test::write_file(dir / "f.obj", "v 0 0 0\nv 1 0 0\nl 1 2\n# faces 1e40 2 dihedral 90 convex\n");
+  try {
+    read_curves(dir / "f.obj");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 4"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("face id"), std::string::npos) << e.what();
+  }
 }

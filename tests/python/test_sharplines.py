@@ -57,6 +57,34 @@ def test_cube_has_twelve_curves_on_five_cycles(cube):
     assert scores["predicted"]["cycles"] == 5
 
 
+def test_each_cube_curve_knows_its_two_faces_convex_at_ninety_degrees(cube, tmp_path):
+    r = sharplines.detect(cube.points)
+    lines = r.lines
+    assert lines.faces.shape == (12, 2)
+    assert len({tuple(f) for f in lines.faces}) == 12  # each edge its own pair of faces
+    assert (lines.faces[:, 0] < lines.faces[:, 1]).all()
+    big = set(np.argsort(r.cluster_size)[-6:].tolist())  # the six faces are the six big clusters
+    assert set(lines.faces.ravel().tolist()) == big
+    assert np.allclose(lines.dihedral, 90.0, atol=3.0)
+    assert lines.convexity == ["convex"] * 12
+    n = lines.side_normals
+    assert n.shape == (len(lines.positions), 6)
+    known = np.abs(n[:, :3]).sum(axis=1) > 0
+    assert known.sum() > 0.8 * len(n)
+    centre = cube.points.mean(axis=0)
+    for side in (n[known, :3], n[known, 3:]):  # unit and outward
+        assert np.allclose(np.linalg.norm(side, axis=1), 1.0, atol=1e-6)
+        assert ((side * (lines.positions[known] - centre)).sum(axis=1) > 0).all()
+    entries = r.report["curves"]
+    assert [e["convexity"] for e in entries] == lines.convexity
+    assert [e["faces"] for e in entries] == lines.faces.tolist()
+    for ext in ("ply", "obj"):  # the files keep it
+        lines.write(tmp_path / f"l.{ext}")
+        back = sharplines.read_lines(tmp_path / f"l.{ext}")
+        assert sorted(map(tuple, back.faces.tolist())) == sorted(map(tuple, lines.faces.tolist()))
+        assert back.convexity == ["convex"] * 12
+
+
 def test_float32_float64_and_lists_give_the_same_lines(cube):
     a = sharplines.detect(cube.points)
     b = sharplines.detect(cube.points.astype(np.float32).astype(np.float64))
@@ -75,7 +103,7 @@ def test_same_lines_as_the_command_line_bit_for_bit(cube_file, tmp_path):
         r.lines.write(tmp_path / f"py.{ext}")
         assert (tmp_path / f"py.{ext}").read_bytes() == (tmp_path / f"cli.{ext}").read_bytes()
     report = json.loads((tmp_path / "cli.json").read_text())
-    for key in ("lines", "measure", "segmentation", "parameters", "stages"):
+    for key in ("lines", "measure", "segmentation", "parameters", "stages", "curves"):
         got, want = r.report[key], report[key]
         if key == "stages":
             got = [{k: v for k, v in s.items() if k != "seconds"} for s in got]

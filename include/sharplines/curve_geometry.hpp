@@ -1,0 +1,50 @@
+// After the localisation: what a surface fitter needs next about each curve (issue 20, item
+// 2): the two faces it separates, the angle at which they meet and whether the edge is convex
+// or concave; and at each vertex the outward normals of the two faces. No peer gives these;
+// the localisation has fitted the faces already, so they cost a pass over the line vertices.
+#pragma once
+
+#include "sharplines/graph.hpp"
+#include "sharplines/localise.hpp"
+#include "sharplines/types.hpp"
+
+#include <vector>
+
+namespace sharplines {
+
+// How the faces' normals are oriented: convexity needs to know which side of each face is
+// outside, and a fitted plane's normal has no sign. Two faces meeting at a line are
+// oriented alike when each normal points away from the other face's points on the same
+// side, n_a . d_b and n_b . d_a of one sign (d: the direction along a face away from the
+// line), which holds for a cube's outward and for its inward normals alike; along a curve,
+// one face's normals at consecutive vertices nearly agree. These relations, weighted by how
+// clearly they hold (|n_a . d_b| is the sine of the angle between the faces' normals;
+// |n . n'| along a curve), give a maximum spanning forest over every (vertex, face); each
+// tree is then turned over whole when the flux of its normals, sum of n . (x - c) about its
+// centre c, is negative (outward normals of a closed surface make it positive), and left
+// unoriented when the flux is below 5% of the sum of |n . (x - c)| (a lone straight crease
+// has no inside): its convexity unknown, its side normals zero. Relations run along the
+// graph's edges, and across a vertex without sides (an unfitted junction) between its
+// neighbours.
+//
+// Per curve (in curves.geometry):
+//  - faces: the pair of clusters most of its vertices of degree 2 stand between (smaller id
+//    first; a curve without such a vertex takes its ends'); a border curve: its vertices'
+//    most common face, face_b -1;
+//  - dihedral_deg: the mean over those vertices of the angle between d_a and d_b;
+//  - convexity: what most of those vertices say (convex when n_a . d_b < 0 with n_a
+//    outward, the other face bending away from the outside), unknown on a tie or when
+//    the vertex's two relations disagree.
+// Per position (curves.side_normal_a/b): the outward normals of the curve's face_a and
+// face_b at a vertex of degree 1 or 2 whose sides are those faces (matched by cluster; else
+// in the vertex's own order, smaller cluster first); zero at junctions and where unknown.
+//
+// Inputs:  curves  to_curves(g, origin): its positions are g's vertices of degree >= 1, in
+//                  increasing order
+//          g       the graph the curves came from (G_smooth)
+//          sides   one per vertex of g (localise_lines' `sides`)
+// Output:  curves.geometry, side_normal_a and side_normal_b filled; positions untouched
+// Throws std::invalid_argument when curves, g and sides do not match.
+void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<VertexSides>& sides);
+
+}  // namespace sharplines

@@ -1,0 +1,221 @@
+// describe_curves (curve_geometry.hpp): each curve's faces, dihedral angle and convexity, and
+// the outward side normals, on hand-made sides whose answer is known exactly; then on the
+// whole detection of a cube and of an L-block (one inside edge).
+#include "sharplines/curve_geometry.hpp"
+
+#include "sharplines/curves.hpp"
+#include "sharplines/detect.hpp"
+#include "sharplines/synth.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <algorithm>
+#include <array>
+#include <random>
+#include <set>
+
+using namespace sharplines;
+
+namespace {
+
+// The unit cube's 12 edges as a line graph: a vertex at each corner (junctions) and `inner`
+// vertices along each edge, whose sides are the edge's two faces (face k: axis k / 2, at
+// coordinate (k % 2 ? 1 : 0)), normals of random sign, inward directions exact.
+struct CubeLines {
+  LineGraph g;
+  std::vector<VertexSides> sides;
+};
+
+Vec3 face_normal(int face) {
+  Vec3 n = Vec3::Zero();
+  n[face / 2] = face % 2 ? 1.0 : -1.0;  // outward
+  return n;
+}
+
+CubeLines cube_lines(int inner, std::uint32_t seed) {
+  CubeLines c;
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> coin(0, 1);
+  for (int i = 0; i < 8; ++i) c.g.add_vertex(Vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1), 1, false, i);
+  c.sides.assign(8, VertexSides{});
+  for (int a = 0; a < 8; ++a)
+    for (int axis = 0; axis < 3; ++axis) {
+      const int b = a | (1 << axis);
+      if (b == a) continue;
+      const Vec3 pa = c.g.position[static_cast<std::size_t>(a)], pb = c.g.position[static_cast<std::size_t>(b)];
+      // The two faces along this edge: the other two axes, at the edge's coordinates.
+      std::vector<int> faces;
+      for (int k = 0; k < 3; ++k)
+        if (k != axis) faces.push_back(2 * k + static_cast<int>(pa[k]));
+      std::uint32_t previous = static_cast<std::uint32_t>(a);
+      for (int m = 1; m <= inner; ++m) {
+        const Vec3 p = pa + (pb - pa) * m / (inner + 1);
+        const std::uint32_t v = c.g.add_vertex(p, 1, false, static_cast<std::int32_t>(c.g.vertex_count()));
+        VertexSides s;
+        s.count = 2;
+        for (int i = 0; i < 2; ++i) {
+          s.side[static_cast<std::size_t>(i)].cluster = 100 + faces[static_cast<std::size_t>(i)];
+          s.side[static_cast<std::size_t>(i)].normal = (coin(rng) ? 1.0 : -1.0) * face_normal(faces[static_cast<std::size_t>(i)]);
+          // Along face i away from the edge: towards the other face's far side.
+          s.side[static_cast<std::size_t>(i)].inward = -face_normal(faces[static_cast<std::size_t>(1 - i)]);
+        }
+        c.sides.push_back(s);
+        c.g.add_edge(previous, v);
+        previous = v;
+      }
+      c.g.add_edge(previous, static_cast<std::uint32_t>(b));
+    }
+  return c;
+}
+
+// The outward normal of the face a cube side normal belongs to, from its cluster id.
+Vec3 outward_of(std::int32_t cluster) { return face_normal(cluster - 100); }
+
+}  // namespace
+
+TEST(CurveGeometry, CubeEdgesAreConvexAtNinetyDegreesBetweenTheirTwoFaces) {
+  for (std::uint32_t seed : {1u, 2u, 3u}) {
+    const CubeLines c = cube_lines(5, seed);
+    Curves curves = to_curves(c.g, Vec3::Zero());
+    ASSERT_EQ(curves.curves.size(), 12u);
+    describe_curves(curves, c.g, c.sides);
+    ASSERT_EQ(curves.geometry.size(), 12u);
+    std::set<std::pair<int, int>> pairs;
+    for (const CurveGeometry& geo : curves.geometry) {
+      EXPECT_LT(geo.face_a, geo.face_b);
+      EXPECT_GE(geo.face_a, 100);
+      pairs.emplace(geo.face_a, geo.face_b);
+      EXPECT_NEAR(geo.dihedral_deg, 90.0, 1e-9);
+      EXPECT_EQ(geo.convexity, Convexity::convex) << "seed " << seed;
+    }
+    EXPECT_EQ(pairs.size(), 12u);  // every edge its own pair of faces
+    ASSERT_EQ(curves.side_normal_a.size(), curves.positions.size());
+    for (std::size_t ci = 0; ci < curves.curves.size(); ++ci)
+      for (std::uint32_t p : curves.curves[ci].vertices) {
+        const Vec3 &a = curves.side_normal_a[p], &b = curves.side_normal_b[p];
+        if (p < 8) {  // the corners come first: junctions, no side normals
+          EXPECT_TRUE(a.isZero() && b.isZero());
+          continue;
+        }
+        EXPECT_NEAR((a - outward_of(curves.geometry[ci].face_a)).norm(), 0.0, 1e-12) << "seed " << seed;
+        EXPECT_NEAR((b - outward_of(curves.geometry[ci].face_b)).norm(), 0.0, 1e-12) << "seed " << seed;
+      }
+  }
+}
+
+// The inside edge of an L: the solid [-1, 1]^2 x [0, 3] less the quadrant x, y > 0, its
+// faces A = {y = 0, 0 < x < 1} (outward +y), B = {x = 0, 0 < y < 1} (+x), C = {x = 1} (+x),
+// D = {y = 1} (+y), bottom F = {z = 0} (-z). Lines: the vertical edges A-B (inside), A-C and
+// B-D from z = 0 to 3, the bottom edges A-F and B-F and the start of C-F and D-F, junctions
+// at the bottom corners. Some stored normals are flipped: only the relations and the flux
+// may decide.
+TEST(CurveGeometry, InnerEdgeOfAnLIsConcave) {
+  LineGraph g;
+  std::vector<VertexSides> sides;
+  const auto vertex = [&](const Vec3& p, std::initializer_list<VertexSide> s) {
+    const std::uint32_t v = g.add_vertex(p, 1, false, static_cast<std::int32_t>(g.vertex_count()));
+    VertexSides vs;
+    for (const VertexSide& x : s) vs.side[vs.count++] = x;
+    sides.push_back(vs);
+    return v;
+  };
+  const Vec3 X(1, 0, 0), Y(0, 1, 0), Z(0, 0, 1);
+  enum : std::int32_t { A = 1, B, C, D, F };
+  const double r = 1 / std::sqrt(2.0);
+  const std::uint32_t j0 = vertex(Vec3(0, 0, 0), {{A, Y, r * (X + Z)}, {B, -X, r * (Y + Z)}, {F, -Z, r * (-X - Y)}});
+  const std::uint32_t j1 = vertex(Vec3(1, 0, 0), {{A, -Y, r * (-X + Z)}, {C, X, r * (-Y + Z)}, {F, Z, r * (-X - Y)}});
+  const std::uint32_t j2 = vertex(Vec3(0, 1, 0), {{B, X, r * (-Y + Z)}, {D, Y, r * (-X + Z)}, {F, -Z, r * (-X - Y)}});
+  // A chain from `from` along `step`, 4 vertices, each with the two given sides.
+  const auto chain = [&](std::uint32_t from, const Vec3& step, VertexSide a, VertexSide b) {
+    std::uint32_t previous = from;
+    for (int k = 1; k <= 4; ++k) {
+      const std::uint32_t v = vertex(g.position[from] + k * step, {a, b});
+      g.add_edge(previous, v);
+      previous = v;
+      a.normal = -a.normal;  // flipped at every other vertex
+    }
+  };
+  chain(j0, 0.75 * Z, {A, -Y, X}, {B, X, Y});    // inside edge
+  chain(j1, 0.75 * Z, {A, Y, -X}, {C, -X, -Y});
+  chain(j2, 0.75 * Z, {B, -X, -Y}, {D, Y, -X});
+  chain(j0, 0.2 * X, {A, Y, Z}, {F, Z, -Y});
+  g.add_edge(static_cast<std::uint32_t>(g.vertex_count() - 1), j1);
+  chain(j0, 0.2 * Y, {B, X, Z}, {F, -Z, -X});
+  g.add_edge(static_cast<std::uint32_t>(g.vertex_count() - 1), j2);
+  chain(j1, -0.2 * Y, {C, X, Z}, {F, Z, -X});  // the bottom edges C-F and D-F, in part
+  chain(j2, -0.2 * X, {D, -Y, Z}, {F, -Z, -Y});
+  Curves curves = to_curves(g, Vec3::Zero());
+  ASSERT_EQ(curves.curves.size(), 7u);
+  describe_curves(curves, g, sides);
+  int concave = 0, convex = 0;
+  for (const CurveGeometry& geo : curves.geometry) {
+    EXPECT_NEAR(geo.dihedral_deg, 90.0, 1e-9);
+    concave += geo.convexity == Convexity::concave;
+    convex += geo.convexity == Convexity::convex;
+    if (geo.face_a == A && geo.face_b == B) {
+      EXPECT_EQ(geo.convexity, Convexity::concave);
+    }
+  }
+  EXPECT_EQ(concave, 1);
+  EXPECT_EQ(convex, 6);
+  // Outward normals wherever known: A's +y, B's +x, ...
+  const std::array<Vec3, 6> out{Vec3::Zero(), Y, X, X, Y, -Z};
+  for (std::size_t ci = 0; ci < curves.curves.size(); ++ci)
+    for (std::uint32_t p : curves.curves[ci].vertices) {
+      if (curves.side_normal_a[p].isZero()) continue;
+      EXPECT_NEAR((curves.side_normal_a[p] - out[static_cast<std::size_t>(curves.geometry[ci].face_a)]).norm(), 0, 1e-12);
+      EXPECT_NEAR((curves.side_normal_b[p] - out[static_cast<std::size_t>(curves.geometry[ci].face_b)]).norm(), 0, 1e-12);
+    }
+}
+
+TEST(CurveGeometry, RefusesSidesOrCurvesOfAnotherGraph) {
+  const CubeLines c = cube_lines(2, 1);
+  Curves curves = to_curves(c.g, Vec3::Zero());
+  std::vector<VertexSides> fewer(c.sides.begin(), c.sides.end() - 1);
+  EXPECT_THROW(describe_curves(curves, c.g, fewer), std::invalid_argument);
+  Curves other = to_curves(cube_lines(3, 1).g, Vec3::Zero());
+  EXPECT_THROW(describe_curves(other, c.g, c.sides), std::invalid_argument);
+}
+
+// The whole detection: a cube's 12 edges convex at about 90 degrees, each between its own two
+// faces, with outward unit side normals; an L-block's one inside edge (x = y = 1) concave.
+TEST(CurveGeometry, DetectDescribesTheCubeAndTheLBlock) {
+  for (const char* shape : {"cube", "lblock"}) {
+    const SynthShape gen = generate_shape(shape, {.points = 20000});
+    const Detection d = detect(gen.cloud);
+    const Curves& c = d.curves;
+    ASSERT_EQ(c.geometry.size(), c.curves.size()) << shape;
+    Vec3 centre = Vec3::Zero();
+    for (const Vec3& p : gen.cloud.points) centre += p;
+    centre /= static_cast<double>(gen.cloud.size());
+    std::set<std::pair<int, int>> pairs;
+    int concave = 0;
+    for (std::size_t i = 0; i < c.curves.size(); ++i) {
+      const CurveGeometry& geo = c.geometry[i];
+      EXPECT_GE(geo.face_a, 0) << shape << " curve " << i;
+      EXPECT_LT(geo.face_a, geo.face_b) << shape << " curve " << i;
+      pairs.emplace(geo.face_a, geo.face_b);
+      EXPECT_NEAR(geo.dihedral_deg, 90.0, 3.0) << shape << " curve " << i;
+      Vec3 mid = Vec3::Zero();
+      for (std::uint32_t v : c.curves[i].vertices) mid += c.positions[v];
+      mid /= static_cast<double>(c.curves[i].vertices.size());
+      const bool inner = std::abs(mid.x() - 1) < 0.05 && std::abs(mid.y() - 1) < 0.05;  // lblock's inside edge
+      EXPECT_EQ(geo.convexity, inner ? Convexity::concave : Convexity::convex) << shape << " curve " << i;
+      concave += geo.convexity == Convexity::concave;
+      for (std::uint32_t v : c.curves[i].vertices) {
+        const Vec3 &a = c.side_normal_a[v], &b = c.side_normal_b[v];
+        if (a.isZero()) continue;  // a junction
+        EXPECT_NEAR(a.norm(), 1.0, 1e-6);
+        EXPECT_NEAR(b.norm(), 1.0, 1e-6);
+        EXPECT_NEAR(std::acos(std::clamp(a.dot(b), -1.0, 1.0)) * 180 / 3.141592653589793, 90.0, 5.0);
+        if (std::string(shape) == "cube") {  // convex faces: outward means away from the centre
+          EXPECT_GT(a.dot(c.positions[v] - centre), 0.0) << shape << " vertex " << v;
+          EXPECT_GT(b.dot(c.positions[v] - centre), 0.0) << shape << " vertex " << v;
+        }
+      }
+    }
+    EXPECT_EQ(pairs.size(), c.curves.size()) << shape;
+    EXPECT_EQ(concave, std::string(shape) == "lblock" ? 1 : 0) << shape;
+  }
+}
