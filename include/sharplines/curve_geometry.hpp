@@ -19,13 +19,22 @@ namespace sharplines {
 // line), which holds for a cube's outward and for its inward normals alike; along a curve,
 // one face's normals at consecutive vertices nearly agree. These relations, weighted by how
 // clearly they hold (|n_a . d_b| is the sine of the angle between the faces' normals;
-// |n . n'| along a curve), give a maximum spanning forest over every (vertex, face); each
-// tree is then turned over whole when the flux of its normals, sum of n . (x - c) about its
+// |n . n'| along a curve), summed into votes between super nodes (below; each other side is
+// one of its own), give a maximum spanning forest over them; each tree is then turned over whole when the flux of its normals, sum of n . (x - c) about its
 // centre c, is negative (outward normals of a closed surface make it positive), and left
 // unoriented when the flux is below 5% of the sum of |n . (x - c)| (a lone straight crease
 // has no inside): its convexity unknown, its side normals zero. Relations run along the
 // graph's edges, and across a vertex without sides (an unfitted junction) between its
 // neighbours.
+//
+// The lines alone do not tell a hole's rim or a hollow's inside from the outside: a loop
+// whose faces' outward normals point at its own centre has negative flux. So the cloud
+// orients itself first (orient_sides): each side then has a `group` (the connected part of
+// the cloud it lies on) and `along` (its normal's sign against the part's outward point
+// normals); the sides of one group are one super node with those signs, and a tree holding
+// groups is turned as they say, by their sizes; the flux decides only trees without any
+// (sides the cloud could not orient). Measured on the corpus (scripts/geometry_quality.py):
+// with the lines' relations alone, 28% of the side normals of hinge and part1 pointed in.
 //
 // Per curve (in curves.geometry):
 //  - faces: the pair of clusters most of its vertices of degree 2 stand between (smaller id
@@ -46,5 +55,24 @@ namespace sharplines {
 // Output:  curves.geometry, side_normal_a and side_normal_b filled; positions untouched
 // Throws std::invalid_argument when curves, g and sides do not match.
 void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<VertexSides>& sides);
+
+// Fills each side's group and along from the cloud's own orientation: each connected piece
+// of a cluster (over `adjacency`) is walked breadth first, each normal turned to agree with
+// the one it was reached from (within a cluster, neighbouring normals are within the growth
+// angle, so the sign cannot waver); neighbouring pieces vote, over the edges between them,
+// by the dot of their oriented normals, and a maximum spanning forest of the pieces orients
+// them all (Hoppe et al.'s tree over 1 - |n . n'|, at the scale of pieces: the crease's small
+// clusters, whose normals turn from one face to the other, carry it across), with the lines'
+// own relations as votes between the pieces their sides stand on (at a vertex, its two faces;
+// along a line, one face at neighbouring vertices: strong, summed over a crease); each tree, a
+// connected part of the cloud, is turned outward by the flux of its normals. Needed because
+// the lines alone do not connect the inside of a hollow to its outside (measured: t13_data,
+// whose inner walls' lines came out inside out). group: the part; along: the sign of the
+// side's fitted normal against its point's outward normal, 0 when more than 60 degrees
+// apart. Serial and ordered: the same whatever the threads.
+// Inputs:  sides   one per vertex of `lines` (localise_lines' output)
+//          points, adjacency, normals, clustering  what localise_lines saw (step 1's)
+void orient_sides(std::vector<VertexSides>& sides, const ClusterGraph& lines, const WorkingPoints& points,
+                  const Adjacency& adjacency, const std::vector<Eigen::Vector3f>& normals, const Clustering& clustering);
 
 }  // namespace sharplines

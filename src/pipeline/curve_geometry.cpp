@@ -13,7 +13,7 @@ namespace sharplines {
 
 namespace {
 
-// A relation between two (vertex, face) nodes: same orientation (flip 0) or opposite (1).
+// A relation between two super nodes: same orientation (flip 0) or opposite (1).
 struct Relation {
   double weight;
   std::uint32_t a, b;
@@ -25,6 +25,8 @@ struct Relation {
 constexpr double min_weight = 0.05;
 // A tree's flux below this share of the sum of its |n . (x - c)| says nothing of its outside.
 constexpr double undecided_flux = 0.05;
+
+float square(float x) { return x * x; }
 
 }  // namespace
 
@@ -46,14 +48,42 @@ void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<Ve
     return sides[v].side[node - first[v]];
   };
 
-  std::vector<Relation> relations;
+  // Super nodes: the sides of one group (a connected part of the cloud, oriented outward by
+  // orient_sides) are one, each side's sign within it its `along`; every other side (one the
+  // cloud could not orient) is a super node of its own.
+  std::vector<std::uint32_t> super(nodes);
+  std::vector<double> within(nodes, 1.0);
+  std::uint32_t supers = 0;
+  std::vector<std::uint8_t> group_node;  // per super node: 1 when it is a group's
+  {
+    std::map<std::uint32_t, std::uint32_t> of_group;
+    for (std::uint32_t m = 0; m < nodes; ++m) {
+      const VertexSide& side = side_of(m);
+      if (side.along != 0 && side.group != UINT32_MAX) {
+        const auto [it, fresh] = of_group.try_emplace(side.group, supers);
+        if (fresh) ++supers, group_node.push_back(1);
+        super[m] = it->second;
+        within[m] = side.along;
+      } else {
+        super[m] = supers++;
+        group_node.push_back(0);
+      }
+    }
+  }
+  // Every relation between sides is a vote between their super nodes: + alike, - opposite,
+  // by its weight. Summed, a wrong relation here and there (a poor fit) is outvoted.
+  std::map<std::pair<std::uint32_t, std::uint32_t>, double> votes;
+  const auto relate = [&](double weight, std::uint32_t a, std::uint32_t b, bool flip) {
+    if (weight < min_weight || super[a] == super[b]) return;
+    votes[std::minmax(super[a], super[b])] += weight * (flip ? -1.0 : 1.0) * within[a] * within[b];
+  };
   // Vertices near each other: each face's normals nearly agree when oriented alike.
   const auto relate_along = [&](std::uint32_t v, std::uint32_t w) {
     for (std::uint32_t i = 0; i < sides[v].count; ++i)
       for (std::uint32_t j = 0; j < sides[w].count; ++j) {
         if (sides[v].side[i].cluster != sides[w].side[j].cluster) continue;
         const double c = sides[v].side[i].normal.dot(sides[w].side[j].normal);
-        if (std::abs(c) >= min_weight) relations.push_back({std::abs(c), first[v] + i, first[w] + j, std::uint8_t(c < 0)});
+        relate(std::abs(c), first[v] + i, first[w] + j, c < 0);
       }
   };
   for (std::uint32_t v = 0; v < nv; ++v) {
@@ -61,8 +91,7 @@ void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<Ve
     for (std::uint32_t i = 0; i < s.count; ++i)
       for (std::uint32_t j = i + 1; j < s.count; ++j) {
         const double p = s.side[i].normal.dot(s.side[j].inward), q = s.side[j].normal.dot(s.side[i].inward);
-        const double w = std::min(std::abs(p), std::abs(q));
-        if (w >= min_weight) relations.push_back({w, first[v] + i, first[v] + j, std::uint8_t(p * q < 0)});
+        relate(std::min(std::abs(p), std::abs(q)), first[v] + i, first[v] + j, p * q < 0);
       }
     for (std::uint32_t w : g.neighbours[v])
       if (v < w) relate_along(v, w);
@@ -73,42 +102,60 @@ void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<Ve
         for (std::uint32_t b : g.neighbours[v])
           if (a < b) relate_along(a, b);
   }
-  // The maximum spanning forest (Kruskal; ties by node ids, so the result is one).
+  // The maximum spanning forest of the super nodes by |vote| (Kruskal; ties by ids, so the
+  // result is one).
+  std::vector<Relation> relations;
+  for (const auto& [key, vote] : votes)
+    if (std::abs(vote) >= min_weight) relations.push_back({std::abs(vote), key.first, key.second, std::uint8_t(vote < 0)});
   std::sort(relations.begin(), relations.end(), [](const Relation& x, const Relation& y) {
     return std::tie(y.weight, x.a, x.b) < std::tie(x.weight, y.a, y.b);
   });
-  detail::DisjointSets sets(nodes);
-  std::vector<std::vector<std::pair<std::uint32_t, std::uint8_t>>> tree(nodes);
+  detail::DisjointSets sets(supers);
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint8_t>>> tree(supers);
   for (const Relation& r : relations)
     if (sets.unite(r.a, r.b)) tree[r.a].emplace_back(r.b, r.flip), tree[r.b].emplace_back(r.a, r.flip);
-  // Signs along each tree from its smallest node, then each tree turned outward by its flux.
-  std::vector<double> sign(nodes, 0.0);
-  std::vector<std::uint8_t> visited(nodes, 0);
+  std::vector<std::vector<std::uint32_t>> members(supers);
+  for (std::uint32_t m = 0; m < nodes; ++m) members[super[m]].push_back(m);
+  // Signs along each tree from its smallest super node, then each tree turned outward by its flux.
+  std::vector<double> super_sign(supers, 0.0), sign(nodes, 0.0);
+  std::vector<std::uint8_t> visited(supers, 0);
   std::vector<std::uint32_t> order;
   const auto position_of_node = [&](std::uint32_t node) {
     const auto v = static_cast<std::uint32_t>(std::upper_bound(first.begin(), first.end(), node) - first.begin() - 1);
     return g.position[v];
   };
-  for (std::uint32_t root = 0; root < nodes; ++root) {
+  for (std::uint32_t root = 0; root < supers; ++root) {
     if (visited[root]) continue;
     order.assign(1, root);
-    sign[root] = 1.0;
+    super_sign[root] = 1.0;
     visited[root] = 1;
     for (std::size_t k = 0; k < order.size(); ++k)
       for (const auto& [m, flip] : tree[order[k]])
-        if (!visited[m]) visited[m] = 1, sign[m] = flip ? -sign[order[k]] : sign[order[k]], order.push_back(m);
+        if (!visited[m]) visited[m] = 1, super_sign[m] = flip ? -super_sign[order[k]] : super_sign[order[k]], order.push_back(m);
     Vec3 centre = Vec3::Zero();
-    for (std::uint32_t m : order) centre += position_of_node(m);
-    centre /= static_cast<double>(order.size());
+    double count = 0.0;
+    for (std::uint32_t a : order)
+      for (std::uint32_t m : members[a]) centre += position_of_node(m), count += 1.0;
+    centre /= count;
     double flux = 0.0, scale = 0.0;
-    for (std::uint32_t m : order) {
-      const double f = side_of(m).normal.dot(position_of_node(m) - centre);
-      flux += sign[m] * f, scale += std::abs(f);
-    }
-    // A tree whose flux is about nothing (a single straight crease: every normal is
-    // perpendicular to the line through the centre) has no outside: left unoriented.
-    const double turn = !(std::abs(flux) > undecided_flux * scale) ? 0.0 : flux < 0.0 ? -1.0 : 1.0;
-    for (std::uint32_t m : order) sign[m] = turn * sign[m];
+    for (std::uint32_t a : order)
+      for (std::uint32_t m : members[a]) {
+        const double f = side_of(m).normal.dot(position_of_node(m) - centre);
+        flux += super_sign[a] * within[m] * f, scale += std::abs(f);
+      }
+    // A tree holding sides of a group is turned as they say (their `along` is outward
+    // already: orient_sides); else by its flux. A tree whose flux is about nothing (a single
+    // straight crease: every normal is perpendicular to the line through the centre) has no
+    // outside: left unoriented.
+    double anchored = 0.0;
+    for (std::uint32_t a : order)
+      if (group_node[a]) anchored += super_sign[a] * static_cast<double>(members[a].size());
+    const double turn = anchored != 0.0                                ? (anchored < 0.0 ? -1.0 : 1.0)
+                        : !(std::abs(flux) > undecided_flux * scale) ? 0.0
+                        : flux < 0.0                                 ? -1.0
+                                                                     : 1.0;
+    for (std::uint32_t a : order)
+      for (std::uint32_t m : members[a]) sign[m] = turn * super_sign[a] * within[m];
   }
   // The outward normal of side i of v; zero where its tree is undecided.
   const auto outward = [&](std::uint32_t v, std::uint32_t i) { return Vec3(sign[first[v] + i] * sides[v].side[i].normal); };
@@ -174,6 +221,151 @@ void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<Ve
       curves.side_normal_a[p] = outward(v, a);
     }
   }
+}
+
+void orient_sides(std::vector<VertexSides>& sides, const ClusterGraph& lines, const WorkingPoints& points,
+                  const Adjacency& adjacency, const std::vector<Eigen::Vector3f>& normals, const Clustering& clustering) {
+  const std::size_t n = normals.size();
+  if (points.size() != n || adjacency.size() != n || clustering.label.size() != n)
+    throw std::invalid_argument("orient_sides: points, adjacency, normals and clustering do not match");
+  if (sides.size() != lines.vertex_count())
+    throw std::invalid_argument("orient_sides: one VertexSides per vertex of the lines expected");
+  // 1. Pieces: each connected piece of a cluster, walked breadth first, each normal turned to
+  // agree with the one it was reached from (`flip`: the point's normal is turned over).
+  std::vector<std::uint32_t> piece(n, UINT32_MAX);
+  std::vector<std::uint8_t> flip(n, 0);
+  // An edge along the surface: within 30 degrees of both ends' tangent planes. The adjacency of
+  // a thin wall also joins its two sheets, by edges across the wall, whose ends' normals are
+  // parallel but point out of opposite sheets: walked, they would turn one sheet inside out
+  // (measured: t13_data, outward 0.52 of its side normals with them, 0.96 without).
+  const auto along_surface = [&](std::uint32_t a, std::uint32_t b) {
+    const Eigen::Vector3f d = points.p[b] - points.p[a];
+    const float limit = 0.25f * d.squaredNorm();  // sin^2 30
+    return square(normals[a].dot(d)) < limit && square(normals[b].dot(d)) < limit;
+  };
+  std::vector<std::uint32_t> queue;
+  std::uint32_t pieces = 0;
+  for (std::uint32_t seed = 0; seed < n; ++seed) {
+    if (piece[seed] != UINT32_MAX) continue;
+    const std::int32_t label = clustering.label[seed];
+    piece[seed] = pieces;
+    queue.assign(1, seed);
+    for (std::size_t k = 0; k < queue.size(); ++k) {
+      const std::uint32_t a = queue[k];
+      for (std::uint32_t b : adjacency[a]) {
+        if (piece[b] != UINT32_MAX || clustering.label[b] != label || !along_surface(a, b)) continue;
+        piece[b] = pieces;
+        flip[b] = flip[a] ^ static_cast<std::uint8_t>(normals[a].dot(normals[b]) < 0.0f);
+        queue.push_back(b);
+      }
+    }
+    ++pieces;
+  }
+  const auto oriented = [&](std::uint32_t p) { return flip[p] ? Eigen::Vector3f(-normals[p]) : normals[p]; };
+  // 2. Neighbouring pieces vote, by their oriented normals' dot over every edge between them,
+  // alike or opposite; the crease's small clusters, whose normals turn from one face to the
+  // other, carry the orientation across (as Hoppe et al.'s tree over 1 - |n . n'| does, here
+  // over pieces rather than points: their edges are few).
+  std::vector<std::pair<std::uint64_t, float>> edge_votes;
+  for (std::uint32_t a = 0; a < n; ++a)
+    for (std::uint32_t b : adjacency[a])
+      if (a < b && piece[a] != piece[b] && along_surface(a, b)) {
+        const std::uint64_t key = (std::uint64_t{std::min(piece[a], piece[b])} << 32) | std::max(piece[a], piece[b]);
+        edge_votes.emplace_back(key, oriented(a).dot(oriented(b)));
+      }
+  // The lines vote too, between the pieces their sides stand on: at a vertex, its two faces
+  // by the relation of their fitted normals and inward directions; along a line, one face's
+  // normals at neighbouring vertices. A crease of a hundred vertices is a strong vote between
+  // its two faces, where the cloud's own edges across it, between normals 90 degrees apart,
+  // say little (measured: CrankArm 0.86 of the side normals outward with the cloud's votes
+  // alone, propeller at 0.3 s 0.64).
+  const auto side_sign = [&](const VertexSide& side) {  // its normal against its point's
+    if (side.point >= n) return 0.0;
+    const double c = side.normal.dot(oriented(side.point).cast<double>());
+    return c > 0.5 ? 1.0 : c < -0.5 ? -1.0 : 0.0;
+  };
+  const auto vote = [&](const VertexSide& x, const VertexSide& y, double weight) {  // weight < 0: opposite
+    const double sx = side_sign(x), sy = side_sign(y);
+    if (sx == 0.0 || sy == 0.0 || std::abs(weight) < min_weight || piece[x.point] == piece[y.point]) return;
+    const std::uint32_t a = piece[x.point], b = piece[y.point];
+    edge_votes.emplace_back((std::uint64_t{std::min(a, b)} << 32) | std::max(a, b), static_cast<float>(weight * sx * sy));
+  };
+  for (std::uint32_t v = 0; v < lines.vertex_count() && v < sides.size(); ++v) {
+    const VertexSides& s = sides[v];
+    for (std::uint32_t i = 0; i < s.count; ++i)
+      for (std::uint32_t j = i + 1; j < s.count; ++j) {
+        const double p = s.side[i].normal.dot(s.side[j].inward), q = s.side[j].normal.dot(s.side[i].inward);
+        vote(s.side[i], s.side[j], (p * q < 0 ? -1.0 : 1.0) * std::min(std::abs(p), std::abs(q)));
+      }
+    for (std::uint32_t w : lines.neighbours[v])
+      if (v < w && w < sides.size())
+        for (std::uint32_t i = 0; i < s.count; ++i)
+          for (std::uint32_t j = 0; j < sides[w].count; ++j)
+            if (s.side[i].cluster == sides[w].side[j].cluster)
+              vote(s.side[i], sides[w].side[j], s.side[i].normal.dot(sides[w].side[j].normal));
+  }
+  std::sort(edge_votes.begin(), edge_votes.end());
+  std::vector<Relation> relations;
+  for (std::size_t i = 0; i < edge_votes.size();) {
+    double vote = 0.0;
+    std::size_t j = i;
+    for (; j < edge_votes.size() && edge_votes[j].first == edge_votes[i].first; ++j) vote += edge_votes[j].second;
+    if (std::abs(vote) >= min_weight)
+      relations.push_back({std::abs(vote), static_cast<std::uint32_t>(edge_votes[i].first >> 32),
+                           static_cast<std::uint32_t>(edge_votes[i].first), std::uint8_t(vote < 0)});
+    i = j;
+  }
+  std::vector<std::pair<std::uint64_t, float>>().swap(edge_votes);
+  // 3. The maximum spanning forest of the pieces, signs along it, each tree (a connected part
+  // of the cloud) turned outward by the flux of its oriented normals about its centre.
+  const std::vector<std::uint8_t> piece_flip = [&] {
+    std::sort(relations.begin(), relations.end(), [](const Relation& x, const Relation& y) {
+      return std::tie(y.weight, x.a, x.b) < std::tie(x.weight, y.a, y.b);
+    });
+    detail::DisjointSets sets(pieces);
+    std::vector<std::vector<std::pair<std::uint32_t, std::uint8_t>>> tree(pieces);
+    for (const Relation& r : relations)
+      if (sets.unite(r.a, r.b)) tree[r.a].emplace_back(r.b, r.flip), tree[r.b].emplace_back(r.a, r.flip);
+    std::vector<std::uint8_t> out(pieces, 0), seen(pieces, 0);
+    for (std::uint32_t root = 0; root < pieces; ++root) {
+      if (seen[root]) continue;
+      seen[root] = 1;
+      queue.assign(1, root);
+      for (std::size_t k = 0; k < queue.size(); ++k)
+        for (const auto& [m, f] : tree[queue[k]])
+          if (!seen[m]) seen[m] = 1, out[m] = out[queue[k]] ^ f, queue.push_back(m);
+    }
+    return out;
+  }();
+  std::vector<std::uint32_t> part(pieces);  // the tree of each piece: its smallest piece
+  {
+    detail::DisjointSets sets(pieces);
+    for (const Relation& r : relations) sets.unite(r.a, r.b);
+    for (std::uint32_t q = 0; q < pieces; ++q) part[q] = sets.find(q);
+  }
+  std::vector<Eigen::Vector3d> centre(pieces, Eigen::Vector3d::Zero());
+  std::vector<double> count(pieces, 0.0), flux(pieces, 0.0);
+  for (std::uint32_t p = 0; p < n; ++p) centre[part[piece[p]]] += points.p[p].cast<double>(), count[part[piece[p]]] += 1;
+  for (std::uint32_t q = 0; q < pieces; ++q)
+    if (count[q] > 0) centre[q] /= count[q];
+  const auto outward = [&](std::uint32_t p) {
+    const Eigen::Vector3f o = oriented(p);
+    return piece_flip[piece[p]] ? Eigen::Vector3f(-o) : o;
+  };
+  for (std::uint32_t p = 0; p < n; ++p) {
+    const std::uint32_t t = part[piece[p]];
+    flux[t] += outward(p).cast<double>().dot(points.p[p].cast<double>() - centre[t]);
+  }
+  // 4. Each side against its point's outward normal.
+  for (VertexSides& vs : sides)
+    for (std::uint32_t i = 0; i < vs.count; ++i) {
+      VertexSide& side = vs.side[i];
+      if (side.point >= n) continue;
+      const std::uint32_t t = part[piece[side.point]];
+      const double c = side.normal.dot(outward(side.point).cast<double>()) * (flux[t] < 0 ? -1.0 : 1.0);
+      side.group = t;
+      side.along = flux[t] == 0.0 ? 0 : c > 0.5 ? 1 : c < -0.5 ? -1 : 0;
+    }
 }
 
 }  // namespace sharplines

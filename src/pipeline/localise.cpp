@@ -187,7 +187,8 @@ double nearest(const std::vector<Vec3>& pts, const Vec3& x) {
 // the crease's tangent when there are two faces).
 VertexSides describe_sides(const std::vector<Face>& faces, const std::vector<std::vector<Vec3>>& side_points,
                            const std::vector<std::int32_t>& face_cluster, const std::array<std::size_t, 4>& used,
-                           std::size_t count, const Vec3& x, bool crease) {
+                           std::size_t count, const Vec3& x, bool crease,
+                           const std::vector<std::pair<std::uint32_t, float>>& found, const Clustering& clustering) {
   VertexSides out;
   out.count = static_cast<std::uint8_t>(count);
   for (std::size_t i = 0; i < count; ++i) {
@@ -195,6 +196,9 @@ VertexSides describe_sides(const std::vector<Face>& faces, const std::vector<std
     const std::size_t k = used[i];
     side.cluster = face_cluster[k];
     side.normal = faces[k].gradient(x).normalized();
+    float nearest = INFINITY;  // the cluster's point nearest the vertex (ties: the lower index)
+    for (const auto& [p, d2] : found)
+      if (clustering.label[p] == side.cluster && d2 < nearest) nearest = d2, side.point = p;
   }
   const Vec3 tangent = crease && count == 2 ? Vec3(out.side[0].normal.cross(out.side[1].normal).normalized()) : Vec3::Zero();
   for (std::size_t i = 0; i < count; ++i) {
@@ -413,7 +417,8 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
             }
         }
         if (!best || best->norm() > max_move) return;
-        if (sides) (*sides)[v] = describe_sides(faces, side_points, face_cluster, used, used_count, *best, !border && !junction);
+        if (sides) (*sides)[v] = describe_sides(faces, side_points, face_cluster, used, used_count, *best, !border && !junction,
+                                                found, clustering);
         target[v] = pv + *best;
         outcome[v] = junction ? moved_junction : moved;
         quadrics[v] = quads;

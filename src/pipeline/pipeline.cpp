@@ -360,8 +360,10 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
     LocaliseStats ls;
     double seconds = 0.0;
     LineGraph out = timed(seconds, [&] {
-      return localise_lines(s, all, points, step1.clustering, edge, params.localise, report.measure.filtered, &ls,
-                            &sides);
+      LineGraph moved = localise_lines(s, all, points, step1.clustering, edge, params.localise,
+                                       report.measure.filtered, &ls, &sides);
+      orient_sides(sides, moved, points, step1.adjacency, step1.normals, step1.clustering);
+      return moved;
     });
     report.localise = {ls.moved, ls.junctions, ls.quadrics, ls.unfitted, seconds};
     return out;

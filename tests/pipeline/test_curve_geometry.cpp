@@ -3,9 +3,12 @@
 // whole detection of a cube and of an L-block (one inside edge).
 #include "sharplines/curve_geometry.hpp"
 
+#include "sharplines/cluster_graph.hpp"
 #include "sharplines/curves.hpp"
 #include "sharplines/detect.hpp"
 #include "sharplines/synth.hpp"
+
+#include "pipeline/step1_fixture.hpp"
 
 #include <gtest/gtest.h>
 
@@ -167,6 +170,109 @@ TEST(CurveGeometry, InnerEdgeOfAnLIsConcave) {
       EXPECT_NEAR((curves.side_normal_a[p] - out[static_cast<std::size_t>(curves.geometry[ci].face_a)]).norm(), 0, 1e-12);
       EXPECT_NEAR((curves.side_normal_b[p] - out[static_cast<std::size_t>(curves.geometry[ci].face_b)]).norm(), 0, 1e-12);
     }
+}
+
+// A plate's top face T (z = 0, outward +z) with its outer square edge (T meeting the walls,
+// outward +-x, +-y) and the rim of a round hole (T meeting the hole's wall H, whose outward
+// normals point at the hole's axis): two separate loops, both convex. Alone, the rim's own
+// flux (every H normal pointing at its centre) would turn it inside out; related through T's
+// oriented points (group, along) it is one tree with the outer edge and comes out right.
+TEST(CurveGeometry, HoleRimIsOrientedThroughTheFaceItShares) {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> coin(0, 1);
+  const auto random_sign = [&] { return coin(rng) ? 1.0 : -1.0; };
+  LineGraph g;
+  std::vector<VertexSides> sides;
+  const Vec3 Z(0, 0, 1);
+  enum : std::int32_t { T = 1, H = 2, W = 3 };  // walls W .. W + 3
+  const auto top = [&](const Vec3& inward, bool through_face) {
+    VertexSide t{T, random_sign() * Z, inward};
+    if (through_face) t.group = 0, t.along = t.normal.z() > 0 ? 1 : -1;
+    return t;
+  };
+  for (bool through_face : {true, false}) {
+    g = LineGraph();
+    sides.clear();
+    const auto loop = [&](const std::vector<std::pair<Vec3, std::array<VertexSide, 2>>>& at) {
+      const std::uint32_t start = static_cast<std::uint32_t>(g.vertex_count());
+      for (const auto& [p, s] : at) {
+        g.add_vertex(p, 1, false, static_cast<std::int32_t>(g.vertex_count()));
+        VertexSides vs;
+        vs.count = 2, vs.side[0] = s[0], vs.side[1] = s[1];
+        sides.push_back(vs);
+      }
+      for (std::uint32_t k = 0; k < at.size(); ++k) g.add_edge(start + k, start + (k + 1) % static_cast<std::uint32_t>(at.size()));
+    };
+    std::vector<std::pair<Vec3, std::array<VertexSide, 2>>> outer, rim;
+    for (int e = 0; e < 4; ++e) {  // the square |x|, |y| <= 5, 9 vertices an edge
+      const double a = e * 3.141592653589793 / 2;
+      const Vec3 out(std::cos(a), std::sin(a), 0), along(-std::sin(a), std::cos(a), 0);
+      for (int k = -4; k <= 4; ++k)
+        outer.push_back({5 * out + k * along, {top(-out, through_face), VertexSide{W + e, random_sign() * out, -Z}}});
+    }
+    for (int k = 0; k < 24; ++k) {  // the hole, radius 2
+      const double a = 2 * 3.141592653589793 * k / 24;
+      const Vec3 radial(std::cos(a), std::sin(a), 0);
+      rim.push_back({2 * radial, {top(radial, through_face), VertexSide{H, random_sign() * -radial, -Z}}});
+    }
+    loop(outer);
+    loop(rim);
+    Curves curves = to_curves(g, Vec3::Zero());
+    ASSERT_EQ(curves.curves.size(), 2u);
+    describe_curves(curves, g, sides);
+    const bool rim_right = curves.geometry[1].convexity == Convexity::convex;
+    EXPECT_EQ(curves.geometry[0].convexity, Convexity::convex);
+    EXPECT_EQ(rim_right, through_face) << "through the face: " << through_face;
+  }
+}
+
+// orient_sides on step 1's output for a cube and an L-block (whose inside edge a flux over
+// the lines alone can get wrong): a side at every 40th point of a large cluster, its normal
+// the exact one turned over at random, must come back with `along` saying which way is out;
+// all in one group (the cloud is connected).
+TEST(CurveGeometry, OrientSidesFindsOutwardOnStepOnesClusters) {
+  for (const char* shape : {"cube", "lblock"}) {
+    const SynthShape gen = generate_shape(shape, {.points = 20000});
+    const test::WithStep1 c = test::with_step1(gen.cloud);
+    ClusterGraph all = build_cluster_graph(c.points, c.step1.adjacency, c.step1.clustering);
+    std::mt19937 rng(3);
+    std::uniform_int_distribution<int> coin(0, 1);
+    std::vector<VertexSides> sides;
+    std::vector<int> turned;
+    for (std::uint32_t p = 0; p < c.points.size(); p += 40) {
+      const std::int32_t cluster = c.step1.clustering.label[p];
+      if (!all.large[static_cast<std::size_t>(cluster)]) continue;
+      VertexSides vs;
+      vs.count = 1;
+      turned.push_back(coin(rng) ? 1 : -1);
+      vs.side[0] = VertexSide{cluster, turned.back() * gen.normals[p], Vec3::UnitX(), p};
+      sides.push_back(vs);
+    }
+    ASSERT_GT(sides.size(), 300u) << shape;
+    LineGraph none(ClusterGraph{});  // sides without lines: one vertex each, no edge
+    for (std::size_t k = 0; k < sides.size(); ++k) none.add_vertex(Vec3::Zero());
+    orient_sides(sides, none, c.points, c.step1.adjacency, c.step1.normals, c.step1.clustering);
+    // None wrong; unknown (0) only at a crease point whose step-1 normal is the other face's.
+    std::size_t unknown = 0;
+    for (std::size_t k = 0; k < sides.size(); ++k) {
+      const VertexSide& side = sides[k].side[0];
+      EXPECT_NE(side.along, -turned[k]) << shape << " side " << k;
+      EXPECT_EQ(side.group, sides[0].side[0].group) << shape;
+      if (side.along == 0) {
+        ++unknown;
+        EXPECT_LT(std::abs(c.step1.normals[side.point].cast<double>().dot(gen.normals[side.point])), 0.5) << shape;
+      }
+    }
+    EXPECT_LE(unknown, sides.size() / 100) << shape;
+  }
+  std::vector<VertexSides> none;
+  const test::WithStep1 c = test::with_step1(generate_shape("cube", {.points = 2000}).cloud);
+  std::vector<Eigen::Vector3f> fewer(c.step1.normals.begin(), c.step1.normals.end() - 1);
+  EXPECT_THROW(orient_sides(none, LineGraph(), c.points, c.step1.adjacency, fewer, c.step1.clustering),
+               std::invalid_argument);
+  std::vector<VertexSides> one(1);
+  EXPECT_THROW(orient_sides(one, LineGraph(), c.points, c.step1.adjacency, c.step1.normals, c.step1.clustering),
+               std::invalid_argument);
 }
 
 TEST(CurveGeometry, RefusesSidesOrCurvesOfAnotherGraph) {
