@@ -28,6 +28,35 @@ constexpr double undecided_flux = 0.05;
 
 float square(float x) { return x * x; }
 
+// The maximum spanning forest of `count` elements under `relations` (Kruskal; ties by ids, so
+// the result is one): per element, whether it is turned over against its tree's root, and
+// that root (the tree's smallest element).
+struct Forest {
+  std::vector<std::uint8_t> flip;
+  std::vector<std::uint32_t> root;
+};
+
+Forest spanning_forest(std::vector<Relation> relations, std::uint32_t count) {
+  std::sort(relations.begin(), relations.end(), [](const Relation& x, const Relation& y) {
+    return std::tie(y.weight, x.a, x.b) < std::tie(x.weight, y.a, y.b);
+  });
+  detail::DisjointSets sets(count);
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint8_t>>> tree(count);
+  for (const Relation& r : relations)
+    if (sets.unite(r.a, r.b)) tree[r.a].emplace_back(r.b, r.flip), tree[r.b].emplace_back(r.a, r.flip);
+  Forest out{std::vector<std::uint8_t>(count, 0), std::vector<std::uint32_t>(count, UINT32_MAX)};
+  std::vector<std::uint32_t> queue;
+  for (std::uint32_t root = 0; root < count; ++root) {
+    if (out.root[root] != UINT32_MAX) continue;
+    out.root[root] = root;
+    queue.assign(1, root);
+    for (std::size_t k = 0; k < queue.size(); ++k)
+      for (const auto& [m, f] : tree[queue[k]])
+        if (out.root[m] == UINT32_MAX) out.root[m] = root, out.flip[m] = out.flip[queue[k]] ^ f, queue.push_back(m);
+  }
+  return out;
+}
+
 }  // namespace
 
 void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<VertexSides>& sides) {
@@ -102,60 +131,42 @@ void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<Ve
         for (std::uint32_t b : g.neighbours[v])
           if (a < b) relate_along(a, b);
   }
-  // The maximum spanning forest of the super nodes by |vote| (Kruskal; ties by ids, so the
-  // result is one).
+  // The maximum spanning forest of the super nodes by |vote|, then each tree turned outward.
   std::vector<Relation> relations;
   for (const auto& [key, vote] : votes)
     if (std::abs(vote) >= min_weight) relations.push_back({std::abs(vote), key.first, key.second, std::uint8_t(vote < 0)});
-  std::sort(relations.begin(), relations.end(), [](const Relation& x, const Relation& y) {
-    return std::tie(y.weight, x.a, x.b) < std::tie(x.weight, y.a, y.b);
-  });
-  detail::DisjointSets sets(supers);
-  std::vector<std::vector<std::pair<std::uint32_t, std::uint8_t>>> tree(supers);
-  for (const Relation& r : relations)
-    if (sets.unite(r.a, r.b)) tree[r.a].emplace_back(r.b, r.flip), tree[r.b].emplace_back(r.a, r.flip);
-  std::vector<std::vector<std::uint32_t>> members(supers);
-  for (std::uint32_t m = 0; m < nodes; ++m) members[super[m]].push_back(m);
-  // Signs along each tree from its smallest super node, then each tree turned outward by its flux.
-  std::vector<double> super_sign(supers, 0.0), sign(nodes, 0.0);
-  std::vector<std::uint8_t> visited(supers, 0);
-  std::vector<std::uint32_t> order;
+  const Forest forest = spanning_forest(std::move(relations), supers);
+  std::vector<std::vector<std::uint32_t>> tree_nodes(supers);  // by root
+  for (std::uint32_t m = 0; m < nodes; ++m) tree_nodes[forest.root[super[m]]].push_back(m);
+  std::vector<double> anchored(supers, 0.0);  // per root: its groups' sides, + alike the root
+  for (std::uint32_t m = 0; m < nodes; ++m)
+    if (group_node[super[m]]) anchored[forest.root[super[m]]] += forest.flip[super[m]] ? -1.0 : 1.0;
+  std::vector<double> sign(nodes, 0.0);
   const auto position_of_node = [&](std::uint32_t node) {
     const auto v = static_cast<std::uint32_t>(std::upper_bound(first.begin(), first.end(), node) - first.begin() - 1);
     return g.position[v];
   };
   for (std::uint32_t root = 0; root < supers; ++root) {
-    if (visited[root]) continue;
-    order.assign(1, root);
-    super_sign[root] = 1.0;
-    visited[root] = 1;
-    for (std::size_t k = 0; k < order.size(); ++k)
-      for (const auto& [m, flip] : tree[order[k]])
-        if (!visited[m]) visited[m] = 1, super_sign[m] = flip ? -super_sign[order[k]] : super_sign[order[k]], order.push_back(m);
+    const std::vector<std::uint32_t>& members = tree_nodes[root];
+    if (members.empty()) continue;
+    const auto tree_sign = [&](std::uint32_t m) { return (forest.flip[super[m]] ? -1.0 : 1.0) * within[m]; };
     Vec3 centre = Vec3::Zero();
-    double count = 0.0;
-    for (std::uint32_t a : order)
-      for (std::uint32_t m : members[a]) centre += position_of_node(m), count += 1.0;
-    centre /= count;
+    for (std::uint32_t m : members) centre += position_of_node(m);
+    centre /= static_cast<double>(members.size());
     double flux = 0.0, scale = 0.0;
-    for (std::uint32_t a : order)
-      for (std::uint32_t m : members[a]) {
-        const double f = side_of(m).normal.dot(position_of_node(m) - centre);
-        flux += super_sign[a] * within[m] * f, scale += std::abs(f);
-      }
+    for (std::uint32_t m : members) {
+      const double f = side_of(m).normal.dot(position_of_node(m) - centre);
+      flux += tree_sign(m) * f, scale += std::abs(f);
+    }
     // A tree holding sides of a group is turned as they say (their `along` is outward
     // already: orient_sides); else by its flux. A tree whose flux is about nothing (a single
     // straight crease: every normal is perpendicular to the line through the centre) has no
     // outside: left unoriented.
-    double anchored = 0.0;
-    for (std::uint32_t a : order)
-      if (group_node[a]) anchored += super_sign[a] * static_cast<double>(members[a].size());
-    const double turn = anchored != 0.0                                ? (anchored < 0.0 ? -1.0 : 1.0)
+    const double turn = anchored[root] != 0.0                        ? (anchored[root] < 0.0 ? -1.0 : 1.0)
                         : !(std::abs(flux) > undecided_flux * scale) ? 0.0
                         : flux < 0.0                                 ? -1.0
                                                                      : 1.0;
-    for (std::uint32_t a : order)
-      for (std::uint32_t m : members[a]) sign[m] = turn * super_sign[a] * within[m];
+    for (std::uint32_t m : members) sign[m] = turn * tree_sign(m);
   }
   // The outward normal of side i of v; zero where its tree is undecided.
   const auto outward = [&](std::uint32_t v, std::uint32_t i) { return Vec3(sign[first[v] + i] * sides[v].side[i].normal); };
@@ -316,33 +327,11 @@ void orient_sides(std::vector<VertexSides>& sides, const ClusterGraph& lines, co
     i = j;
   }
   std::vector<std::pair<std::uint64_t, float>>().swap(edge_votes);
-  // 3. The maximum spanning forest of the pieces, signs along it, each tree (a connected part
-  // of the cloud) turned outward by the flux of its oriented normals about its centre.
-  const std::vector<std::uint8_t> piece_flip = [&] {
-    std::sort(relations.begin(), relations.end(), [](const Relation& x, const Relation& y) {
-      return std::tie(y.weight, x.a, x.b) < std::tie(x.weight, y.a, y.b);
-    });
-    detail::DisjointSets sets(pieces);
-    std::vector<std::vector<std::pair<std::uint32_t, std::uint8_t>>> tree(pieces);
-    for (const Relation& r : relations)
-      if (sets.unite(r.a, r.b)) tree[r.a].emplace_back(r.b, r.flip), tree[r.b].emplace_back(r.a, r.flip);
-    std::vector<std::uint8_t> out(pieces, 0), seen(pieces, 0);
-    for (std::uint32_t root = 0; root < pieces; ++root) {
-      if (seen[root]) continue;
-      seen[root] = 1;
-      queue.assign(1, root);
-      for (std::size_t k = 0; k < queue.size(); ++k)
-        for (const auto& [m, f] : tree[queue[k]])
-          if (!seen[m]) seen[m] = 1, out[m] = out[queue[k]] ^ f, queue.push_back(m);
-    }
-    return out;
-  }();
-  std::vector<std::uint32_t> part(pieces);  // the tree of each piece: its smallest piece
-  {
-    detail::DisjointSets sets(pieces);
-    for (const Relation& r : relations) sets.unite(r.a, r.b);
-    for (std::uint32_t q = 0; q < pieces; ++q) part[q] = sets.find(q);
-  }
+  // 3. The maximum spanning forest of the pieces, each tree (a connected part of the cloud)
+  // turned outward by the flux of its oriented normals about its centre.
+  const Forest forest = spanning_forest(std::move(relations), pieces);
+  const std::vector<std::uint8_t>& piece_flip = forest.flip;
+  const std::vector<std::uint32_t>& part = forest.root;
   std::vector<Eigen::Vector3d> centre(pieces, Eigen::Vector3d::Zero());
   std::vector<double> count(pieces, 0.0), flux(pieces, 0.0);
   for (std::uint32_t p = 0; p < n; ++p) centre[part[piece[p]]] += points.p[p].cast<double>(), count[part[piece[p]]] += 1;
