@@ -1,4 +1,5 @@
-// Line files (OBJ `l` lines, PLY edge elements) through read_curves. The first byte picks
+// Line files (OBJ `l` lines and their geometry comments, PLY edge elements and their
+// geometry properties) through read_curves. The first byte picks
 // the format; the rest is the file, written to a private temporary file because
 // read_curves takes a path.
 #include "sharplines/error.hpp"
@@ -30,6 +31,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const sharplines::Curve& c : curves.curves)
       for (std::uint32_t v : c.vertices)
         if (v >= curves.positions.size()) __builtin_trap();
+    // The geometry, when read, is one per curve, and the side normals one per position.
+    if (!curves.geometry.empty() && curves.geometry.size() != curves.curves.size()) __builtin_trap();
+    if (curves.side_normal_a.size() != curves.side_normal_b.size()) __builtin_trap();
+    if (!curves.side_normal_a.empty() && curves.side_normal_a.size() != curves.positions.size()) __builtin_trap();
   } catch (const sharplines::InputError&) {
   }
   std::remove(path.c_str());

@@ -120,6 +120,11 @@ struct Surface {
 
   const WorkingPoints& kept() const { return restricted ? subset.points : points; }
   const Step1Result& kept_step1() const { return restricted ? subset.step1 : step1; }
+  // The border test is the rings' last reader: freed after it, about 28 bytes a point fewer
+  // under the later stages (orient_sides holds 5 a point and its votes then). Not the run's
+  // peak (step 1's): /usr/bin/time's maximum at 1M points moves by +-5 MB from run to run
+  // either way.
+  void release_rings() { step1.rings = subset.step1.rings = Adjacency(); }
 };
 
 // Step 1, the outliers and the noise stage: the part of the method detect and segment share.
@@ -330,6 +335,7 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
     }
   }
 
+  surface.release_rings();
   const CloseParams close = automatic_close_params(pruned, params.prune.d_max, params.close);
   report.n_auto = params.close.n == 0;
   report.d_auto = params.close.d == 0;
