@@ -29,9 +29,9 @@ struct VertexSide {
   Vec3 normal = Vec3::Zero();  // unit normal of its fitted surface at the vertex; sign arbitrary
   Vec3 inward = Vec3::Zero();  // unit, along the face away from the line: towards its points
   std::uint32_t point = UINT32_MAX;  // the cluster's point nearest the vertex (working index)
-  // Filled by orient_sides (curve_geometry.hpp): sides of one group are on one connected
-  // piece of their cluster, and `along` (+1 or -1; 0 unknown) is the sign of `normal`
-  // against that piece's consistently oriented point normals.
+  // Filled by orient_sides (curve_geometry.hpp): `group`, the connected part of the cloud the
+  // point lies on; `along` (+1 or -1; 0 unknown), the sign of `normal` against that part's
+  // outward-oriented point normals: along * normal points out of the part.
   std::uint32_t group = UINT32_MAX;
   std::int8_t along = 0;
 };
