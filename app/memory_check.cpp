@@ -15,20 +15,6 @@ namespace sharplines::app {
 
 namespace {
 
-// The memory the run may use beyond what it holds: MemAvailable, or SHARPLINES_MEM_AVAILABLE
-// (for tests), which then stands for all the run can have, so that what the process holds
-// already (the runtime's own, several times larger under AddressSanitizer) does not change
-// a test's answer.
-std::optional<std::uint64_t> faked_available() {
-  if (const char* fake = std::getenv("SHARPLINES_MEM_AVAILABLE")) {
-    char* end = nullptr;
-    const unsigned long long v = std::strtoull(fake, &end, 10);
-    if (end != fake && *end == '\0') return v;
-    throw InputError("SHARPLINES_MEM_AVAILABLE", "not a number of bytes: " + std::string(fake));
-  }
-  return std::nullopt;
-}
-
 // Caps the address space at what it is now plus `available`, and one glibc arena's 64 MiB
 // reservation per worker thread (address space reserved, not memory used), never raising a
 // limit already set (ulimit -v).
@@ -54,9 +40,9 @@ void add_force_option(CLI::App* cmd, bool& force) {
 
 void check_memory_or_force(const std::string& file, std::uint64_t points, const Params& params,
                            const RunShape& shape, bool force) {
-  const std::optional<std::uint64_t> fake = faked_available();
-  const std::optional<std::uint64_t> available = fake ? fake : available_memory_bytes();
-  const std::uint64_t held = fake ? 0 : resident_bytes().value_or(0);
+  const MemoryRoom room = memory_room();
+  const std::optional<std::uint64_t>& available = room.available;
+  const std::uint64_t held = room.held;
   RunShape with_file = shape;
   std::error_code ec;
   const std::uintmax_t bytes = std::filesystem::file_size(file, ec);

@@ -44,6 +44,17 @@ std::optional<std::uint64_t> resident_bytes();
 // The process's address space now (VmSize), or nothing when unknown.
 std::optional<std::uint64_t> address_space_bytes();
 
+// What a check made now may count on: MemAvailable and what the process holds already; or,
+// when the environment variable SHARPLINES_MEM_AVAILABLE=BYTES is set (for tests), that as
+// all the run can have and nothing held, so that what the process holds (the runtime's own,
+// several times larger under AddressSanitizer, or Python's) does not change a test's answer.
+// Throws InputError("SHARPLINES_MEM_AVAILABLE", ...) when that is not a number of bytes.
+struct MemoryRoom {
+  std::optional<std::uint64_t> available;
+  std::uint64_t held = 0;
+};
+MemoryRoom memory_room();
+
 // Throws InputError(file, ...) when the estimate for `points` exceeds `available` (when it is
 // known) plus `held`, what the process already holds (the cloud it has read: counted in the
 // estimate, and no longer in MemAvailable). The message names both sizes, the stage of the

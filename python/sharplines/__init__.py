@@ -149,7 +149,8 @@ class Shape:
 
 
 def detect(points, *, progress: Optional[Callable[[str, int, int], bool]] = None,
-           config: Union[None, dict, str, os.PathLike] = None, name: str = "points", **parameters) -> Detection:
+           config: Union[None, dict, str, os.PathLike] = None, name: str = "points", force: bool = False,
+           **parameters) -> Detection:
     """The closed feature lines of a point cloud.
 
     points: (N, 3) array-like of x, y, z (float32, float64, any real dtype).
@@ -159,8 +160,10 @@ def detect(points, *, progress: Optional[Callable[[str, int, int], bool]] = None
     progress: called as progress(stage, done, total) now and then on this thread; return False
       to stop the run (raises sharplines.Cancelled); None (no return value) goes on.
     name: what error messages call the input.
+    force: run even when the memory estimate exceeds the available memory (detect --force).
     Raises ValueError for bad input (too few points, NaN, a parameter out of range), TypeError
-    for an unknown keyword or a value of the wrong type.
+    for an unknown keyword or a value of the wrong type, MemoryError when the run's estimated
+    peak does not fit in the memory available (the command line's check and message).
     """
     config_text, config_name = None, ""
     if isinstance(config, dict):
@@ -172,7 +175,7 @@ def detect(points, *, progress: Optional[Callable[[str, int, int], bool]] = None
                 config_text = f.read()
         except OSError as e:
             raise ValueError(f"{config_name}: cannot read the parameter file ({e.strerror})") from None
-    out = _sharplines.detect(points, parameters, config_text, config_name, progress, name)
+    out = _sharplines.detect(points, parameters, config_text, config_name, progress, name, bool(force))
     report = json.loads(out.pop("report"))
     return Detection(lines=Lines._from(out.pop("lines")), report=report, **out)
 

@@ -11,6 +11,7 @@
 #include "sharplines/mesh.hpp"
 #include "sharplines/mesh_sample.hpp"
 #include "sharplines/param_table.hpp"
+#include "sharplines/resources.hpp"
 #include "sharplines/scan.hpp"
 #include "sharplines/synth.hpp"
 
@@ -244,11 +245,28 @@ py::dict labels_and_lines(const sl::Detection& d, std::size_t n) {
 // the GIL back to let Python look at its signals (Ctrl-C) and to call the user's progress; a
 // Python exception there, or a False, stops the run, and is raised once it has unwound.
 py::dict detect(const py::handle& points, const py::dict& keywords, const std::optional<std::string>& config_text,
-                const std::string& config_name, const py::object& progress, const std::string& name) {
+                const std::string& config_name, const py::object& progress, const std::string& name, bool force) {
   sl::PointCloud cloud = to_cloud(points, name);
   sl::Params params;
   if (config_text) params = sl::params_from_json(*config_text, config_name);
   apply_keywords(params, keywords);
+  // The command line's memory check (resources.hpp), so that a cloud too large for the
+  // machine is refused before the run allocates for it, with the command line's message, as
+  // MemoryError; force=True runs anyway (without the command line's address-space cap: a
+  // Python process is not ours to limit).
+  if (!force) {
+    params.validate();
+    const sl::MemoryRoom room = sl::memory_room();
+    try {
+      sl::check_memory(name, cloud.size(), params, sl::RunShape{}, room.available, room.held);
+    } catch (const sl::InputError& e) {
+      std::string what = e.what();
+      const std::size_t hint = what.find("; --force");
+      if (hint != std::string::npos) what = what.substr(0, hint) + "; force=True runs anyway (README, \"Limits\")";
+      PyErr_SetString(PyExc_MemoryError, what.c_str());
+      throw py::error_already_set();
+    }
+  }
   std::optional<py::error_already_set> raised;
   bool declined = false;
   const sl::DetectProgress relay = [&](std::string_view stage, std::size_t done, std::size_t total) {
@@ -357,7 +375,7 @@ PYBIND11_MODULE(_sharplines, m) {
   });
 
   m.def("detect", &detect, py::arg("points"), py::arg("keywords"), py::arg("config_text"), py::arg("config_name"),
-        py::arg("progress"), py::arg("name"));
+        py::arg("progress"), py::arg("name"), py::arg("force"));
   m.def("parameters", &parameters);
   m.def("read_points", [](const std::string& path, const std::string& format, bool strict) {
     sl::ReadOptions o;

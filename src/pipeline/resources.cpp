@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -175,6 +176,16 @@ void check_memory(const std::string& file, std::uint64_t points, const Params& p
   for (std::size_t i = 0; i < helps.size(); ++i) reason += (i > 0 ? "; or " : "; would fit: ") + helps[i];
   reason += kForceHint;
   throw InputError(file, reason);
+}
+
+MemoryRoom memory_room() {
+  if (const char* fake = std::getenv("SHARPLINES_MEM_AVAILABLE")) {
+    char* end = nullptr;
+    const unsigned long long v = std::strtoull(fake, &end, 10);
+    if (end != fake && *end == '\0') return {v, 0};
+    throw InputError("SHARPLINES_MEM_AVAILABLE", "not a number of bytes: " + std::string(fake));
+  }
+  return {available_memory_bytes(), resident_bytes().value_or(0)};
 }
 
 }  // namespace sharplines

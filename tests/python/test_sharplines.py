@@ -85,6 +85,18 @@ def test_each_cube_curve_knows_its_two_faces_convex_at_ninety_degrees(cube, tmp_
         assert back.convexity == ["convex"] * 12
 
 
+def test_a_cloud_too_large_for_the_memory_is_refused_as_the_command_line_refuses_it(cube, monkeypatch):
+    monkeypatch.setenv("SHARPLINES_MEM_AVAILABLE", "1000000")  # 1 MB: stands in for MemAvailable
+    with pytest.raises(MemoryError) as e:
+        sharplines.detect(cube.points, name="cube.ply")
+    message = str(e.value)
+    assert message.startswith("cube.ply: ") and "force=True" in message and "--force" not in message
+    assert len(sharplines.detect(cube.points, force=True).lines) == 12
+    monkeypatch.setenv("SHARPLINES_MEM_AVAILABLE", "lots")
+    with pytest.raises(ValueError, match="SHARPLINES_MEM_AVAILABLE"):
+        sharplines.detect(cube.points)
+
+
 def test_float32_float64_and_lists_give_the_same_lines(cube):
     a = sharplines.detect(cube.points)
     b = sharplines.detect(cube.points.astype(np.float32).astype(np.float64))
