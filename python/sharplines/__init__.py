@@ -115,8 +115,11 @@ class Lines:
 class Detection:
     """What detect found: the lines, per point of the input (in its order) the normal
     (unit, unoriented, float32), the cluster (0 .. clusters - 1) and its size, the border and
-    outlier flags, the first point with the same coordinates; and the report as a dict (the
-    JSON of detect --report)."""
+    outlier flags, the first point with the same coordinates; the report as a dict (the
+    JSON of detect --report); and stages, the graphs of the method's steps 2-7 by name (G_all,
+    G_extended, G_pruned_mst, G_pruned_branches, G_closed, G_smooth), each a dict of positions
+    (V, 3), edges (E, 2) index pairs, size (the cluster's points; 0 for added vertices) and
+    large (V,) bool."""
     lines: Lines
     normals: np.ndarray
     variation: np.ndarray
@@ -126,6 +129,7 @@ class Detection:
     outlier: np.ndarray
     first_copy: np.ndarray
     report: dict
+    stages: dict = None
 
     @property
     def curves(self) -> list:

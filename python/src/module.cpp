@@ -238,6 +238,25 @@ py::dict labels_and_lines(const sl::Detection& d, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) first[i] = d.labels.first_copy.empty() ? static_cast<std::int64_t>(i) : d.labels.first_copy[i];
   out["first_copy"] = array_of(first);
   out["report"] = d.report.to_json();
+  // The graphs of steps 2-7 in input coordinates: per vertex its position, cluster size and
+  // large flag; its edges as index pairs (what --stages writes and the viewer's keys 1-6 show).
+  py::dict stages;
+  for (const sl::GraphStages::Stage& stage : d.stages) {
+    const sl::ClusterGraph& g = stage.graph();
+    std::vector<sl::Vec3> positions;
+    for (const sl::Vec3& p : g.position) positions.push_back(p + d.origin);
+    const auto edges = g.edges();
+    py::array_t<std::int64_t> pairs({static_cast<py::ssize_t>(edges.size()), py::ssize_t{2}});
+    std::int64_t* e = pairs.mutable_data();
+    for (const auto& [a, b] : edges) *e++ = a, *e++ = b;
+    py::dict graph;
+    graph["positions"] = rows_of(positions);
+    graph["edges"] = pairs;
+    graph["size"] = array_of(g.size);
+    graph["large"] = bools_of(g.large, g.vertex_count());
+    stages[py::str(stage.name)] = graph;
+  }
+  out["stages"] = stages;
   return out;
 }
 

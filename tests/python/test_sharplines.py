@@ -55,6 +55,15 @@ def test_cube_has_twelve_curves_on_five_cycles(cube):
     scores = sharplines.evaluate(r, cube.ground_truth)
     assert scores["f1"] > 0.95
     assert scores["predicted"]["cycles"] == 5
+    # The six graphs, as the report counts them; the last one's edges are the lines'.
+    assert list(r.stages) == [s["name"] for s in r.report["stages"]]
+    for s in r.report["stages"]:
+        g = r.stages[s["name"]]
+        assert g["positions"].shape == (s["vertices"], 3) and g["edges"].shape == (s["edges"], 2)
+        assert g["size"].shape == g["large"].shape == (s["vertices"],)
+    last = r.stages["G_smooth"]
+    assert len(last["edges"]) == sum(len(c) - (0 if closed else 1) for c, closed in zip(r.lines, r.lines.closed))
+    assert np.allclose(np.sort(last["positions"][np.unique(last["edges"])], axis=0), np.sort(r.lines.positions, axis=0))
 
 
 def test_each_cube_curve_knows_its_two_faces_convex_at_ninety_degrees(cube, tmp_path):
