@@ -7,6 +7,9 @@ import json
 import os
 import signal
 import subprocess
+import sys
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -229,6 +232,34 @@ def test_ctrl_c_stops_the_run_with_keyboard_interrupt(cube):
         sharplines.detect(cube.points, progress=interrupt)
     assert "graph" not in told
     assert len(sharplines.detect(cube.points[:3000]).lines) > 0  # and the module still works
+
+
+def test_the_run_lets_other_python_threads_go_on():
+    # The interpreter is told not to take the GIL from a thread that holds it (a switch
+    # interval of an hour), so this thread can count only while the run has let the GIL go.
+    # It counts from the run's first progress call (the run is then inside the C++ pipeline)
+    # to its end, giving the GIL back at each count (sleep(0)) for the run's progress relay.
+    # Held for the run, the count would be 0: nothing here can run until the run is over.
+    points = sharplines.generate("cube", points=20000).points
+    counts, started, done = [0], threading.Event(), threading.Event()
+
+    def run():
+        sharplines.detect(points, progress=lambda stage, d, t: started.set())
+        done.set()
+
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(3600)
+    try:
+        t = threading.Thread(target=run)
+        t.start()
+        started.wait()
+        while not done.is_set():
+            counts[0] += 1
+            time.sleep(0)
+        t.join()
+    finally:
+        sys.setswitchinterval(interval)
+    assert counts[0] > 10
 
 
 def rss_kib():
