@@ -95,6 +95,17 @@ std::vector<double> side_angles_deg(const LineGraph& lines, const ClusterGraph& 
   return angle;
 }
 
+// A closed piece is judged on its median side angle when at least kMinSided of its own
+// vertices have two sides; with fewer (thin evidence: along a scan's borders, thin walls,
+// fillets where the sides are not found) it is dropped only when that median is below
+// kFlatShare of the angle (20 degrees at the default 30). Measured (docs/REAL_PARTS.md, "Thin
+// evidence"): kMinSided 0.1 / 0.2 / 0.35 with no second threshold, then 0.2 and 0.35 with one
+// at 1/3 and 2/3 of the angle; 0.2 with 2/3 kept every corpus and scan mean at or above the
+// plain median rule's, one part of 105 worse by more than 0.02 (7 better), and the generated
+// brick at 0.3 s where it was (1/3 took it from 0.983 to 0.932).
+constexpr double kMinSided = 0.2;
+constexpr double kFlatShare = 2.0 / 3.0;
+
 LineGraph drop_shallow_lines(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
                              const Clustering& clustering, double spacing, const Params& params,
                              SharpFilterStats* stats) {
@@ -128,13 +139,18 @@ LineGraph drop_shallow_lines(const LineGraph& lines, const ClusterGraph& all, co
       for (std::uint32_t v : {path.front(), path.back()})
         if (angle[v] >= 0.0) known.push_back(angle[v]);
     // An open piece (an end of degree 1: kept open by step 6) stays only when clearly sharp:
-    // sides found and meeting at the angle or more. Others stay unless shown shallow.
+    // sides found and meeting at the angle or more. Others stay unless shown shallow: by the
+    // median of their vertices with two sides when these are at least kMinSided of the
+    // piece's own vertices, else (thin evidence) only when that median is below kFlatShare
+    // of the angle.
     const bool open = !loop && (lines.degree(path.front()) == 1 || lines.degree(path.back()) == 1);
     if (known.empty() && !open) return;
     ++st.checked_pieces;
     auto mid = known.begin() + static_cast<std::ptrdiff_t>(known.size() / 2);
     if (!known.empty()) std::nth_element(known.begin(), mid, known.end());
-    if (!known.empty() && *mid >= threshold) return;
+    const std::size_t own = path.size() == 2 ? 2 : path.size() - (loop ? 1 : 2);
+    const bool thin = !open && static_cast<double>(known.size()) < kMinSided * static_cast<double>(own);
+    if (!known.empty() && *mid >= (thin ? kFlatShare * threshold : threshold)) return;
     ++st.dropped_pieces;
     for (std::size_t k = 0; k + 1 < path.size(); ++k) {
       const std::uint32_t a = path[k], b = path[k + 1];

@@ -119,3 +119,40 @@ TEST(SharpFilter, OpenPiecesStayOnlyWhenClearlySharp) {
   EXPECT_EQ(drop_shallow_lines(sharp.line, sharp.all, sharp.points, sharp.clustering, 1.0, p).vertex_count(),
             sharp.line.vertex_count());
 }
+
+// A closed loop whose sides are found along a short stretch only (a crease of 10 vertices;
+// the rest of the loop, 60 vertices, runs where there are no points, as along a scan's border
+// or a thin wall): thin evidence, kept unless the sides are clearly flat (below two thirds of
+// the angle, 20 degrees). With the sides found along half the loop, judged at 30 degrees.
+TEST(SharpFilter, ThinEvidenceDropsOnlyClearlyFlatLoops) {
+  const auto loop_over = [](const Crease& c, int away) {
+    LineGraph g = c.line;
+    const std::uint32_t first = 0, last = static_cast<std::uint32_t>(g.vertex_count() - 1);
+    std::uint32_t prev = last;
+    for (int k = 0; k < away; ++k) {  // back from the last vertex to the first, 50 above the faces
+      const double t = (k + 0.5) / away;
+      const Vec3 p = (1 - t) * g.position[last] + t * g.position[first] + Vec3(0, 0, 50);
+      const std::uint32_t v = g.add_vertex(p);
+      g.add_edge(prev, v);
+      prev = v;
+    }
+    g.add_edge(prev, first);
+    return g;
+  };
+  Params p;
+  for (double angle : {10.0, 25.0, 40.0}) {
+    SCOPED_TRACE(angle);
+    const Crease c = crease(angle);
+    for (int away : {60, 10}) {
+      SCOPED_TRACE(away);
+      const LineGraph g = loop_over(c, away);
+      SharpFilterStats st;
+      const LineGraph out = drop_shallow_lines(g, c.all, c.points, c.clustering, 1.0, p, &st);
+      EXPECT_EQ(st.checked_pieces, 1u);
+      // 10 of 70 vertices with sides: thin, dropped below 20 degrees; 10 of 20: below 30.
+      const bool dropped = away == 60 ? angle < 20.0 : angle < 30.0;
+      EXPECT_EQ(st.dropped_pieces, dropped ? 1u : 0u);
+      EXPECT_EQ(out.vertex_count(), dropped ? 0u : g.vertex_count());
+    }
+  }
+}
