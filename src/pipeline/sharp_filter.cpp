@@ -97,14 +97,15 @@ std::vector<double> side_angles_deg(const LineGraph& lines, const ClusterGraph& 
 
 // A closed piece is judged on its median side angle when at least kMinSided of its own
 // vertices have two sides; with fewer (thin evidence: along a scan's borders, thin walls,
-// fillets where the sides are not found) it is dropped only when that median is below
-// kFlatShare of the angle (20 degrees at the default 30). Measured (docs/REAL_PARTS.md, "Thin
-// evidence"): kMinSided 0.1 / 0.2 / 0.35 with no second threshold, then 0.2 and 0.35 with one
-// at 1/3 and 2/3 of the angle; 0.2 with 2/3 kept every corpus and scan mean at or above the
-// plain median rule's, one part of 105 worse by more than 0.02 (7 better), and the generated
-// brick at 0.3 s where it was (1/3 took it from 0.983 to 0.932).
-constexpr double kMinSided = 0.2;
-constexpr double kFlatShare = 2.0 / 3.0;
+// lines beside a crease where the sides are not found) it is dropped only when that median is
+// below kFlatShare of the angle (10 degrees at the default 30). Measured (docs/REAL_PARTS.md,
+// "Sharpness check, thin evidence"): kMinSided 0.1 / 0.15 / 0.2 / 0.35, kFlatShare 0 (thin
+// pieces kept) / 1/3 / 1/2 / 2/3. 0.1 with 1/3 raised the corpus and scan means or left them
+// (0.3 s +0.003, clean scans +0.013), one case of 105 worse by more than 0.02 (4 better);
+// 0.2 gained a little more on the scans but cost the generated brick at 0.3 s 0.05 (0.02 here);
+// 2/3 kept the brick but lost most of the gains; thin pieces kept cost t13_data up to 0.10.
+constexpr double kMinSided = 0.1;
+constexpr double kFlatShare = 1.0 / 3.0;
 
 LineGraph drop_shallow_lines(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
                              const Clustering& clustering, double spacing, const Params& params,

@@ -121,9 +121,9 @@ TEST(SharpFilter, OpenPiecesStayOnlyWhenClearlySharp) {
 }
 
 // A closed loop whose sides are found along a short stretch only (a crease of 10 vertices;
-// the rest of the loop, 60 vertices, runs where there are no points, as along a scan's border
-// or a thin wall): thin evidence, kept unless the sides are clearly flat (below two thirds of
-// the angle, 20 degrees). With the sides found along half the loop, judged at 30 degrees.
+// the rest of the loop, 100 vertices, runs where there are no points, as along a scan's border
+// or a thin wall): thin evidence, kept unless the sides are clearly flat (below a third of the
+// angle, 10 degrees). With the sides found along half the loop, judged at 30 degrees.
 TEST(SharpFilter, ThinEvidenceDropsOnlyClearlyFlatLoops) {
   const auto loop_over = [](const Crease& c, int away) {
     LineGraph g = c.line;
@@ -140,17 +140,17 @@ TEST(SharpFilter, ThinEvidenceDropsOnlyClearlyFlatLoops) {
     return g;
   };
   Params p;
-  for (double angle : {10.0, 25.0, 40.0}) {
+  for (double angle : {5.0, 20.0, 40.0}) {
     SCOPED_TRACE(angle);
     const Crease c = crease(angle);
-    for (int away : {60, 10}) {
+    for (int away : {100, 10}) {
       SCOPED_TRACE(away);
       const LineGraph g = loop_over(c, away);
       SharpFilterStats st;
       const LineGraph out = drop_shallow_lines(g, c.all, c.points, c.clustering, 1.0, p, &st);
       EXPECT_EQ(st.checked_pieces, 1u);
-      // 10 of 70 vertices with sides: thin, dropped below 20 degrees; 10 of 20: below 30.
-      const bool dropped = away == 60 ? angle < 20.0 : angle < 30.0;
+      // 10 of 110 vertices with sides: thin, dropped below 10 degrees; 10 of 20: below 30.
+      const bool dropped = away == 100 ? angle < 10.0 : angle < 30.0;
       EXPECT_EQ(st.dropped_pieces, dropped ? 1u : 0u);
       EXPECT_EQ(out.vertex_count(), dropped ? 0u : g.vertex_count());
     }
