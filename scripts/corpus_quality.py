@@ -5,6 +5,7 @@ would run it. Prints markdown; writes one picture per part (clean uniform cloud,
 the ground truth) into IMAGES.
 
     corpus_quality.py SHARPLINES CORPUS_DIR IMAGES_DIR [--parts a,b] [--noise 0,0.3] [--sampling uniform]
+                      [--detect-args "--sharp-angle 20"]
 
 Median: the median distance, in s, from the predicted sharp lines (sampled every s/4; 2000
 samples at most, evenly spread) to the
@@ -13,6 +14,7 @@ exact point-to-segment distance. The evaluator gives means (chamfer) only.
 """
 import json
 import os
+import shlex
 import subprocess
 import sys
 import tempfile
@@ -155,8 +157,10 @@ def print_pictures(parts):
 
 def parse_args(argv, defaults, positional, usage):
     """`--name value` options over `defaults` (a dict), and exactly `positional` other
-    arguments; exits with `usage` otherwise. Returns (options, positional arguments)."""
-    args, opts = argv[1:], dict(defaults)
+    arguments; exits with `usage` otherwise. Returns (options, positional arguments). Every
+    table script also takes --detect-args "ARGS": options added to each detect run (to measure
+    a parameter without a build of its own); detect_args(opts) splits them."""
+    args, opts = argv[1:], {"--detect-args": "", **defaults}
     for k in list(opts):
         if k in args:
             i = args.index(k)
@@ -165,6 +169,11 @@ def parse_args(argv, defaults, positional, usage):
     if len(args) != positional:
         sys.exit(usage)
     return opts, args
+
+
+def detect_args(opts):
+    """The --detect-args of parse_args, as a list of command-line words."""
+    return shlex.split(opts["--detect-args"])
 
 
 def corpus_parts(corpus, wanted=None):
@@ -197,7 +206,7 @@ def main(argv):
                     run([exe, "sample", mesh, "-o", cloud, "--gt", gt, "--points", p["points"], "--noise", noise,
                          "--sampling", sampling, "--seed", "1"])
                     t0 = time.monotonic()
-                    run([exe, "detect", cloud, "-o", lines, "--report", rep, "--quiet"])
+                    run([exe, "detect", cloud, "-o", lines, "--report", rep, "--quiet"] + detect_args(opts))
                     seconds = time.monotonic() - t0
                     e = json.loads(run([exe, "eval", lines, gt, "--which", "sharp", "--json"]))
                     with open(rep) as f:

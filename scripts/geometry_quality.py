@@ -3,7 +3,7 @@
 detected, and each predicted vertex's side normals (the OBJ's `# sides` lines) and each curve's
 dihedral angle and convexity (`# faces` lines) compared with the mesh the cloud was sampled from.
 
-    geometry_quality.py SHARPLINES CORPUS_DIR [--parts a,b] [--noise 0,0.3] [--sampling uniform]
+    geometry_quality.py SHARPLINES CORPUS_DIR [--parts a,b] [--noise 0,0.3] [--sampling uniform] [--detect-args "..."]
 
 Truth: the mesh (STL), its triangles wound consistently over each shell and turned outward
 (each shell turned over whole when its signed volume is negative), sampled densely (20 points per s^2 of area) with each sample's triangle normal.
@@ -159,7 +159,7 @@ def main(argv):
                 cq.run([exe, "sample", mesh, "-o", cloud, "--gt", gt, "--points", p["points"], "--noise", noise,
                         "--sampling", opts["--sampling"], "--seed", "1"])
                 s = cq.gt_spacing(gt)
-                cq.run([exe, "detect", cloud, "-o", lines, "--quiet"])
+                cq.run([exe, "detect", cloud, "-o", lines, "--quiet"] + cq.detect_args(opts))
                 area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum()
                 pts, nrm, _ = oriented_samples(tri, int(min(4e6, 20 * area / (s * s))), rng)
                 tree = cKDTree(pts)

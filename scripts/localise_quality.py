@@ -4,7 +4,7 @@ with and without the localisation stage (--no-localise), and scored: F1 at T = 2
 chamfer and median line-to-edge distance (in s, as scripts/corpus_quality.py measures them),
 the topology of the lines (report "lines") and the localisation's time and unfitted vertices.
 
-    localise_quality.py SHARPLINES CORPUS_DIR [--parts a,b] [--noise 0,0.3] [--sampling uniform]
+    localise_quality.py SHARPLINES CORPUS_DIR [--parts a,b] [--noise 0,0.3] [--sampling uniform] [--detect-args "..."]
 """
 import json
 import os
@@ -32,7 +32,7 @@ def main(argv):
                             "--sampling", sampling, "--seed", "1"])
                     s = cq.gt_spacing(gt)
                     for on in (False, True):
-                        cq.run([exe, "detect", cloud, "-o", lines, "--report", rep, "--quiet"] +
+                        cq.run([exe, "detect", cloud, "-o", lines, "--report", rep, "--quiet"] + cq.detect_args(opts) +
                                ([] if on else ["--no-localise"]))
                         e2 = json.loads(cq.run([exe, "eval", lines, gt, "--which", "sharp", "--json"]))
                         e1 = json.loads(cq.run([exe, "eval", lines, gt, "--which", "sharp", "--json", "--tol", str(s)]))

@@ -3,7 +3,7 @@
 (`sharplines sample --scan`, Embree), detected with default parameters and scored as a user
 would, with the command line. Prints markdown.
 
-    scan_quality.py SHARPLINES CORPUS_DIR [--parts a,b] [--variants clean,noisy,misregistered]
+    scan_quality.py SHARPLINES CORPUS_DIR [--parts a,b] [--variants clean,noisy,misregistered] [--detect-args "..."]
 
 Variants (views: 3 to 6, by part, seeded positions; about 65k points):
 
@@ -28,8 +28,8 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from corpus_quality import (corpus_parts, fmt, gt_spacing, parse_args, read_obj_lines, run,  # noqa: E402
-                            sample_segments)
+from corpus_quality import (corpus_parts, detect_args, fmt, gt_spacing, manifest, parse_args, read_obj_lines,  # noqa: E402
+                            run, sample_segments)
 
 VARIANTS = {
     "clean": ["--range-noise", "0.1"],
@@ -75,7 +75,9 @@ def main(argv):
     means = {}
     with tempfile.TemporaryDirectory() as tmp:
         cloud, gt, lines, rep, dense = (os.path.join(tmp, n) for n in ("c.ply", "gt.obj", "l.obj", "r.json", "d.ply"))
-        for index, p in enumerate(parts):
+        order = [q["name"] for q in manifest()]  # views by the part's place in the manifest, not in --parts
+        for p in parts:
+            index = order.index(p["name"])
             mesh = os.path.join(corpus, p["name"] + ".stl")
             run([exe, "sample", mesh, "-o", dense, "--points", "1000000", "--seed", "9"])
             tree = cKDTree(read_ply_xyz(dense))
@@ -84,7 +86,7 @@ def main(argv):
                 out = run([exe, "sample", mesh, "-o", cloud, "--gt", gt, "--scan", views, "--points", "65000",
                            "--seed", "1", *VARIANTS[variant]])
                 points = int(out.split(" points, s ")[0].split()[-1])
-                run([exe, "detect", cloud, "-o", lines, "--report", rep, "--quiet"])
+                run([exe, "detect", cloud, "-o", lines, "--report", rep, "--quiet"] + detect_args(opts))
                 s = gt_spacing(gt)
                 scores = {w: json.loads(run([exe, "eval", lines, gt, "--which", w, "--json"])) for w in ("all", "sharp", "border")}
                 with open(rep) as f:
