@@ -3,7 +3,6 @@
 #include "sharplines/error.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -41,20 +40,18 @@ void add_force_option(CLI::App* cmd, bool& force) {
 void check_memory_or_force(const std::string& file, std::uint64_t points, const Params& params,
                            const RunShape& shape, bool force) {
   const MemoryRoom room = memory_room();
-  const std::optional<std::uint64_t>& available = room.available;
-  const std::uint64_t held = room.held;
   RunShape with_file = shape;
   std::error_code ec;
   const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
   if (!ec) with_file.file_bytes = bytes;
   try {
-    check_memory(file, points, params, with_file, available, held);
+    check_memory(file, points, params, with_file, room.available, room.held);
   } catch (const InputError& e) {
     if (!force) throw;
     std::string what = e.what();
     what = what.substr(0, what.find("; --force"));
     std::cerr << "sharplines: warning: " << what << "; running anyway (--force)\n";
-    cap_address_space(*available, params.threads);
+    cap_address_space(*room.available, params.threads);
   }
 }
 

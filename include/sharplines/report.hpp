@@ -71,7 +71,7 @@ struct Report {
 
   struct Localise {            // localise.hpp, run inside the G_smooth stage after the smoothing
     std::size_t moved = 0, junctions = 0, quadrics = 0, unfitted = 0;
-    double seconds = 0;
+    double seconds = 0;        // with the curves' description (curve_geometry.hpp) it feeds
   } localise;
 
   struct Lines {

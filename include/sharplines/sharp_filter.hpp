@@ -8,8 +8,8 @@
 // and drops each piece of line (a chain between vertices of degree other than 2, or a closed
 // loop) whose median side angle, over its interior vertices with two sides (its two ends when
 // it is a single edge), is below params.sharp.angle_deg. A closed piece none of whose
-// vertices has two sides is kept; one with two sides at fewer than a tenth of its own
-// vertices (thin evidence: along a scan's border, a thin wall, a line beside a crease) is
+// vertices has two sides is kept; a piece not kept open with two sides at fewer than a
+// tenth of its own vertices (thin evidence: along a scan's border, a thin wall, a line beside a crease) is
 // dropped only when that median is below a third of the angle (10 degrees at the default
 // 30; docs/REAL_PARTS.md, "Sharpness check, thin evidence": clean scans 0.786 -> 0.799, corpus
 // at 0.3 s 0.701 -> 0.704, the other means unchanged). An open piece (kept open by step 6)

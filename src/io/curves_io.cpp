@@ -260,15 +260,15 @@ Curves read_curves_ply(std::string_view data, const std::string& file) {
   const int v = h.find_element("vertex");
   if (v < 0) throw InputError(file, "PLY has no vertex element");
   const PlyElement& ve = h.elements[static_cast<std::size_t>(v)];
-  std::vector<int> xyz = {ve.find_scalar("x"), ve.find_scalar("y"), ve.find_scalar("z")};
-  if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0) throw InputError(file, "PLY vertex element lacks x, y or z");
+  std::vector<int> columns = {ve.find_scalar("x"), ve.find_scalar("y"), ve.find_scalar("z")};
+  if (columns[0] < 0 || columns[1] < 0 || columns[2] < 0) throw InputError(file, "PLY vertex element lacks x, y or z");
   bool normals = true;  // the side normals, when all six are there
   for (const char* name : {"na_x", "na_y", "na_z", "nb_x", "nb_y", "nb_z"}) {
-    xyz.push_back(ve.find_scalar(name));
-    normals = normals && xyz.back() >= 0;
+    columns.push_back(ve.find_scalar(name));
+    normals = normals && columns.back() >= 0;
   }
-  if (!normals) xyz.resize(3);
-  const PlyTable vt = read_ply_element(h, data, static_cast<std::size_t>(v), xyz,
+  if (!normals) columns.resize(3);
+  const PlyTable vt = read_ply_element(h, data, static_cast<std::size_t>(v), columns,
                                        std::numeric_limits<std::uint32_t>::max(), file, "vertices");
   out.positions.resize(static_cast<std::size_t>(vt.rows));
   if (normals) out.side_normal_a.resize(out.positions.size()), out.side_normal_b.resize(out.positions.size());

@@ -57,6 +57,37 @@ Forest spanning_forest(std::vector<Relation> relations, std::uint32_t count) {
   return out;
 }
 
+// The lines' own evidence on how their sides are oriented, each relation once, as
+// relate(v, i, w, j, weight) between side i of vertex v and side j of w, weight > 0 alike,
+// < 0 opposite: at a vertex, two of its faces, oriented alike when each normal points away
+// from the other face's points or each towards them (n_a . d_b and n_b . d_a of one sign;
+// |weight| the smaller, the sine of the angle between the faces); between neighbouring
+// vertices, and between the neighbours of a vertex without sides (an unfitted junction, or
+// the curves meeting there would not be related), one face's normals (weight n . n').
+template <class Relate>
+void line_relations(const ClusterGraph& g, const std::vector<VertexSides>& sides, Relate&& relate) {
+  const auto along = [&](std::uint32_t v, std::uint32_t w) {
+    for (std::uint32_t i = 0; i < sides[v].count; ++i)
+      for (std::uint32_t j = 0; j < sides[w].count; ++j)
+        if (sides[v].side[i].cluster == sides[w].side[j].cluster)
+          relate(v, i, w, j, sides[v].side[i].normal.dot(sides[w].side[j].normal));
+  };
+  for (std::uint32_t v = 0; v < g.vertex_count(); ++v) {
+    const VertexSides& s = sides[v];
+    for (std::uint32_t i = 0; i < s.count; ++i)
+      for (std::uint32_t j = i + 1; j < s.count; ++j) {
+        const double p = s.side[i].normal.dot(s.side[j].inward), q = s.side[j].normal.dot(s.side[i].inward);
+        relate(v, i, v, j, (p * q < 0 ? -1.0 : 1.0) * std::min(std::abs(p), std::abs(q)));
+      }
+    for (std::uint32_t w : g.neighbours[v])
+      if (v < w) along(v, w);
+    if (s.count == 0)
+      for (std::uint32_t a : g.neighbours[v])
+        for (std::uint32_t b : g.neighbours[v])
+          if (a < b) along(a, b);
+  }
+}
+
 }  // namespace
 
 void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<VertexSides>& sides) {
@@ -69,12 +100,14 @@ void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<Ve
     throw std::invalid_argument("describe_curves: the curves do not come from this graph");
 
   // Nodes: (vertex, side), numbered vertex by vertex.
-  std::vector<std::uint32_t> first(nv + 1, 0);
-  for (std::uint32_t v = 0; v < nv; ++v) first[v + 1] = first[v] + sides[v].count;
+  std::vector<std::uint32_t> first(nv + 1, 0), node_vertex;
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    first[v + 1] = first[v] + sides[v].count;
+    node_vertex.insert(node_vertex.end(), sides[v].count, v);
+  }
   const std::uint32_t nodes = first[nv];
   const auto side_of = [&](std::uint32_t node) -> const VertexSide& {
-    const auto v = static_cast<std::uint32_t>(std::upper_bound(first.begin(), first.end(), node) - first.begin() - 1);
-    return sides[v].side[node - first[v]];
+    return sides[node_vertex[node]].side[node - first[node_vertex[node]]];
   };
 
   // Super nodes: the sides of one group (a connected part of the cloud, oriented outward by
@@ -102,35 +135,11 @@ void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<Ve
   // Every relation between sides is a vote between their super nodes: + alike, - opposite,
   // by its weight. Summed, a wrong relation here and there (a poor fit) is outvoted.
   std::map<std::pair<std::uint32_t, std::uint32_t>, double> votes;
-  const auto relate = [&](double weight, std::uint32_t a, std::uint32_t b, bool flip) {
-    if (weight < min_weight || super[a] == super[b]) return;
-    votes[std::minmax(super[a], super[b])] += weight * (flip ? -1.0 : 1.0) * within[a] * within[b];
-  };
-  // Vertices near each other: each face's normals nearly agree when oriented alike.
-  const auto relate_along = [&](std::uint32_t v, std::uint32_t w) {
-    for (std::uint32_t i = 0; i < sides[v].count; ++i)
-      for (std::uint32_t j = 0; j < sides[w].count; ++j) {
-        if (sides[v].side[i].cluster != sides[w].side[j].cluster) continue;
-        const double c = sides[v].side[i].normal.dot(sides[w].side[j].normal);
-        relate(std::abs(c), first[v] + i, first[w] + j, c < 0);
-      }
-  };
-  for (std::uint32_t v = 0; v < nv; ++v) {
-    const VertexSides& s = sides[v];
-    for (std::uint32_t i = 0; i < s.count; ++i)
-      for (std::uint32_t j = i + 1; j < s.count; ++j) {
-        const double p = s.side[i].normal.dot(s.side[j].inward), q = s.side[j].normal.dot(s.side[i].inward);
-        relate(std::min(std::abs(p), std::abs(q)), first[v] + i, first[v] + j, p * q < 0);
-      }
-    for (std::uint32_t w : g.neighbours[v])
-      if (v < w) relate_along(v, w);
-    // Across a vertex without sides (a junction or a vertex the localisation could not
-    // fit): its neighbours are each other's, or the curves meeting there would not be related.
-    if (s.count == 0)
-      for (std::uint32_t a : g.neighbours[v])
-        for (std::uint32_t b : g.neighbours[v])
-          if (a < b) relate_along(a, b);
-  }
+  line_relations(g, sides, [&](std::uint32_t v, std::uint32_t i, std::uint32_t w, std::uint32_t j, double weight) {
+    const std::uint32_t a = first[v] + i, b = first[w] + j;
+    if (std::abs(weight) < min_weight || super[a] == super[b]) return;
+    votes[std::minmax(super[a], super[b])] += weight * within[a] * within[b];
+  });
   // The maximum spanning forest of the super nodes by |vote|, then each tree turned outward.
   std::vector<Relation> relations;
   for (const auto& [key, vote] : votes)
@@ -142,10 +151,7 @@ void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<Ve
   for (std::uint32_t m = 0; m < nodes; ++m)
     if (group_node[super[m]]) anchored[forest.root[super[m]]] += forest.flip[super[m]] ? -1.0 : 1.0;
   std::vector<double> sign(nodes, 0.0);
-  const auto position_of_node = [&](std::uint32_t node) {
-    const auto v = static_cast<std::uint32_t>(std::upper_bound(first.begin(), first.end(), node) - first.begin() - 1);
-    return g.position[v];
-  };
+  const auto position_of_node = [&](std::uint32_t node) { return g.position[node_vertex[node]]; };
   for (std::uint32_t root = 0; root < supers; ++root) {
     const std::vector<std::uint32_t>& members = tree_nodes[root];
     if (members.empty()) continue;
@@ -284,37 +290,22 @@ void orient_sides(std::vector<VertexSides>& sides, const ClusterGraph& lines, co
         const std::uint64_t key = (std::uint64_t{std::min(piece[a], piece[b])} << 32) | std::max(piece[a], piece[b]);
         edge_votes.emplace_back(key, oriented(a).dot(oriented(b)));
       }
-  // The lines vote too, between the pieces their sides stand on: at a vertex, its two faces
-  // by the relation of their fitted normals and inward directions; along a line, one face's
-  // normals at neighbouring vertices. A crease of a hundred vertices is a strong vote between
-  // its two faces, where the cloud's own edges across it, between normals 90 degrees apart,
-  // say little (measured: CrankArm 0.86 of the side normals outward with the cloud's votes
+  // The lines vote too (line_relations), between the pieces their sides stand on. A crease
+  // of a hundred vertices is a strong vote between its two faces, where the cloud's own edges
+  // across it, between normals 90 degrees apart, say little (measured: CrankArm 0.86 of the side normals outward with the cloud's votes
   // alone, propeller at 0.3 s 0.64).
   const auto side_sign = [&](const VertexSide& side) {  // its normal against its point's
     if (side.point >= n) return 0.0;
     const double c = side.normal.dot(oriented(side.point).cast<double>());
     return c > 0.5 ? 1.0 : c < -0.5 ? -1.0 : 0.0;
   };
-  const auto vote = [&](const VertexSide& x, const VertexSide& y, double weight) {  // weight < 0: opposite
+  line_relations(lines, sides, [&](std::uint32_t v, std::uint32_t i, std::uint32_t w, std::uint32_t j, double weight) {
+    const VertexSide &x = sides[v].side[i], &y = sides[w].side[j];
     const double sx = side_sign(x), sy = side_sign(y);
     if (sx == 0.0 || sy == 0.0 || std::abs(weight) < min_weight || piece[x.point] == piece[y.point]) return;
     const std::uint32_t a = piece[x.point], b = piece[y.point];
     edge_votes.emplace_back((std::uint64_t{std::min(a, b)} << 32) | std::max(a, b), static_cast<float>(weight * sx * sy));
-  };
-  for (std::uint32_t v = 0; v < lines.vertex_count() && v < sides.size(); ++v) {
-    const VertexSides& s = sides[v];
-    for (std::uint32_t i = 0; i < s.count; ++i)
-      for (std::uint32_t j = i + 1; j < s.count; ++j) {
-        const double p = s.side[i].normal.dot(s.side[j].inward), q = s.side[j].normal.dot(s.side[i].inward);
-        vote(s.side[i], s.side[j], (p * q < 0 ? -1.0 : 1.0) * std::min(std::abs(p), std::abs(q)));
-      }
-    for (std::uint32_t w : lines.neighbours[v])
-      if (v < w && w < sides.size())
-        for (std::uint32_t i = 0; i < s.count; ++i)
-          for (std::uint32_t j = 0; j < sides[w].count; ++j)
-            if (s.side[i].cluster == sides[w].side[j].cluster)
-              vote(s.side[i], sides[w].side[j], s.side[i].normal.dot(sides[w].side[j].normal));
-  }
+  });
   std::sort(edge_votes.begin(), edge_votes.end());
   std::vector<Relation> relations;
   for (std::size_t i = 0; i < edge_votes.size();) {

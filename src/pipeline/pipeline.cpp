@@ -7,10 +7,10 @@
 #include "sharplines/border_lines.hpp"
 #include "sharplines/close.hpp"
 #include "sharplines/cluster_graph.hpp"
+#include "sharplines/curve_geometry.hpp"
 #include "sharplines/curves.hpp"
 #include "sharplines/extend.hpp"
 #include "sharplines/join_border.hpp"
-#include "sharplines/curve_geometry.hpp"
 #include "sharplines/localise.hpp"
 #include "sharplines/measure.hpp"
 #include "sharplines/mst.hpp"
@@ -47,7 +47,7 @@ auto timed(double& seconds, F&& make) {
   return made;
 }
 
-// Counts of the final line graph for the report: degree classes and independent cycles.
+// Each curve as the report lists it (Report::curves).
 std::vector<Report::CurveEntry> curve_entries(const Curves& curves) {
   std::vector<Report::CurveEntry> out;
   const bool normals = !curves.side_normal_a.empty();
@@ -68,6 +68,7 @@ std::vector<Report::CurveEntry> curve_entries(const Curves& curves) {
   return out;
 }
 
+// Counts of the final line graph for the report: degree classes and independent cycles.
 Report::Lines count_lines(const ClusterGraph& g, const Curves& curves, const Vec3& origin) {
   Report::Lines out;
   detail::DisjointSets sets(g.vertex_count());
