@@ -83,13 +83,15 @@ def orient_outward(tri):
     return out
 
 
-def oriented_samples(tri, count, rng):
-    """Points on the triangles, area-weighted, with their outward unit normals."""
+def oriented_samples(tri, s, rng):
+    """Points on the triangles, area-weighted, 20 per s^2 (4M at most), with their outward unit
+    normals."""
     tri = orient_outward(tri)
     cross = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
     area = 0.5 * np.linalg.norm(cross, axis=1)
     keep = area > 0
     tri, cross, area = tri[keep], cross[keep], area[keep]
+    count = int(min(4e6, 20 * area.sum() / (s * s)))
     normal = cross / np.linalg.norm(cross, axis=1)[:, None]
     pick = rng.choice(len(tri), size=count, p=area / area.sum())
     u, v = rng.random(count), rng.random(count)
@@ -97,7 +99,7 @@ def oriented_samples(tri, count, rng):
     u[flip], v[flip] = 1 - u[flip], 1 - v[flip]
     t = tri[pick]
     points = t[:, 0] + u[:, None] * (t[:, 1] - t[:, 0]) + v[:, None] * (t[:, 2] - t[:, 0])
-    return points, normal[pick], area.sum()
+    return points, normal[pick]
 
 
 def read_obj_geometry(path):
@@ -155,14 +157,16 @@ def main(argv):
         for p in parts:
             mesh = os.path.join(corpus, p["name"] + ".stl")
             tri = read_stl(mesh)
+            dense = {}  # by s (the same at every noise level: the clean cloud's): samples and their tree
             for noise in opts["--noise"].split(","):
                 cq.run([exe, "sample", mesh, "-o", cloud, "--gt", gt, "--points", p["points"], "--noise", noise,
                         "--sampling", opts["--sampling"], "--seed", "1"])
                 s = cq.gt_spacing(gt)
                 cq.run([exe, "detect", cloud, "-o", lines, "--quiet"] + cq.detect_args(opts))
-                area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum()
-                pts, nrm, _ = oriented_samples(tri, int(min(4e6, 20 * area / (s * s))), rng)
-                tree = cKDTree(pts)
+                if s not in dense:
+                    pts, nrm = oriented_samples(tri, s, rng)
+                    dense[s] = pts, nrm, cKDTree(pts)
+                pts, nrm, tree = dense[s]
                 V, N, curves = read_obj_geometry(lines)
                 outward, errors, scored = [], [], {}
                 for i in np.flatnonzero(np.abs(N).sum(axis=1) > 0):
