@@ -110,8 +110,9 @@ void run_sample(const SampleArgs& a) {
   if (scanning) {
     const auto mixed = std::count(scanned.mixed.begin(), scanned.mixed.end(), std::uint8_t{1});
     std::printf("scan: %zu views, %.4g mrad between rays, %td mixed pixels; %.1f%% of the area seen "
-                "(unseen creases: ambiguous in the ground truth)\n",
-                scanned.positions.size(), 1000.0 * scanned.angular_step, mixed, 100.0 * scanned.seen_area / s.area);
+                "(unseen creases: ambiguous in the ground truth); border inside faces (shadows, silhouettes) %.4f\n",
+                scanned.positions.size(), 1000.0 * scanned.angular_step, mixed, 100.0 * scanned.seen_area / s.area,
+                scanned.shadow_border_length);
   }
   std::printf("%zu points, s %.6g (mean nearest-neighbour distance, clean), ground truth sharp %.4f (%td curves), "
               "border %.4f (%td curves), ambiguous %.4f (%td curves)\n",

@@ -13,7 +13,8 @@ Variants (views: 3 to 6, by part, seeded positions; about 65k points):
 
 P / R / F1 with the border: sharp and border curves scored together against the ground truth
 restricted to what the views saw (scan.hpp: a crease seen on one side only is border, unseen
-ones are not scored); sharp: the sharp curves alone. off 1 s / off 2 s: the share of the
+ones are not scored; where the seen surface ends inside a face, at an occlusion shadow or a
+grazing silhouette, is border too, since 2026-12-24); sharp: the sharp curves alone. off 1 s / off 2 s: the share of the
 predicted line length farther than 1 s (2 s) from the mesh's surface, measured to a dense
 clean sample of it (1M points, about 0.25 s apart: distances are over-estimated by at most
 about 0.15 s). max off: the largest such distance, in s.

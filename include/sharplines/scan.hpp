@@ -20,7 +20,13 @@
 // is sharp where clean returns lie on both of its faces near it (within 4 s, on triangles
 // facing like each side), border where only one side was seen (the seen surface ends there),
 // and ambiguous (scored neither way) where neither was; the mesh's own open boundary is border
-// where seen. Borders of occlusion shadows inside a face are not in the ground truth.
+// where seen. So are the borders of the seen surface inside a face, where no mesh edge is: an
+// occlusion shadow's rim, a curved face's grazing silhouette, the end of a view's raster.
+// They are found on a dense sample of the mesh (about 6 per s^2), each sample seen when a
+// return's pixel covers it; a seen sample with an unseen one of the same face within 0.75 s
+// is on the border (placed halfway), and the border samples more than 4 s from the creases'
+// curves are chained (a minimum spanning forest) into border curves; the rim of a hole under
+// 4 s across is ambiguous (synth/shadow_borders.hpp).
 #pragma once
 
 #include "sharplines/mesh.hpp"
@@ -53,6 +59,7 @@ struct ScanResult {
   std::vector<std::uint8_t> mixed; // per point: 1 for a mixed pixel
   double angular_step = 0.0;       // radians between adjacent rays
   double seen_area = 0.0;          // area of the triangles hit at least once
+  double shadow_border_length = 0.0;  // ground-truth border inside faces (shadows, silhouettes)
 };
 
 // Throws InputError("", ...) for options out of range (views 1..64, points >= 10, distance > 1,

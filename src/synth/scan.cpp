@@ -14,6 +14,7 @@
 
 #include "core/point_tree.hpp"
 #include "synth/detail.hpp"
+#include "synth/shadow_borders.hpp"
 
 #include <embree3/rtcore.h>
 
@@ -493,6 +494,43 @@ ScanResult scan_mesh(const TriangleMesh& input, const ScanOptions& o) {
   const Restrictor restrictor(mesh, normal, clean, 4.0 * s);
   sample.ground_truth = restrictor.restrict(features.curves, 0.5 * s);
   sample.ground_truth.spacing = s;
+  // The seen surface's own borders inside faces (occlusion shadows, grazing silhouettes): the
+  // views' range images meshed, each raster quad's four corner triangles kept where no edge
+  // spans more than 8 pixel footprints (the depth jump the mixed pixels take for a
+  // silhouette). Not cut at creases: a triangle across one lies on both faces, both seen.
+  std::vector<synth_detail::SeenReturn> seen(clean.size());
+  for (std::size_t i = 0; i < clean.size(); ++i) seen[i] = {clean[i].p, clean[i].triangle};
+  std::vector<std::array<std::uint32_t, 3>> pixels;
+  {
+    std::uint32_t next = 0;  // clean's order: views, then pixels
+    for (std::size_t vi = 0; vi < views.size(); ++vi) {
+      const int n = views[vi].n;
+      const std::vector<Return>& raster = rasters[vi];
+      std::vector<std::uint32_t> index(raster.size(), kMiss);
+      for (std::size_t k = 0; k < raster.size(); ++k)
+        if (raster[k].triangle != kMiss) index[k] = next++;
+      const auto one_face = [&](std::uint32_t a, std::uint32_t b) {
+        const Return &ra = clean[a], &rb = clean[b];
+        return (ra.p - rb.p).norm() <= 8.0 * step * std::max(ra.t, rb.t);
+      };
+      for (int i = 0; i + 1 < n; ++i)
+        for (int j = 0; j + 1 < n; ++j) {
+          const auto at = [&](int di, int dj) {
+            return index[static_cast<std::size_t>(i + di) * static_cast<std::size_t>(n) + static_cast<std::size_t>(j + dj)];
+          };
+          const std::uint32_t q[4] = {at(0, 0), at(1, 0), at(1, 1), at(0, 1)};  // around the quad
+          for (int skip = 0; skip < 4; ++skip) {  // the triangle without corner `skip`
+            const std::uint32_t a = q[(skip + 1) % 4], b = q[(skip + 2) % 4], c = q[(skip + 3) % 4];
+            if (a == kMiss || b == kMiss || c == kMiss) continue;
+            if (one_face(a, b) && one_face(b, c) && one_face(a, c)) pixels.push_back({a, b, c});
+          }
+        }
+    }
+  }
+  const synth_detail::ShadowBorderCounts shadows =
+      synth_detail::add_shadow_borders(mesh, normal, seen, pixels, s, o.creases.sharp_angle, o.seed,
+                                       sample.ground_truth);
+  out.shadow_border_length = shadows.border_length;
   return out;
 }
 

@@ -82,6 +82,120 @@ TEST(Scan, CubeSeenFromThreeAboveHasItsBottomSquareAsBorder) {
     EXPECT_FALSE(p.z() < 1e-6 && std::min({p.x(), p.y(), 1 - p.x(), 1 - p.y()}) > 1e-3) << p.transpose();
 }
 
+// A box [-0.2, 0.2]^2 x [0, 0.4] standing on a plate of side 2 (z = 0), seen from one position
+// at 35 degrees elevation: the box hides a shadow on the plate, and the seen surface ends at
+// the shadow's outline: the convex hull of the box's corners projected from the eye onto the
+// plate (a convex box; its bottom corners project onto themselves), less the box's footprint.
+TEST(Scan, AnOcclusionShadowsOutlineIsBorderInTheGroundTruth) {
+  TriangleMesh m;
+  add_square(m, 1.0, 0.0);
+  const TriangleMesh unit = cube();
+  const auto base = static_cast<std::uint32_t>(m.positions.size());
+  for (const Vec3& p : unit.positions) m.positions.push_back(Vec3(0.4 * p.x() - 0.2, 0.4 * p.y() - 0.2, 0.4 * p.z()));
+  for (const auto& t : unit.triangles) m.triangles.push_back({base + t[0], base + t[1], base + t[2]});
+  const double elevation = 35.0 * std::numbers::pi / 180.0, range = 4.0;
+  const Vec3 eye(range * std::cos(elevation) * std::cos(0.3), range * std::cos(elevation) * std::sin(0.3),
+                 range * std::sin(elevation));
+  ScanOptions o;
+  o.points = 30000;
+  o.positions = {eye};
+  const sharplines::ScanResult r = sharplines::scan_mesh(m, o);
+  const sharplines::Curves& gt = r.sample.ground_truth;
+  const double s = r.sample.spacing;
+
+  // The shadow's outline on the plate (2D), and the distance to the box's footprint.
+  std::vector<Eigen::Vector2d> corners;
+  for (const Vec3& p : unit.positions) {
+    const Vec3 v(0.4 * p.x() - 0.2, 0.4 * p.y() - 0.2, 0.4 * p.z());
+    const Vec3 q = eye + (v - eye) * (eye.z() / (eye.z() - v.z()));
+    corners.emplace_back(q.x(), q.y());
+  }
+  std::sort(corners.begin(), corners.end(), [](const auto& a, const auto& b) { return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y(); });
+  std::vector<Eigen::Vector2d> hull;  // Andrew's monotone chain, counter-clockwise
+  const auto turn = [](const Eigen::Vector2d& o2, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a - o2).x() * (b - o2).y() - (a - o2).y() * (b - o2).x();
+  };
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t start = hull.size();
+    for (std::size_t k = 0; k < corners.size(); ++k) {
+      const Eigen::Vector2d& c = corners[pass == 0 ? k : corners.size() - 1 - k];
+      while (hull.size() >= start + 2 && turn(hull[hull.size() - 2], hull.back(), c) <= 0) hull.pop_back();
+      hull.push_back(c);
+    }
+    hull.pop_back();
+  }
+  const auto segment_distance = [](const Eigen::Vector2d& q, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const Eigen::Vector2d d = b - a;
+    const double t = std::clamp((q - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    return (q - a - t * d).norm();
+  };
+  const auto to_outline = [&](const Eigen::Vector2d& q) {
+    double best = INFINITY;
+    for (std::size_t k = 0; k < hull.size(); ++k) best = std::min(best, segment_distance(q, hull[k], hull[(k + 1) % hull.size()]));
+    return best;
+  };
+  const auto inside = [&](const Eigen::Vector2d& q) {
+    for (std::size_t k = 0; k < hull.size(); ++k)
+      if (turn(hull[k], hull[(k + 1) % hull.size()], q) < 0) return false;
+    return true;
+  };
+  const auto to_footprint = [](const Eigen::Vector2d& q) {
+    const Eigen::Vector2d out = (q.cwiseAbs() - Eigen::Vector2d(0.2, 0.2)).cwiseMax(0.0);
+    return out.norm();
+  };
+  const auto away = [&](const Vec3& p) {  // on the plate, off the box and off the plate's own rim
+    return std::abs(p.z()) < 1e-9 && to_footprint(p.head<2>()) > 5.0 * s &&
+           std::max(std::abs(p.x()), std::abs(p.y())) < 1.0 - 5.0 * s;
+  };
+
+  // Every border vertex on the plate away from the box lies on the outline, and the outline's
+  // length away from the box is there (the chained band of border samples runs longer than
+  // the line it follows: 1.10-1.14 over seeds 1-10).
+  double border_length = 0.0;
+  std::size_t vertices = 0;
+  for (const sharplines::Curve& c : gt.curves) {
+    if (c.kind != CurveKind::border) continue;
+    for (std::size_t k = 0; k < c.vertices.size(); ++k) {
+      const Vec3& p = gt.positions[c.vertices[k]];
+      if (!away(p)) continue;
+      ++vertices;
+      // Within a row of returns of it on the seen side: the seen surface ends at the last
+      // returns, as the cloud does. Rows come a pitch / cos(incidence) apart: at the shadow's
+      // far end 1.18 s / 0.49 = 2.4 s (range 4.7 against about 4 for the cloud's s, incidence
+      // 61 degrees), and the border sits within half the band (0.375 s) of where it ends.
+      EXPECT_LT(to_outline(p.head<2>()), 3.0 * s) << p.transpose();
+      if (inside(p.head<2>())) {
+        EXPECT_LT(to_outline(p.head<2>()), 0.5 * s) << "in the shadow: " << p.transpose();
+      }
+      if (k + 1 < c.vertices.size() && away(gt.positions[c.vertices[k + 1]]))
+        border_length += (gt.positions[c.vertices[k + 1]] - p).norm();
+    }
+  }
+  double outline_length = 0.0;
+  for (std::size_t k = 0; k < hull.size(); ++k) {
+    const Eigen::Vector2d a = hull[k], b = hull[(k + 1) % hull.size()];
+    const int steps = 1000;
+    for (int j = 0; j < steps; ++j) {
+      const Eigen::Vector2d p = a + (j + 0.5) / steps * (b - a);
+      if (away(Vec3(p.x(), p.y(), 0.0))) outline_length += (b - a).norm() / steps;
+    }
+  }
+  EXPECT_GT(vertices, 50u);
+  EXPECT_GT(outline_length, 0.5);  // the shadow is long enough to test
+  EXPECT_GT(border_length, 0.95 * outline_length);
+  EXPECT_LT(border_length, 1.3 * outline_length);
+  EXPECT_NEAR(r.shadow_border_length, border_length, 0.1 * outline_length);
+
+  // Nowhere else on the plate and nowhere on the seen faces of the box: its top is seen whole.
+  for (const sharplines::Curve& c : gt.curves)
+    for (const std::uint32_t v : c.vertices) {
+      const Vec3& p = gt.positions[v];
+      if (std::abs(p.z() - 0.4) < 1e-9) {
+        EXPECT_NEAR(std::max(std::abs(p.x()), std::abs(p.y())), 0.2, 1e-9) << p.transpose();
+      }
+    }
+}
+
 TEST(Scan, RangeNoiseRunsAlongTheRaysWithTheSigmaAsked) {
   TriangleMesh plate;
   add_square(plate, 0.5, 0.0);
