@@ -22,8 +22,9 @@
 // and ambiguous (scored neither way) where neither was; the mesh's own open boundary is border
 // where seen. So are the borders of the seen surface inside a face, where no mesh edge is: an
 // occlusion shadow's rim, a curved face's grazing silhouette, the end of a view's raster.
-// They are found on a dense sample of the mesh (about 6 per s^2), each sample seen when a
-// return's pixel covers it; a seen sample with an unseen one of the same face within 0.75 s
+// They are found on a dense sample of the mesh (about 6 per s^2), each sample seen when it
+// lies in a triangle of a view's raster meshed (adjacent returns within 8 pixel footprints of
+// each other: farther is a silhouette's depth jump); a seen sample with an unseen one of the same face within 0.75 s
 // is on the border (placed halfway), and the border samples more than 4 s from the creases'
 // curves are chained (a minimum spanning forest) into border curves; the rim of a hole under
 // 4 s across is ambiguous (synth/shadow_borders.hpp).

@@ -498,8 +498,8 @@ ScanResult scan_mesh(const TriangleMesh& input, const ScanOptions& o) {
   // views' range images meshed, each raster quad's four corner triangles kept where no edge
   // spans more than 8 pixel footprints (the depth jump the mixed pixels take for a
   // silhouette). Not cut at creases: a triangle across one lies on both faces, both seen.
-  std::vector<synth_detail::SeenReturn> seen(clean.size());
-  for (std::size_t i = 0; i < clean.size(); ++i) seen[i] = {clean[i].p, clean[i].triangle};
+  std::vector<Vec3> seen(clean.size());
+  for (std::size_t i = 0; i < clean.size(); ++i) seen[i] = clean[i].p;
   std::vector<std::array<std::uint32_t, 3>> pixels;
   {
     std::uint32_t next = 0;  // clean's order: views, then pixels

@@ -2,10 +2,12 @@
 //
 // Why a dense sample of the mesh rather than the triangles: CAD meshes have long slivers
 // (a cylinder is a fan of triangles the length of the part), so whether a triangle was hit
-// says nothing about where on it the views stopped. Why each return's pixel rather than a
-// fixed radius: a face seen at 70 degrees has returns three footprints apart across the rays,
-// one seen straight on one; a radius that closes the first leaves the second's borders
-// blurred by as much.
+// says nothing about where on it the views stopped. Why the views' rasters meshed rather than
+// a radius around each return: a face seen at 70 degrees has rows of returns three footprints
+// apart, one seen straight on one; a radius that closes the gaps of the first pushes the
+// border past the last returns by as much (on the corpus scans, up to a row's spacing beyond
+// the cloud, where no detector can put it), while the raster's triangles end at the last
+// returns, as the cloud does.
 #include "synth/shadow_borders.hpp"
 
 #include "core/point_tree.hpp"
@@ -82,7 +84,7 @@ struct UnionFind {
 }  // namespace
 
 ShadowBorderCounts add_shadow_borders(const TriangleMesh& mesh, std::span<const Vec3> normal,
-                                      std::span<const SeenReturn> returns,
+                                      std::span<const Vec3> returns,
                                       std::span<const std::array<std::uint32_t, 3>> pixels, double s,
                                       double crease_angle_deg, std::uint64_t seed, Curves& gt) {
   const double cone = std::cos(crease_angle_deg * std::numbers::pi / 180.0);
@@ -111,7 +113,7 @@ ShadowBorderCounts add_shadow_borders(const TriangleMesh& mesh, std::span<const 
   {
     std::vector<std::pair<std::uint32_t, double>> found;
     for (const auto& px : pixels) {
-      const Vec3 &a = returns[px[0]].p, &b = returns[px[1]].p, &c = returns[px[2]].p;
+      const Vec3 &a = returns[px[0]], &b = returns[px[1]], &c = returns[px[2]];
       const Vec3 centre = (a + b + c) / 3.0;
       const double r2 = std::max({(a - centre).squaredNorm(), (b - centre).squaredNorm(), (c - centre).squaredNorm()});
       const Vec3 ab = b - a, ac = c - a, n = ab.cross(ac);
