@@ -46,10 +46,11 @@ std::vector<std::uint32_t> local_delaunay_ring(const Eigen::Vector3f& p, std::sp
 // Uncertainty of float coordinates: a few half-ulps of the largest coordinate magnitude.
 double position_tolerance(std::span<const Eigen::Vector3f> points);
 
-// Step 1.3 for every point (the plain, non-fused form; run_step1 does the same per point).
+// Step 1.3 for every point (the plain, non-fused form; run_step1 does the same per point):
+// each point's neighbours on its own sheet (keep_own_sheet, sheets.hpp), then its ring.
 //
 // Inputs:  points  N points
-//          knn     their k nearest neighbours (k_nearest_neighbours)
+//          knn     their k nearest neighbours (k_nearest_neighbours), by increasing distance
 // Output:  N rings, each sorted by point index
 Adjacency delaunay_rings(std::span<const Eigen::Vector3f> points, const Adjacency& knn);
 

@@ -1,6 +1,7 @@
 #include "sharplines/ring.hpp"
 
 #include "sharplines/normals.hpp"
+#include "sharplines/sheets.hpp"
 
 #include "pipeline/ring_scratch.hpp"
 
@@ -214,14 +215,17 @@ Adjacency delaunay_rings(std::span<const Eigen::Vector3f> points, const Adjacenc
 #pragma omp parallel
   {
     RingScratch scratch;
+    SheetScratch sheets;
     std::vector<Eigen::Vector3f> nb;
-    std::vector<std::uint32_t> ring;
+    std::vector<std::uint32_t> ids, ring;
 #pragma omp for schedule(dynamic, 256)
     for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
-      const auto ids = knn[i];
+      const auto row = knn[i];
       nb.clear();
+      ids.assign(row.begin(), row.end());
       for (std::uint32_t j : ids) nb.push_back(points[j]);
-      local_delaunay_ring(points[i], nb, tolerance, ring, scratch);
+      const std::size_t kept = keep_own_sheet(points[i], nb, ids, sheets);  // as step 1
+      local_delaunay_ring(points[i], std::span(nb.data(), kept), tolerance, ring, scratch);
       auto& out = rings[i];
       for (std::uint32_t j : ring) out.push_back(ids[j]);
       std::sort(out.begin(), out.end());

@@ -6,6 +6,7 @@
 #include "sharplines/pipeline.hpp"
 #include "sharplines/ring.hpp"
 #include "sharplines/segmentation.hpp"
+#include "sharplines/sheets.hpp"
 
 #include "pipeline/cell_neighbours.hpp"
 #include "pipeline/parallel_error.hpp"
@@ -206,6 +207,7 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, const P
     std::vector<Eigen::Vector3f> nb_pos;
     RingScratch scratch;
     detail::CellNeighbours::Scratch cells;
+    SheetScratch sheets;
   };
   std::vector<Buffers> buffers(static_cast<std::size_t>(omp_get_max_threads()));
   for (Buffers& b : buffers) {
@@ -235,9 +237,11 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, const P
       for (std::size_t u = lo; u < hi; ++u) {
         const bool timed = (u & 7) == 0;
         const Clock::time_point t0 = timed ? Clock::now() : Clock::time_point{};
-        const int found = search->query(static_cast<std::uint32_t>(u), nb.data(), d2.data(), buf.cells);
-        for (int j = 0; j < found; ++j) nb_pos[static_cast<std::size_t>(j)] = m.view[nb[static_cast<std::size_t>(j)]];
-        const std::span<const Eigen::Vector3f> neighbours(nb_pos.data(), static_cast<std::size_t>(found));
+        const int queried = search->query(static_cast<std::uint32_t>(u), nb.data(), d2.data(), buf.cells);
+        for (int j = 0; j < queried; ++j) nb_pos[static_cast<std::size_t>(j)] = m.view[nb[static_cast<std::size_t>(j)]];
+        const std::size_t found = keep_own_sheet(m.view[u], std::span(nb_pos.data(), static_cast<std::size_t>(queried)),
+                                                 std::span(nb.data(), static_cast<std::size_t>(queried)), buf.sheets);
+        const std::span<const Eigen::Vector3f> neighbours(nb_pos.data(), found);
         const Clock::time_point t1 = timed ? Clock::now() : Clock::time_point{};
         local_delaunay_ring(m.view[u], neighbours, tolerance, ring, scratch);
         const Clock::time_point t2 = timed ? Clock::now() : Clock::time_point{};
