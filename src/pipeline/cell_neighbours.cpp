@@ -5,6 +5,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace sharplines::detail {
 
 namespace {
@@ -134,30 +138,50 @@ int CellNeighbours::select(std::uint32_t i, int want, float bound2, std::uint32_
                            Scratch& s) const {
   const Eigen::Vector3f& q = p_[i];
   const std::size_t m = s.index.size();
-  s.d2.resize(m);
   s.top.resize(static_cast<std::size_t>(want));
-  for (std::size_t t = 0; t < m; ++t) {  // as nanoflann's L2_Simple_Adaptor, vectorised
-    const float dx = q.x() - s.x[t], dy = q.y() - s.y[t], dz = q.z() - s.z[t];
-    float d2 = 0.0f;
-    d2 += dx * dx;
-    d2 += dy * dy;
-    d2 += dz * dz;
-    s.d2[t] = d2;
-  }
   // The k smallest (d2, index) pairs as one 64-bit key each: the bits of a non-negative
   // float order as its value, so (d2, index) order is integer order (TieBreakingResultSet's).
   std::uint64_t* top = s.top.data();
   int count = 0;
-  // Keys above (bound2, any index) never enter: most candidates. They are dropped first
-  // without a branch (whether one passes is a coin toss the predictor loses), keeping the
-  // order of the others, so the insertion below sees the same keys in the same order.
+  // Keys above (bound2, any index) never enter: most candidates (about 26 of 170 pass on
+  // the 1M cube). They are dropped first, keeping the order of the others, so the insertion
+  // below sees the same keys in the same order. The distances are summed as nanoflann's
+  // L2_Simple_Adaptor does (query minus point, in float, x then y then z: 0 + dx^2 is dx^2).
   const std::uint32_t bound_bits = std::bit_cast<std::uint32_t>(bound2);
   s.near.resize(m);
   std::uint64_t* near = s.near.data();
   std::size_t near_count = 0;
-  for (std::size_t t = 0; t < m; ++t) {
-    near[near_count] = std::uint64_t{std::bit_cast<std::uint32_t>(s.d2[t])} << 32 | s.index[t];
-    near_count += (std::bit_cast<std::uint32_t>(s.d2[t]) <= bound_bits) & (s.index[t] != i);
+  const auto keep = [&](std::size_t t, float d2) {  // no branch: whether one passes is a coin toss
+    near[near_count] = std::uint64_t{std::bit_cast<std::uint32_t>(d2)} << 32 | s.index[t];
+    near_count += (std::bit_cast<std::uint32_t>(d2) <= bound_bits) & (s.index[t] != i);
+  };
+  std::size_t c = 0;
+#if defined(__SSE2__)
+  // Four candidates at a time, and a group with none within the bound (float <= is bit <=
+  // here: d2 >= +0 and bound2 >= +0, neither NaN) is skipped whole: they come cell by cell,
+  // so the near ones bunch. 200k cube: select 825M -> 678M instructions (callgrind).
+  {
+    const __m128 qx = _mm_set1_ps(q.x()), qy = _mm_set1_ps(q.y()), qz = _mm_set1_ps(q.z());
+    const __m128 bound = _mm_set1_ps(bound2);
+    alignas(16) float d2[4];
+    for (; c + 4 <= m; c += 4) {
+      const __m128 dx = _mm_sub_ps(qx, _mm_loadu_ps(s.x.data() + c));
+      const __m128 dy = _mm_sub_ps(qy, _mm_loadu_ps(s.y.data() + c));
+      const __m128 dz = _mm_sub_ps(qz, _mm_loadu_ps(s.z.data() + c));
+      const __m128 sum = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+      if (_mm_movemask_ps(_mm_cmple_ps(sum, bound)) == 0) continue;
+      _mm_store_ps(d2, sum);
+      for (std::size_t l = 0; l < 4; ++l) keep(c + l, d2[l]);
+    }
+  }
+#endif
+  for (; c < m; ++c) {
+    const float dx = q.x() - s.x[c], dy = q.y() - s.y[c], dz = q.z() - s.z[c];
+    float d2 = 0.0f;
+    d2 += dx * dx;
+    d2 += dy * dy;
+    d2 += dz * dz;
+    keep(c, d2);
   }
   std::uint64_t worst = std::uint64_t{bound_bits} << 32 | 0xffffffffu;  // no index reaches 2^32 - 1
   for (std::size_t t = 0; t < near_count; ++t) {

@@ -32,7 +32,7 @@ class CellNeighbours {
   struct Scratch {
     std::uint64_t cell = ~std::uint64_t{0};
     double bound_lo[3] = {0, 0, 0}, bound_hi[3] = {0, 0, 0};  // the gathered cells' box
-    std::vector<float> x, y, z, d2;  // candidates' coordinates (apart: the distances vectorise)
+    std::vector<float> x, y, z;  // candidates' coordinates (apart: the distances vectorise)
     std::vector<std::uint32_t> index;
     std::vector<std::uint64_t> top;  // the k best so far, as (d2 bits, index) keys
     std::vector<std::uint64_t> near;  // the keys within the bound, in candidate order
