@@ -8,6 +8,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace sharplines {
 
 namespace {
@@ -33,10 +37,12 @@ void delaunay_ring_of_origin(std::span<const Eigen::Vector2d> q, double toleranc
   for (const Eigen::Vector2d& x : q) r2max = std::max(r2max, x.squaredNorm());
   const double dup = std::max(4.0 * tolerance, 1e-12 * std::sqrt(r2max));
 
-  // Images (the origin last), their tolerances and their positions in q.
-  s.w.clear();
-  s.tol.clear();
-  s.order.clear();
+  // Images (the origin last), their tolerances and their positions in q. Written at a
+  // running count into buffers sized once (no push_back's capacity test per image).
+  s.w.resize(q.size() + 1);
+  s.tol.resize(q.size() + 1);
+  s.order.resize(q.size());
+  std::uint32_t images = 0;
   for (std::uint32_t j = 0; j < q.size(); ++j) {
     const double r2 = q[j].squaredNorm();
     if (r2 <= dup * dup) {
@@ -44,15 +50,15 @@ void delaunay_ring_of_origin(std::span<const Eigen::Vector2d> q, double toleranc
       continue;
     }
     const Eigen::Vector2d w = q[j] / r2;
-    s.w.push_back(w);
-    s.tol.push_back(tolerance / r2 + 1e-12 * std::sqrt(w.squaredNorm()));
-    s.order.push_back(j);
+    s.w[images] = w;
+    s.tol[images] = tolerance / r2 + 1e-12 * std::sqrt(w.squaredNorm());
+    s.order[images] = j;
+    ++images;
   }
-  const std::uint32_t images = static_cast<std::uint32_t>(s.w.size());
   if (images == 0) return;
   const std::uint32_t origin = images;
-  s.w.emplace_back(0.0, 0.0);
-  s.tol.push_back(0.0);
+  s.w[origin] = Eigen::Vector2d(0.0, 0.0);
+  s.tol[origin] = 0.0;
   const std::uint32_t n = images + 1;
 
   // Strict convex hull (Andrew's monotone chain), near-collinear middle points dropped.
@@ -61,16 +67,50 @@ void delaunay_ring_of_origin(std::span<const Eigen::Vector2d> q, double toleranc
   // shifts of an insertion sort), then each run of equal x (rare) by (y, index).
   std::vector<std::uint32_t>& idx = s.sorted;
   std::vector<double>& xs = s.xs;
-  xs.resize(n);
+  // xs padded to an even count with +inf, below and equal to no image (all finite).
+  const std::uint32_t padded = (n + 1) & ~1u;
+  xs.resize(padded);
   for (std::uint32_t j = 0; j < n; ++j) xs[j] = s.w[j].x();
+  for (std::uint32_t j = n; j < padded; ++j) xs[j] = std::numeric_limits<double>::infinity();
   idx.resize(n);
+  bool ties = false;
   for (std::uint32_t j = 0; j < n; ++j) {
     const double x = xs[j];
-    std::uint32_t rank = 0;
-    for (std::uint32_t i = 0; i < n; ++i) rank += (xs[i] < x) | ((xs[i] == x) & (i < j));
+    // Those before j in (x, index) order: the ones below it by x, and of those equal to it
+    // (rare: then ties) the ones of lower index. Both counted over all i first, two at a
+    // time, without the index test (SSE2 has no 64-bit integer compare for it): with the
+    // buffers below written by index, 100k cube, this function 9.8k -> 8.5k instructions a
+    // point (callgrind), the ranks most of it.
+    std::uint32_t below = 0, equal = 0;
+#if defined(__SSE2__)
+    {
+      const __m128d xv = _mm_set1_pd(x);
+      __m128i lt = _mm_setzero_si128(), eq = _mm_setzero_si128();
+      for (std::uint32_t i = 0; i < padded; i += 2) {
+        const __m128d v = _mm_loadu_pd(xs.data() + i);
+        lt = _mm_sub_epi64(lt, _mm_castpd_si128(_mm_cmplt_pd(v, xv)));  // a true lane is -1
+        eq = _mm_sub_epi64(eq, _mm_castpd_si128(_mm_cmpeq_pd(v, xv)));
+      }
+      alignas(16) std::uint64_t l[2], e[2];
+      _mm_store_si128(reinterpret_cast<__m128i*>(l), lt);
+      _mm_store_si128(reinterpret_cast<__m128i*>(e), eq);
+      below = static_cast<std::uint32_t>(l[0] + l[1]);
+      equal = static_cast<std::uint32_t>(e[0] + e[1]);
+    }
+#else
+    for (std::uint32_t i = 0; i < n; ++i) {
+      below += xs[i] < x;
+      equal += xs[i] == x;
+    }
+#endif
+    std::uint32_t rank = below;
+    if (equal > 1) {  // j itself is one
+      ties = true;
+      for (std::uint32_t i = 0; i < j; ++i) rank += xs[i] == x;
+    }
     idx[rank] = j;
   }
-  for (std::uint32_t a = 0; a < n;) {
+  for (std::uint32_t a = 0; ties && a < n;) {
     std::uint32_t b = a + 1;
     while (b < n && xs[idx[b]] == xs[idx[a]]) ++b;
     if (b - a > 1)
