@@ -144,48 +144,59 @@ int CellNeighbours::select(std::uint32_t i, int want, float bound2, std::uint32_
   std::uint64_t* top = s.top.data();
   int count = 0;
   // Keys above (bound2, any index) never enter: most candidates (about 26 of 170 pass on
-  // the 1M cube). They are dropped first, keeping the order of the others, so the insertion
-  // below sees the same keys in the same order. The distances are summed as nanoflann's
-  // L2_Simple_Adaptor does (query minus point, in float, x then y then z: 0 + dx^2 is dx^2).
+  // the 1M cube). Their positions are dropped first without a branch (whether one passes
+  // is a coin toss the predictor loses), keeping the order of the others, so the insertion
+  // below sees the same keys in the same order; the key is made only for those. The
+  // distances are summed as nanoflann's L2_Simple_Adaptor does (query minus point, in
+  // float, x then y then z; 0 + dx^2 is dx^2).
   const std::uint32_t bound_bits = std::bit_cast<std::uint32_t>(bound2);
+  s.d2.resize(m);
   s.near.resize(m);
-  std::uint64_t* near = s.near.data();
-  std::size_t near_count = 0;
-  const auto keep = [&](std::size_t t, float d2) {  // no branch: whether one passes is a coin toss
-    near[near_count] = std::uint64_t{std::bit_cast<std::uint32_t>(d2)} << 32 | s.index[t];
-    near_count += (std::bit_cast<std::uint32_t>(d2) <= bound_bits) & (s.index[t] != i);
-  };
-  std::size_t c = 0;
+  float* d2 = s.d2.data();
+  std::uint32_t* near = s.near.data();
+  std::uint32_t near_count = 0;
+  std::uint32_t c = 0;
 #if defined(__SSE2__)
-  // Four candidates at a time, and a group with none within the bound (float <= is bit <=
-  // here: d2 >= +0 and bound2 >= +0, neither NaN) is skipped whole: they come cell by cell,
-  // so the near ones bunch. 200k cube: select 825M -> 678M instructions (callgrind).
+  // Four candidates at a time (float <= is bit <= here: d2 >= +0, bound2 >= +0, neither
+  // NaN). 1M cube, 1 thread, perf samples: select -6% (-15% of its instructions); a
+  // branch skipping the groups with none within the bound had fewer instructions still but
+  // was 20% slower than the scalar loop (mispredicted).
   {
     const __m128 qx = _mm_set1_ps(q.x()), qy = _mm_set1_ps(q.y()), qz = _mm_set1_ps(q.z());
     const __m128 bound = _mm_set1_ps(bound2);
-    alignas(16) float d2[4];
     for (; c + 4 <= m; c += 4) {
       const __m128 dx = _mm_sub_ps(qx, _mm_loadu_ps(s.x.data() + c));
       const __m128 dy = _mm_sub_ps(qy, _mm_loadu_ps(s.y.data() + c));
       const __m128 dz = _mm_sub_ps(qz, _mm_loadu_ps(s.z.data() + c));
       const __m128 sum = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
-      if (_mm_movemask_ps(_mm_cmple_ps(sum, bound)) == 0) continue;
-      _mm_store_ps(d2, sum);
-      for (std::size_t l = 0; l < 4; ++l) keep(c + l, d2[l]);
+      _mm_storeu_ps(d2 + c, sum);
+      const auto pass = static_cast<std::uint32_t>(_mm_movemask_ps(_mm_cmple_ps(sum, bound)));
+      near[near_count] = c;
+      near_count += pass & 1;
+      near[near_count] = c + 1;
+      near_count += pass >> 1 & 1;
+      near[near_count] = c + 2;
+      near_count += pass >> 2 & 1;
+      near[near_count] = c + 3;
+      near_count += pass >> 3;
     }
   }
 #endif
   for (; c < m; ++c) {
     const float dx = q.x() - s.x[c], dy = q.y() - s.y[c], dz = q.z() - s.z[c];
-    float d2 = 0.0f;
-    d2 += dx * dx;
-    d2 += dy * dy;
-    d2 += dz * dz;
-    keep(c, d2);
+    float sum = 0.0f;
+    sum += dx * dx;
+    sum += dy * dy;
+    sum += dz * dz;
+    d2[c] = sum;
+    near[near_count] = c;
+    near_count += std::bit_cast<std::uint32_t>(sum) <= bound_bits;
   }
   std::uint64_t worst = std::uint64_t{bound_bits} << 32 | 0xffffffffu;  // no index reaches 2^32 - 1
-  for (std::size_t t = 0; t < near_count; ++t) {
-    const std::uint64_t key = near[t];
+  for (std::uint32_t t = 0; t < near_count; ++t) {
+    const std::uint32_t at_c = near[t];
+    if (s.index[at_c] == i) continue;  // i itself: once a query
+    const std::uint64_t key = std::uint64_t{std::bit_cast<std::uint32_t>(d2[at_c])} << 32 | s.index[at_c];
     if (key >= worst) continue;
     int at = count == want ? want - 1 : count++;
     for (; at > 0 && key < top[at - 1]; --at) top[at] = top[at - 1];

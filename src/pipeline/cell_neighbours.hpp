@@ -32,10 +32,10 @@ class CellNeighbours {
   struct Scratch {
     std::uint64_t cell = ~std::uint64_t{0};
     double bound_lo[3] = {0, 0, 0}, bound_hi[3] = {0, 0, 0};  // the gathered cells' box
-    std::vector<float> x, y, z;  // candidates' coordinates (apart: the distances vectorise)
+    std::vector<float> x, y, z, d2;  // candidates' coordinates (apart: the distances vectorise)
     std::vector<std::uint32_t> index;
     std::vector<std::uint64_t> top;  // the k best so far, as (d2 bits, index) keys
-    std::vector<std::uint64_t> near;  // the keys within the bound, in candidate order
+    std::vector<std::uint32_t> near;  // the candidates within the bound, in candidate order
     // The last query answered with this scratch and its k-th distance: by the triangle
     // inequality, the next query's k nearest lie within that distance plus the step.
     std::uint32_t last = ~std::uint32_t{0};
