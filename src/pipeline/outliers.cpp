@@ -80,7 +80,8 @@ std::vector<std::uint8_t> find_outliers(const WorkingPoints& points, const Adjac
     // from a single point either way.
     const double sparse2 = median2 * params.sparse_factor * params.sparse_factor;
     std::vector<std::uint8_t> sparse(n, 0);
-#pragma omp parallel
+    std::size_t sparse_count = 0;
+#pragma omp parallel reduction(+ : sparse_count)
     {
       std::vector<float> edges;
 #pragma omp for schedule(dynamic, 4096)
@@ -94,15 +95,21 @@ std::vector<std::uint8_t> find_outliers(const WorkingPoints& points, const Adjac
         auto m = edges.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(1, edges.size() - 1));
         std::nth_element(edges.begin(), m, edges.end());
         sparse[static_cast<std::size_t>(i)] = static_cast<double>(*m) > sparse2;
+        sparse_count += sparse[static_cast<std::size_t>(i)];
       }
     }
-    const std::vector<std::uint32_t> sparse_root = detail::component_roots(
-        adjacency, [&](std::uint32_t i, std::uint32_t j) { return sparse[i] && sparse[j]; });
-    std::vector<std::uint32_t> region(n, 0);
-    for (std::size_t i = 0; i < n; ++i)
-      if (sparse[i] && (first_copy.empty() || first_copy[i] == i)) ++region[sparse_root[i]];
-    for (std::size_t i = 0; i < n; ++i)
-      if (sparse[i] && region[sparse_root[i]] < static_cast<std::uint32_t>(params.sparse_region)) outlier[i] = 1, any = true;
+    // None sparse (every clean or noisy generated cloud): no sets to find. Saves a
+    // union-find over all edges and two arrays of n (1M cube, 2 threads: the outliers
+  // stage 0.145-0.170 -> 0.140 s).
+    if (sparse_count > 0) {
+      const std::vector<std::uint32_t> sparse_root = detail::component_roots(
+          adjacency, [&](std::uint32_t i, std::uint32_t j) { return sparse[i] && sparse[j]; });
+      std::vector<std::uint32_t> region(n, 0);
+      for (std::size_t i = 0; i < n; ++i)
+        if (sparse[i] && (first_copy.empty() || first_copy[i] == i)) ++region[sparse_root[i]];
+      for (std::size_t i = 0; i < n; ++i)
+        if (sparse[i] && region[sparse_root[i]] < static_cast<std::uint32_t>(params.sparse_region)) outlier[i] = 1, any = true;
+    }
   }
   // The largest part is never an outlier: a cloud smaller than min_part is still a cloud.
   std::uint32_t largest = 0;
