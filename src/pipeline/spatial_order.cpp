@@ -2,29 +2,13 @@
 
 #include "pipeline/radix_sort.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cstddef>
 #include <utility>
 
 namespace sharplines::detail {
-
-namespace {
-
-std::uint64_t spread_bits(std::uint64_t x) {  // 21 bits -> every third bit of 63
-  x &= 0x1fffff;
-  x = (x | x << 32) & 0x1f00000000ffffULL;
-  x = (x | x << 16) & 0x1f0000ff0000ffULL;
-  x = (x | x << 8) & 0x100f00f00f00f00fULL;
-  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
-  x = (x | x << 2) & 0x1249249249249249ULL;
-  return x;
-}
-
-}  // namespace
-
-std::uint64_t interleave(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
-  return spread_bits(x) | spread_bits(y) << 1 | spread_bits(z) << 2;
-}
 
 MortonGrid MortonGrid::of(std::span<const Eigen::Vector3f> p) {
   MortonGrid g;
@@ -39,19 +23,21 @@ MortonGrid MortonGrid::of(std::span<const Eigen::Vector3f> p) {
   return g;
 }
 
-std::uint32_t MortonGrid::cell(float x, int axis) const {
-  return static_cast<std::uint32_t>(std::clamp((static_cast<double>(x) - lo[axis]) * scale, 0.0, 2097151.0));
-}
-
-std::uint64_t MortonGrid::code(const Eigen::Vector3f& x) const {
-  return interleave(cell(x[0], 0), cell(x[1], 1), cell(x[2], 2));
-}
-
 MortonRanges::MortonRanges(std::span<const Eigen::Vector3f> p) : p_(p), grid_(MortonGrid::of(p)) {
+  // Each thread checks a contiguous share, one code a point (was two: each pair's both).
+  const auto n = static_cast<std::int64_t>(p.size());
   bool sorted = true;
-#pragma omp parallel for schedule(static) reduction(&& : sorted)
-  for (std::int64_t i = 1; i < static_cast<std::int64_t>(p.size()); ++i)
-    sorted = sorted && grid_.code(p[static_cast<std::size_t>(i) - 1]) <= grid_.code(p[static_cast<std::size_t>(i)]);
+#pragma omp parallel reduction(&& : sorted)
+  {
+    const std::int64_t threads = omp_get_num_threads(), t = omp_get_thread_num();
+    const std::int64_t lo = n * t / threads, hi = n * (t + 1) / threads;
+    std::uint64_t previous = lo > 0 ? grid_.code(p[static_cast<std::size_t>(lo) - 1]) : 0;
+    for (std::int64_t i = lo; i < hi && sorted; ++i) {
+      const std::uint64_t code = grid_.code(p[static_cast<std::size_t>(i)]);
+      sorted = previous <= code;
+      previous = code;
+    }
+  }
   valid_ = sorted;
 }
 

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -61,7 +62,29 @@ PointLabels per_point_to_input_order(PointLabels sorted, const std::vector<std::
 
 // The Morton code of cell coordinates (x in bit 0, y in 1, z in 2 of each triple). At level
 // L, the code of (c >> L) is the full code >> 3L: cells of every level are code prefixes.
-std::uint64_t interleave(std::uint32_t x, std::uint32_t y, std::uint32_t z);
+// Inline with cell() and code(), as the binary searches and the stages' order checks call
+// them a dozen times a point (200k cube: 3.4% + 1.6% of detect's instructions out of line).
+inline std::uint64_t spread_bits(std::uint64_t x) {  // 21 bits -> every third bit of 63
+  x &= 0x1fffff;
+  x = (x | x << 32) & 0x1f00000000ffffULL;
+  x = (x | x << 16) & 0x1f0000ff0000ffULL;
+  x = (x | x << 8) & 0x100f00f00f00f00fULL;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+  x = (x | x << 2) & 0x1249249249249249ULL;
+  return x;
+}
+
+inline std::uint64_t interleave(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+  return spread_bits(x) | spread_bits(y) << 1 | spread_bits(z) << 2;
+}
+
+inline std::uint32_t MortonGrid::cell(float x, int axis) const {
+  return static_cast<std::uint32_t>(std::clamp((static_cast<double>(x) - lo[axis]) * scale, 0.0, 2097151.0));
+}
+
+inline std::uint64_t MortonGrid::code(const Eigen::Vector3f& x) const {
+  return interleave(cell(x[0], 0), cell(x[1], 1), cell(x[2], 2));
+}
 
 template <class F>
 void MortonRanges::for_each_in_box(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, F&& f) const {
