@@ -33,27 +33,58 @@ enum : std::uint8_t { interior = 0, vertex = 1, member = 2 };
 void delaunay_ring_of_origin(std::span<const Eigen::Vector2d> q, double tolerance,
                              std::vector<std::uint32_t>& ring, RingScratch& s) {
   ring.clear();
+  const auto m = static_cast<std::uint32_t>(q.size());
+  s.r2.resize(m);
   double r2max = 0.0;
-  for (const Eigen::Vector2d& x : q) r2max = std::max(r2max, x.squaredNorm());
+  for (std::uint32_t j = 0; j < m; ++j) {
+    s.r2[j] = q[j].squaredNorm();
+    r2max = std::max(r2max, s.r2[j]);
+  }
   const double dup = std::max(4.0 * tolerance, 1e-12 * std::sqrt(r2max));
+  bool duplicates = false;
+  for (std::uint32_t j = 0; j < m; ++j) duplicates |= s.r2[j] <= dup * dup;
 
   // Images (the origin last), their tolerances and their positions in q. Written at a
   // running count into buffers sized once (no push_back's capacity test per image).
-  s.w.resize(q.size() + 1);
-  s.tol.resize(q.size() + 1);
-  s.order.resize(q.size());
+  s.w.resize(m + 1);
+  s.tol.resize(m + 1);
+  s.order.resize(m);
+  const auto invert = [&](std::uint32_t j, std::uint32_t at) {
+    const Eigen::Vector2d w = q[j] / s.r2[j];
+    s.w[at] = w;
+    s.tol[at] = tolerance / s.r2[j] + 1e-12 * std::sqrt(w.squaredNorm());
+    s.order[at] = j;
+  };
   std::uint32_t images = 0;
-  for (std::uint32_t j = 0; j < q.size(); ++j) {
-    const double r2 = q[j].squaredNorm();
-    if (r2 <= dup * dup) {
-      ring.push_back(j);  // a duplicate of p: a neighbour, but not inverted
-      continue;
+  if (!duplicates) {  // nearly always: every point inverted, two at a time
+    std::uint32_t j = 0;
+#if defined(__SSE2__)
+    // The same operations as invert's, lane by lane (x^2 + y^2 as squaredNorm sums it):
+    // the divisions and roots in pairs. 1M cube, 1 thread, perf: this loop was 8% of the
+    // function's samples.
+    const __m128d tol_v = _mm_set1_pd(tolerance), floor_v = _mm_set1_pd(1e-12);
+    for (; j + 2 <= m; j += 2) {
+      const __m128d a = _mm_loadu_pd(q[j].data()), b = _mm_loadu_pd(q[j + 1].data());
+      const __m128d x = _mm_unpacklo_pd(a, b), y = _mm_unpackhi_pd(a, b), r2 = _mm_loadu_pd(s.r2.data() + j);
+      const __m128d wx = _mm_div_pd(x, r2), wy = _mm_div_pd(y, r2);
+      const __m128d w_norm = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(wx, wx), _mm_mul_pd(wy, wy)));
+      _mm_storeu_pd(s.tol.data() + j, _mm_add_pd(_mm_div_pd(tol_v, r2), _mm_mul_pd(floor_v, w_norm)));
+      _mm_storeu_pd(s.w[j].data(), _mm_unpacklo_pd(wx, wy));
+      _mm_storeu_pd(s.w[j + 1].data(), _mm_unpackhi_pd(wx, wy));
+      s.order[j] = j;
+      s.order[j + 1] = j + 1;
     }
-    const Eigen::Vector2d w = q[j] / r2;
-    s.w[images] = w;
-    s.tol[images] = tolerance / r2 + 1e-12 * std::sqrt(w.squaredNorm());
-    s.order[images] = j;
-    ++images;
+#endif
+    for (; j < m; ++j) invert(j, j);
+    images = m;
+  } else {
+    for (std::uint32_t j = 0; j < m; ++j) {
+      if (s.r2[j] <= dup * dup) {
+        ring.push_back(j);  // a duplicate of p: a neighbour, but not inverted
+        continue;
+      }
+      invert(j, images++);
+    }
   }
   if (images == 0) return;
   const std::uint32_t origin = images;
@@ -121,7 +152,6 @@ void delaunay_ring_of_origin(std::span<const Eigen::Vector2d> q, double toleranc
   }
   s.state.assign(n, interior);
   std::vector<std::uint32_t>& chain = s.hull;
-  chain.clear();
   // cross > t |ob|, squared (no root per test: the chain makes about 2n of them).
   auto turns_left = [&](std::uint32_t o, std::uint32_t a, std::uint32_t b) {
     const Eigen::Vector2d ob = s.w[b] - s.w[o];
@@ -151,22 +181,28 @@ void delaunay_ring_of_origin(std::span<const Eigen::Vector2d> q, double toleranc
     below_count += side < 0.0;
   }
   above.resize(above_count);
-  chain.push_back(first);
+  // The chain on a plain array and a count (no vector bookkeeping per push and pop): it
+  // holds at most first, the points of both sides, last and first again.
+  chain.resize(n + 1);
+  std::uint32_t* const ch = chain.data();
+  std::uint32_t size = 0;
+  ch[size++] = first;
   for (std::uint32_t t = 0; t < below_count; ++t) {
     const std::uint32_t j = below[t];
-    while (chain.size() >= 2 && !turns_left(chain[chain.size() - 2], chain.back(), j)) chain.pop_back();
-    chain.push_back(j);
+    while (size >= 2 && !turns_left(ch[size - 2], ch[size - 1], j)) --size;
+    ch[size++] = j;
   }
   if (n > 1) {
-    while (chain.size() >= 2 && !turns_left(chain[chain.size() - 2], chain.back(), last)) chain.pop_back();
-    chain.push_back(last);
+    while (size >= 2 && !turns_left(ch[size - 2], ch[size - 1], last)) --size;
+    ch[size++] = last;
   }
-  const std::size_t lower = chain.size() + 1;
-  for (std::size_t t = above.size() + 1; t-- > 0;) {
+  const std::uint32_t lower = size + 1;
+  for (std::size_t t = above_count + 1; t-- > 0;) {
     const std::uint32_t j = t > 0 ? above[t - 1] : first;
-    while (chain.size() >= lower && !turns_left(chain[chain.size() - 2], chain.back(), j)) chain.pop_back();
-    chain.push_back(j);
+    while (size >= lower && !turns_left(ch[size - 2], ch[size - 1], j)) --size;
+    ch[size++] = j;
   }
+  chain.resize(size);
   if (chain.size() > 1) chain.pop_back();  // the first point again
   const std::size_t h = chain.size();
   for (std::uint32_t j : chain) s.state[j] = vertex;

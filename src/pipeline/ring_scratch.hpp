@@ -13,7 +13,7 @@ namespace sharplines {
 
 struct RingScratch {
   std::vector<Eigen::Vector2d> q, w;
-  std::vector<double> tol;
+  std::vector<double> tol, r2;
   std::vector<std::uint32_t> order, sorted, hull, candidates, below;
   std::vector<std::uint8_t> state;
   std::vector<double> xs;
