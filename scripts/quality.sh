@@ -24,8 +24,9 @@ table=./build/bench/quality_table
   echo "est. noise: the noise sharplines measured (report \`measure.noise\`), in the true s;"
   echo "alpha: the growth threshold it used (8 on clean clouds; derived from the normal noise on"
   echo "noisy ones, where normals are refitted and filtered: noise.hpp). The pipeline switches to"
-  echo "its noise path above a measured noise of 0.05 x its own length unit, the median Delaunay"
-  echo "edge less noise (report \`measure.edge_spacing\`, about 2.2 s): about 0.11 s."
+  echo "its noise path above a measured noise of 0.065 x its own length unit, the median Delaunay"
+  echo "edge less noise (report \`measure.edge_spacing\`, about 2.2 s): about 0.14 s (0.05, 0.11 s,"
+  echo "before 2026-12-24)."
   echo "Tables before 2026-12-17 gave noise and chamfer in sqrt(area / points), about 2 s, and"
   echo "scored at T = 2 sqrt(area / points), about 4 s: their 0.3 is about 0.6 s here."
   echo

@@ -43,7 +43,7 @@ void for_each_param(P& p, F&& f) {
     p.step1.alpha_max_deg);
   f(ParamSpec{"noise.threshold", "--noise-threshold", segment, -inf, inf, true, true, "a number (negative: never filter)",
               "Noise, in units of the median Delaunay edge less noise (report measure.edge_spacing, about 2.2 s; "
-              "0.05 is about 0.11 s), above which normals are refitted and filtered (negative: never)"},
+              "0.065 is about 0.14 s), above which normals are refitted and filtered (negative: never)"},
     p.noise.threshold);
   f(ParamSpec{"noise.support_rings", "--normal-support", segment, 1, 5, false, false, "between 1 and 5 rings",
               "Rings of the wider normal fit on noisy clouds"},
