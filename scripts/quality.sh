@@ -3,7 +3,8 @@
 # ground truth, for both smoothing methods; then the real parts of the corpus (scripts/corpus.sh,
 # scripts/corpus_quality.py), with one picture per part in docs/images/corpus_*.png.
 # Takes about a minute on 2 cores for the generated parts; the corpus, 120 runs of sample,
-# detect and eval at 50k points, took 21 min (1268 s) on 2 cores shared with other jobs.
+# detect and eval at 50k points, and its scans: the whole script took 3 min on 2 idle cores
+# (2026-12-24; 21 min in 2026-12 on cores shared with other jobs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh > /dev/null

@@ -67,14 +67,13 @@ std::size_t keep_own_sheet(const Eigen::Vector3f& p, std::span<Eigen::Vector3f> 
   const Eigen::Vector3d normal = pts.size() >= kSheetScalePoints ? fit_local_plane(p, pts).normal : first;
   heights_and_run(p, neighbours, normal, gap, scratch, lo, hi);
   const auto& h = scratch.heights;
-  // What lies past a jump is another sheet only if it is one: points at about one height,
-  // their spread under half the jump, as the other side of a wall or a face across a slot
-  // has them. Past a jump at a crease (where the other face's points thin out) they rise on
-  // across the rest of the neighbourhood.
-  // And p's own run is a sheet: enough neighbours for a ring (a point alone off the surface is
-  // for the outlier test to judge, not a sheet of its own), and thin, under two gaps, and
+  // p's own run must be a sheet: enough neighbours for a ring (a point alone off the surface
+  // is for the outlier test to judge, not a sheet of its own), and thin, under two gaps and
   // under the jump: on a surface noisy at this scale (from about 0.5 s) the run is several
-  // sigma wide and its tails thin out into jumps that are noise, not a wall.
+  // sigma wide and its tails thin out into jumps that are noise, not a wall. And what lies
+  // past a jump must be one too: points at about one height, their spread under half the
+  // jump, as the other side of a wall or a face across a slot has them; past a jump at a
+  // crease (where the other face's points thin out) they rise on across the neighbourhood.
   const double own = h[hi].first - h[lo].first;
   if (hi - lo < kSheetScalePoints || own > 2.0 * gap) return n;
   const auto sheet = [&](std::size_t from, std::size_t to, double jump) {  // h[from, to)

@@ -150,7 +150,7 @@ ShadowBorderCounts add_shadow_borders(const TriangleMesh& mesh, std::span<const 
       found.clear();
       tree.radiusSearch(at[i].data(), beside * beside, found, nanoflann::SearchParams(32, 0.0f, true));
       const Vec3& ni = normal[samples[i].triangle];
-      for (const auto& [j, d2] : found)  // sorted by distance, ties by index: deterministic
+      for (const auto& [j, d2] : found)  // sorted by distance; one query's answer is the same on any thread
         if (!seen[j] && same_face(at[i], ni, at[j], normal[samples[j].triangle], cone, s)) {
           partner[i] = j;
           break;
