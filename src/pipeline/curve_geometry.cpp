@@ -3,6 +3,7 @@
 #include "pipeline/union_find.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -335,6 +336,39 @@ void orient_sides(std::vector<VertexSides>& sides, const ClusterGraph& lines, co
   for (std::uint32_t p = 0; p < n; ++p) {
     const std::uint32_t t = part[piece[p]];
     flux[t] += outward(p).cast<double>().dot(points.p[p].cast<double>() - centre[t]);
+  }
+  // A hollow part's flux is the small difference of its outer and inner surfaces' (a thin
+  // shell: 3 x the wall's volume against 3 x the whole), so a part whose orientation is
+  // right almost everywhere can sum either way. Its extreme points are on the outer surface
+  // whatever it encloses, and there the outside is the direction they are extreme in (as
+  // Hoppe et al. orient from the highest point): each tree's points extreme along +-x, +-y,
+  // +-z vote, weighted by how squarely their normal faces that way, and decide where they
+  // agree clearly (measured: t13_data, a shell with 4 s walls, outward 0.017 of its side
+  // normals by the flux, after step 1 stopped joining the walls' two sides).
+  {
+    std::vector<std::array<std::uint32_t, 6>> extreme(pieces);
+    for (auto& e : extreme) e.fill(UINT32_MAX);
+    for (std::uint32_t p = 0; p < n; ++p) {
+      auto& e = extreme[part[piece[p]]];
+      for (int axis = 0; axis < 3; ++axis) {
+        std::uint32_t& hi = e[static_cast<std::size_t>(2 * axis)];
+        std::uint32_t& lo = e[static_cast<std::size_t>(2 * axis + 1)];
+        if (hi == UINT32_MAX || points.p[p][axis] > points.p[hi][axis]) hi = p;
+        if (lo == UINT32_MAX || points.p[p][axis] < points.p[lo][axis]) lo = p;
+      }
+    }
+    for (std::uint32_t t = 0; t < pieces; ++t) {
+      // Only a part of a tenth of the cloud or more: a small piece's extremes are its own
+      // ends, where an open patch's outside is any way.
+      if (extreme[t][0] == UINT32_MAX || count[t] < 0.1 * static_cast<double>(n)) continue;
+      double vote = 0.0, weight = 0.0;
+      for (int k = 0; k < 6; ++k) {
+        const std::uint32_t p = extreme[t][static_cast<std::size_t>(k)];
+        const double facing = outward(p).cast<double>()[k / 2] * (k % 2 == 0 ? 1.0 : -1.0);
+        vote += facing, weight += std::abs(facing);
+      }
+      if (std::abs(vote) > 0.5 * weight && weight > 1.0) flux[t] = vote > 0.0 ? std::abs(flux[t]) + 1e-300 : -std::abs(flux[t]) - 1e-300;
+    }
   }
   // 4. Each side against its point's outward normal.
   for (VertexSides& vs : sides)
