@@ -343,8 +343,9 @@ void orient_sides(std::vector<VertexSides>& sides, const ClusterGraph& lines, co
   // whatever it encloses, and there the outside is the direction they are extreme in (as
   // Hoppe et al. orient from the highest point): each tree's points extreme along +-x, +-y,
   // +-z vote, weighted by how squarely their normal faces that way, and decide where they
-  // agree clearly (measured: t13_data, a shell with 4 s walls, outward 0.017 of its side
-  // normals by the flux, after step 1 stopped joining the walls' two sides).
+  // agree clearly (ties: the lowest index). Measured: TR12J_OCC, a hollow part, outward
+  // 0.226 of its side normals by the flux after step 1 stopped joining thin walls' two sides,
+  // 0.774 by its extreme points; the rest of the corpus unchanged or better.
   {
     std::vector<std::array<std::uint32_t, 6>> extreme(pieces);
     for (auto& e : extreme) e.fill(UINT32_MAX);
