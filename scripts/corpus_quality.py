@@ -40,9 +40,11 @@ def manifest():
     return rows
 
 
-def read_obj_lines(path):
-    """Segments of an OBJ line file, per group name: {group: (A, B)} arrays of segment ends."""
-    verts, groups, group = [], {}, "sharp"
+def read_obj(path):
+    """An OBJ line file as written by sharplines: positions (V, 3), the comment lines after each
+    `v` ({vertex: [words after #]}) and the curves [(vertex indices, group, [comment words after
+    its `l`])]. Every table script reads its lines through this."""
+    verts, vertex_comments, curves, group, last = [], {}, [], "sharp", None
     with open(path) as f:
         for line in f:
             w = line.split()
@@ -50,12 +52,26 @@ def read_obj_lines(path):
                 continue
             if w[0] == "v":
                 verts.append([float(w[1]), float(w[2]), float(w[3])])
+                last = "v"
             elif w[0] == "g" and len(w) > 1:
                 group = w[1]
             elif w[0] == "l":
-                idx = [int(i.split("/")[0]) - 1 for i in w[1:]]
-                groups.setdefault(group, []).extend(zip(idx[:-1], idx[1:]))
-    V = np.array(verts, dtype=float).reshape(-1, 3)
+                curves.append(([int(i.split("/")[0]) - 1 for i in w[1:]], group, []))
+                last = "l"
+            elif w[0] == "#" and len(w) > 1:
+                if last == "v" and verts:
+                    vertex_comments.setdefault(len(verts) - 1, []).append(w[1:])
+                elif last == "l" and curves:
+                    curves[-1][2].append(w[1:])
+    return np.array(verts, dtype=float).reshape(-1, 3), vertex_comments, curves
+
+
+def read_obj_lines(path):
+    """Segments of an OBJ line file, per group name: {group: (A, B)} arrays of segment ends."""
+    V, _, curves = read_obj(path)
+    groups = {}
+    for idx, group, _ in curves:
+        groups.setdefault(group, []).extend(zip(idx[:-1], idx[1:]))
     out = {}
     for g, segs in groups.items():
         s = np.array(segs, dtype=np.int64).reshape(-1, 2)

@@ -104,27 +104,17 @@ def oriented_samples(tri, s, rng):
 
 def read_obj_geometry(path):
     """Positions, side normals (V, 6; zeros unknown) and curves [(vertices, kind, dihedral, convexity)]."""
-    verts, sides, curves, kind = [], {}, [], "sharp"
-    with open(path) as f:
-        for line in f:
-            w = line.split()
-            if not w:
-                continue
-            if w[0] == "v":
-                verts.append([float(x) for x in w[1:4]])
-            elif w[:2] == ["#", "sides"]:
-                sides[len(verts) - 1] = [float(x) for x in w[2:8]]
-            elif w[0] == "g":
-                kind = w[1]
-            elif w[0] == "l":
-                idx = [int(i) - 1 for i in w[1:]]
-                curves.append([idx, kind, None, None])
-            elif w[:2] == ["#", "faces"] and curves:
-                curves[-1][2], curves[-1][3] = float(w[5]), w[6]
-    normals = np.zeros((len(verts), 6))
-    for i, n in sides.items():
-        normals[i] = n
-    return np.array(verts).reshape(-1, 3), normals, curves
+    V, vertex_comments, lines = cq.read_obj(path)
+    normals = np.zeros((len(V), 6))
+    for i, comments in vertex_comments.items():
+        for w in comments:
+            if w[0] == "sides":
+                normals[i] = [float(x) for x in w[1:7]]
+    curves = []
+    for idx, kind, comments in lines:
+        faces = [w for w in comments if w[0] == "faces"]  # faces A B dihedral D convexity
+        curves.append([idx, kind, float(faces[0][4]), faces[0][5]] if faces else [idx, kind, None, None])
+    return V, normals, curves
 
 
 def side_truth(x, n, pts, nrm, idx):

@@ -498,8 +498,6 @@ ScanResult scan_mesh(const TriangleMesh& input, const ScanOptions& o) {
   // views' range images meshed, each raster quad's four corner triangles kept where no edge
   // spans more than 8 pixel footprints (the depth jump the mixed pixels take for a
   // silhouette). Not cut at creases: a triangle across one lies on both faces, both seen.
-  std::vector<Vec3> seen(clean.size());
-  for (std::size_t i = 0; i < clean.size(); ++i) seen[i] = clean[i].p;
   std::vector<std::array<std::uint32_t, 3>> pixels;
   {
     std::uint32_t next = 0;  // clean's order: views, then pixels
@@ -509,7 +507,7 @@ ScanResult scan_mesh(const TriangleMesh& input, const ScanOptions& o) {
       std::vector<std::uint32_t> index(raster.size(), kMiss);
       for (std::size_t k = 0; k < raster.size(); ++k)
         if (raster[k].triangle != kMiss) index[k] = next++;
-      const auto one_face = [&](std::uint32_t a, std::uint32_t b) {
+      const auto continuous = [&](std::uint32_t a, std::uint32_t b) {
         const Return &ra = clean[a], &rb = clean[b];
         return (ra.p - rb.p).norm() <= 8.0 * step * std::max(ra.t, rb.t);
       };
@@ -522,15 +520,14 @@ ScanResult scan_mesh(const TriangleMesh& input, const ScanOptions& o) {
           for (int skip = 0; skip < 4; ++skip) {  // the triangle without corner `skip`
             const std::uint32_t a = q[(skip + 1) % 4], b = q[(skip + 2) % 4], c = q[(skip + 3) % 4];
             if (a == kMiss || b == kMiss || c == kMiss) continue;
-            if (one_face(a, b) && one_face(b, c) && one_face(a, c)) pixels.push_back({a, b, c});
+            if (continuous(a, b) && continuous(b, c) && continuous(a, c)) pixels.push_back({a, b, c});
           }
         }
     }
   }
-  const synth_detail::ShadowBorderCounts shadows =
-      synth_detail::add_shadow_borders(mesh, normal, seen, pixels, s, o.creases.sharp_angle, o.seed,
-                                       sample.ground_truth);
-  out.shadow_border_length = shadows.border_length;
+  // The clean returns' positions: the restrictor's own copy, in clean's order.
+  out.shadow_border_length = synth_detail::add_shadow_borders(mesh, sample.area, normal, restrictor.hit_points, pixels, s,
+                                                              o.creases.sharp_angle, o.seed, sample.ground_truth);
   return out;
 }
 

@@ -83,24 +83,19 @@ struct UnionFind {
 
 }  // namespace
 
-ShadowBorderCounts add_shadow_borders(const TriangleMesh& mesh, std::span<const Vec3> normal,
-                                      std::span<const Vec3> returns,
-                                      std::span<const std::array<std::uint32_t, 3>> pixels, double s,
-                                      double crease_angle_deg, std::uint64_t seed, Curves& gt) {
+double add_shadow_borders(const TriangleMesh& mesh, double area, std::span<const Vec3> normal,
+                          std::span<const Vec3> returns, std::span<const std::array<std::uint32_t, 3>> pixels,
+                          double s, double crease_angle_deg, std::uint64_t seed, Curves& gt) {
   const double cone = std::cos(crease_angle_deg * std::numbers::pi / 180.0);
-  ShadowBorderCounts counts;
-  double area = 0.0;
-  for (const auto& t : mesh.triangles)
-    area += 0.5 * (mesh.positions[t[1]] - mesh.positions[t[0]]).cross(mesh.positions[t[2]] - mesh.positions[t[0]]).norm();
-  if (!(s > 0.0) || !(area > 0.0) || pixels.empty()) return counts;
+  double border_length = 0.0;
+  if (!(s > 0.0) || !(area > 0.0) || pixels.empty()) return border_length;
   // 6 samples per s^2 (nearest neighbours about 0.2 s apart), at most 6M: a larger mesh gets a
   // sparser sample and a border radius grown to match. At 3 per s^2 the band of border samples
   // (0.75 s wide) had gaps of 4-5 s along a raster's staircase edge, cutting the chains.
   const double density = std::min(6.0 / (s * s), 6e6 / area);
   const double beside = std::max(0.75 * s, 1.84 / std::sqrt(density));
   const std::vector<Sample> samples = dense_sample(mesh, density, seed);
-  counts.samples = samples.size();
-  if (samples.empty()) return counts;
+  if (samples.empty()) return border_length;
   std::vector<Vec3> at(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) at[i] = samples[i].p;
   PointsAdaptor adaptor{at};
@@ -133,7 +128,6 @@ ShadowBorderCounts add_shadow_borders(const TriangleMesh& mesh, std::span<const 
       }
     }
   }
-  counts.seen = static_cast<std::size_t>(std::count(seen.begin(), seen.end(), std::uint8_t{1}));
 
   // Border samples: seen, with an unseen sample of the same face beside them; placed halfway
   // to the nearest such one.
@@ -177,7 +171,6 @@ ShadowBorderCounts add_shadow_borders(const TriangleMesh& mesh, std::span<const 
   std::vector<Vec3> border;  // the border samples' places
   for (std::size_t i = 0; i < samples.size(); ++i) {
     if (partner[i] == none) continue;
-    ++counts.boundary;
     const Vec3 p = 0.5 * (at[i] + at[partner[i]]);
     if (!near_gt.empty()) {
       std::uint32_t index;
@@ -187,7 +180,7 @@ ShadowBorderCounts add_shadow_borders(const TriangleMesh& mesh, std::span<const 
     }
     border.push_back(p);
   }
-  if (border.empty()) return counts;
+  if (border.empty()) return border_length;
 
   // Linked into a minimum spanning forest (Kruskal; ties by index: deterministic). The band
   // of border samples is about 0.75 s wide at 6 samples per s^2, so along the border they come
@@ -267,11 +260,11 @@ ShadowBorderCounts add_shadow_borders(const TriangleMesh& mesh, std::span<const 
       if (index[v] == none) index[v] = static_cast<std::uint32_t>(gt.positions.size()), gt.positions.push_back(border[v]);
       curve.vertices.push_back(index[v]);
     }
-    (small ? counts.ambiguous_length : counts.border_length) += len;
+    if (!small) border_length += len;
     gt.curves.push_back(std::move(curve));
   }
   if (!gt.geometry.empty()) gt.geometry.resize(gt.curves.size());
-  return counts;
+  return border_length;
 }
 
 }  // namespace sharplines::synth_detail

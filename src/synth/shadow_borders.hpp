@@ -12,14 +12,6 @@
 
 namespace sharplines::synth_detail {
 
-struct ShadowBorderCounts {
-  std::size_t samples = 0;       // the mesh's dense sample
-  std::size_t seen = 0;          // of them, covered by some return's pixel
-  std::size_t boundary = 0;      // seen samples with an unseen one of the same face beside them
-  double border_length = 0.0;    // added as border
-  double ambiguous_length = 0.0; // added as ambiguous (the rims of holes under 4 s across)
-};
-
 // Adds to `gt` (the creases and mesh boundary already restricted to what the views saw) the
 // borders of the seen surface inside faces. The seen surface is each view's range image
 // meshed: `pixels` are triangles of three `returns` (clean positions) adjacent in one view's
@@ -31,9 +23,10 @@ struct ShadowBorderCounts {
 // it; the rest are linked to neighbours within 3 s by a minimum spanning forest and written
 // as its chains (spurs under 1.5 s dropped), as border, or ambiguous when the piece spans
 // less than 4 s (a hole that small is below what a detector can be asked to outline).
-ShadowBorderCounts add_shadow_borders(const TriangleMesh& mesh, std::span<const Vec3> triangle_normal,
-                                      std::span<const Vec3> returns,
-                                      std::span<const std::array<std::uint32_t, 3>> pixels, double spacing,
-                                      double crease_angle_deg, std::uint64_t seed, Curves& gt);
+//
+// Returns the length added as border. `area` is the mesh's.
+double add_shadow_borders(const TriangleMesh& mesh, double area, std::span<const Vec3> triangle_normal,
+                          std::span<const Vec3> returns, std::span<const std::array<std::uint32_t, 3>> pixels,
+                          double spacing, double crease_angle_deg, std::uint64_t seed, Curves& gt);
 
 }  // namespace sharplines::synth_detail
