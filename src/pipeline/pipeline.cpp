@@ -167,7 +167,7 @@ Surface prepare_surface(const PointCloud& cloud, const Params& params, Report& r
     // Outliers may have joined a region; copies never change one (they share its normal).
     s.regrown = report.outliers > 0;
     s.subset = timed(report.timings.outliers, [&] {
-      return restrict_step1(s.points, s.step1, keep, s.regrown, params.step1.alpha_max_deg);
+      return restrict_step1_taking_lists(s.points, s.step1, keep, s.regrown, params.step1.alpha_max_deg);
     });
   }
   step("outliers", n, n);

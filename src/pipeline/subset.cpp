@@ -3,41 +3,63 @@
 #include "sharplines/normals.hpp"
 #include "sharplines/segmentation.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 namespace sharplines {
 namespace {
 
 constexpr std::uint32_t dropped = ~0u;
 
-// The lists of the kept points, without the entries of dropped points, renumbered.
-Adjacency restrict_lists(const Adjacency& lists, const std::vector<std::uint32_t>& original,
-                         const std::vector<std::uint32_t>& new_index) {
-  Adjacency out;
-  out.offsets.assign(original.size() + 1, 0);
-  for (std::size_t s = 0; s < original.size(); ++s) {
-    std::uint64_t count = 0;
-    for (std::uint32_t j : lists[original[s]]) count += new_index[j] != dropped;
-    out.offsets[s + 1] = adjacency_offset(std::uint64_t{out.offsets[s]} + count);
+// The lists of the kept points, without the entries of dropped points, renumbered, made in
+// place: entry and offset k of the result are written only once their old places (at k or
+// after) have been read. Renumbering keeps the order, so sorted lists stay sorted. `changed`
+// (when given) receives the kept points whose list lost an entry. Capacity is kept (a
+// shrink would copy).
+void restrict_lists(Adjacency& lists, const std::vector<std::uint8_t>& keep, const std::vector<std::uint32_t>& new_index,
+                    std::vector<std::uint32_t>* changed) {
+  const std::size_t n = lists.size();
+  std::uint32_t old_begin = lists.offsets[0];
+  std::uint32_t w = 0;  // entries written
+  std::size_t s = 0;    // kept points so far
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t old_end = lists.offsets[i + 1];  // read before offsets[s + 1 <= i + 1] is written
+    if (keep[i]) {
+      const std::uint32_t start = w;
+      for (std::uint32_t e = old_begin; e < old_end; ++e)
+        if (const std::uint32_t j = new_index[lists.indices[e]]; j != dropped) lists.indices[w++] = j;
+      if (changed && w - start != old_end - old_begin) changed->push_back(static_cast<std::uint32_t>(s));
+      lists.offsets[++s] = w;
+    }
+    old_begin = old_end;
   }
-  out.indices.reserve(out.offsets.back());
-  // Renumbering keeps the order, so sorted lists stay sorted.
-  for (std::uint32_t i : original)
-    for (std::uint32_t j : lists[i])
-      if (new_index[j] != dropped) out.indices.push_back(new_index[j]);
-  return out;
+  lists.offsets.resize(s + 1);
+  lists.indices.resize(w);
 }
 
 }  // namespace
 
 Step1Subset restrict_step1(const WorkingPoints& points, const Step1Result& step1,
                            const std::vector<std::uint8_t>& keep, bool regrow, double alpha_max_deg) {
+  Step1Result copy;
+  copy.rings = step1.rings;
+  copy.adjacency = step1.adjacency;
+  copy.normals = step1.normals;
+  copy.variation = step1.variation;
+  copy.clustering = step1.clustering;
+  return restrict_step1_taking_lists(points, copy, keep, regrow, alpha_max_deg);
+}
+
+Step1Subset restrict_step1_taking_lists(const WorkingPoints& points, Step1Result& step1,
+                                        const std::vector<std::uint8_t>& keep, bool regrow, double alpha_max_deg) {
   const std::size_t n = points.size();
   if (keep.size() != n || step1.rings.size() != n || step1.adjacency.size() != n || step1.normals.size() != n ||
       step1.variation.size() != n || step1.clustering.label.size() != n)
     throw std::invalid_argument("restrict_step1: points, step 1 products and keep flags differ in size");
   Step1Subset sub;
   std::vector<std::uint32_t> new_index(n, dropped);
+  sub.original.reserve(static_cast<std::size_t>(std::count(keep.begin(), keep.end(), std::uint8_t{1})));
   for (std::size_t i = 0; i < n; ++i)
     if (keep[i]) {
       new_index[i] = static_cast<std::uint32_t>(sub.original.size());
@@ -53,19 +75,22 @@ Step1Subset restrict_step1(const WorkingPoints& points, const Step1Result& step1
     sub.step1.normals[s] = step1.normals[sub.original[s]];
     sub.step1.variation[s] = step1.variation[sub.original[s]];
   }
-  sub.step1.rings = restrict_lists(step1.rings, sub.original, new_index);
-  sub.step1.adjacency = restrict_lists(step1.adjacency, sub.original, new_index);
+  // The points whose ring lost members (to outliers), for the refit below.
+  std::vector<std::uint32_t> ring_changed;
+  restrict_lists(step1.rings, keep, new_index, regrow ? &ring_changed : nullptr);
+  restrict_lists(step1.adjacency, keep, new_index, nullptr);
+  sub.step1.rings = std::exchange(step1.rings, Adjacency());
+  sub.step1.adjacency = std::exchange(step1.adjacency, Adjacency());
 
   Clustering& c = sub.step1.clustering;
   if (regrow) {
     // Points that lost ring members (to outliers) get the normal of their remaining ring:
     // a stray point in a ring tilts its plane.
-    for (std::size_t a = 0; a < m; ++a)
-      if (sub.step1.rings[a].size() != step1.rings[sub.original[a]].size()) {
-        const LocalPlane plane = fit_local_plane(sub.points.p[a], sub.points.p, sub.step1.rings[a]);
-        sub.step1.normals[a] = plane.normal.cast<float>();
-        sub.step1.variation[a] = static_cast<float>(plane.variation());
-      }
+    for (std::uint32_t a : ring_changed) {
+      const LocalPlane plane = fit_local_plane(sub.points.p[a], sub.points.p, sub.step1.rings[a]);
+      sub.step1.normals[a] = plane.normal.cast<float>();
+      sub.step1.variation[a] = static_cast<float>(plane.variation());
+    }
     c = grow_regions(sub.step1.adjacency, sub.step1.normals, sub.step1.variation, alpha_max_deg);
     return sub;
   }
