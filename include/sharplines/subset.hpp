@@ -25,10 +25,11 @@ struct Step1Subset {
 Step1Subset restrict_step1(const WorkingPoints& points, const Step1Result& step1,
                            const std::vector<std::uint8_t>& keep, bool regrow, double alpha_max_deg);
 
-// The same, but step1's rings and adjacency are taken (restricted in place, left empty in
-// step1) rather than copied: the run's peak when it has outliers or copies, as two copies of
-// the lists are (the 10M cube, one sparse point left out: peak 219 -> 166 bytes a point).
-Step1Subset restrict_step1_taking_lists(const WorkingPoints& points, Step1Result& step1,
+// The same, but the positions of `points` and step1's rings and adjacency are taken
+// (restricted in place, left empty) rather than copied; step1's normals, variation and
+// clustering are only read. Two copies of the lists were the peak of any run with an outlier
+// or a copy (the 10M cube, one sparse point left out: peak 219 -> 147 bytes a point).
+Step1Subset restrict_step1_taking_lists(WorkingPoints& points, Step1Result& step1,
                                         const std::vector<std::uint8_t>& keep, bool regrow, double alpha_max_deg);
 
 }  // namespace sharplines

@@ -111,7 +111,9 @@ WorkingPoints in_morton_order(const PointCloud& cloud, std::vector<std::uint32_t
 // What steps 2-7 work on: step 1's products over the points in Morton order, each position
 // once and no outlier (a restriction of them when the cloud has either), adapted to noise.
 struct Surface {
-  WorkingPoints points;         // all points, Morton order
+  WorkingPoints points;         // all points, Morton order (positions empty once restricted:
+                                // subset.points took them)
+  std::size_t n = 0;            // all points
   Step1Result step1;            // over `points` (as step 1 made them unless noisy and unrestricted)
   std::vector<std::uint8_t> outlier;  // over `points`; empty when none
   bool restricted = false;      // steps 2-7 see `subset`, not `points`
@@ -138,6 +140,7 @@ Surface prepare_surface(const PointCloud& cloud, const Params& params, Report& r
   Surface s;
   step("order", 0, n);
   s.points = timed(report.timings.order, [&] { return in_morton_order(cloud, order); });
+  s.n = n;
   step("order", n, n);
 
   s.step1 = run_step1(s.points, params, progress);
@@ -196,7 +199,7 @@ Surface prepare_surface(const PointCloud& cloud, const Params& params, Report& r
 // own after the others; sizes count every point, as step 1's do). Frees step 1's rings and
 // adjacency first (peak memory: the per-point arrays below are allocated after).
 PointLabels labels_of(Surface& s, std::vector<std::uint8_t> border, bool with_border) {
-  const std::size_t n = s.points.size();
+  const std::size_t n = s.n;
   s.step1.rings = s.step1.adjacency = Adjacency();
   PointLabels out;
   out.first_copy = std::move(s.step1.first_copy);

@@ -42,45 +42,51 @@ void restrict_lists(Adjacency& lists, const std::vector<std::uint8_t>& keep, con
 
 Step1Subset restrict_step1(const WorkingPoints& points, const Step1Result& step1,
                            const std::vector<std::uint8_t>& keep, bool regrow, double alpha_max_deg) {
+  WorkingPoints positions = points;
   Step1Result copy;
   copy.rings = step1.rings;
   copy.adjacency = step1.adjacency;
   copy.normals = step1.normals;
   copy.variation = step1.variation;
   copy.clustering = step1.clustering;
-  return restrict_step1_taking_lists(points, copy, keep, regrow, alpha_max_deg);
+  return restrict_step1_taking_lists(positions, copy, keep, regrow, alpha_max_deg);
 }
 
-Step1Subset restrict_step1_taking_lists(const WorkingPoints& points, Step1Result& step1,
+Step1Subset restrict_step1_taking_lists(WorkingPoints& points, Step1Result& step1,
                                         const std::vector<std::uint8_t>& keep, bool regrow, double alpha_max_deg) {
   const std::size_t n = points.size();
   if (keep.size() != n || step1.rings.size() != n || step1.adjacency.size() != n || step1.normals.size() != n ||
       step1.variation.size() != n || step1.clustering.label.size() != n)
     throw std::invalid_argument("restrict_step1: points, step 1 products and keep flags differ in size");
   Step1Subset sub;
-  std::vector<std::uint32_t> new_index(n, dropped);
-  sub.original.reserve(static_cast<std::size_t>(std::count(keep.begin(), keep.end(), std::uint8_t{1})));
-  for (std::size_t i = 0; i < n; ++i)
-    if (keep[i]) {
-      new_index[i] = static_cast<std::uint32_t>(sub.original.size());
-      sub.original.push_back(static_cast<std::uint32_t>(i));
-    }
+  // The points whose ring lost members (to outliers), for the refit below.
+  std::vector<std::uint32_t> ring_changed;
+  {
+    std::vector<std::uint32_t> new_index(n, dropped);  // freed before the regrowth (peak memory)
+    sub.original.reserve(static_cast<std::size_t>(std::count(keep.begin(), keep.end(), std::uint8_t{1})));
+    for (std::size_t i = 0; i < n; ++i)
+      if (keep[i]) {
+        new_index[i] = static_cast<std::uint32_t>(sub.original.size());
+        sub.original.push_back(static_cast<std::uint32_t>(i));
+      }
+    restrict_lists(step1.rings, keep, new_index, regrow ? &ring_changed : nullptr);
+    restrict_lists(step1.adjacency, keep, new_index, nullptr);
+  }
   const std::size_t m = sub.original.size();
+  sub.step1.rings = std::exchange(step1.rings, Adjacency());
+  sub.step1.adjacency = std::exchange(step1.adjacency, Adjacency());
+  // The positions in place too: original[s] >= s, so each is read before it is overwritten.
   sub.points.origin = points.origin;
-  sub.points.p.resize(m);
+  sub.points.p = std::move(points.p);
+  points.p = {};
   sub.step1.normals.resize(m);
   sub.step1.variation.resize(m);
   for (std::size_t s = 0; s < m; ++s) {
-    sub.points.p[s] = points.p[sub.original[s]];
+    sub.points.p[s] = sub.points.p[sub.original[s]];
     sub.step1.normals[s] = step1.normals[sub.original[s]];
     sub.step1.variation[s] = step1.variation[sub.original[s]];
   }
-  // The points whose ring lost members (to outliers), for the refit below.
-  std::vector<std::uint32_t> ring_changed;
-  restrict_lists(step1.rings, keep, new_index, regrow ? &ring_changed : nullptr);
-  restrict_lists(step1.adjacency, keep, new_index, nullptr);
-  sub.step1.rings = std::exchange(step1.rings, Adjacency());
-  sub.step1.adjacency = std::exchange(step1.adjacency, Adjacency());
+  sub.points.p.resize(m);
 
   Clustering& c = sub.step1.clustering;
   if (regrow) {

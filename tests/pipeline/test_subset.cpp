@@ -92,15 +92,16 @@ TEST(Subset, DroppedPointsLeaveNoTraceAndTheRestIsRenumbered) {
   }
 }
 
-TEST(Subset, TakingTheListsGivesTheSameSubsetAndEmptiesThem) {
+TEST(Subset, TakingThePositionsAndListsGivesTheSameSubsetAndEmptiesThem) {
   const Cloud c = with_step1(cube_cloud(3000));
   std::vector<std::uint8_t> keep(c.points.size(), 1);
   std::mt19937 rng(2);
   for (std::size_t i = 0; i < keep.size(); ++i) keep[i] = rng() % 50 != 0;
   for (bool regrow : {false, true}) {
     const Step1Subset copied = restrict_step1(c.points, c.step1, keep, regrow, 8.0);
+    WorkingPoints points = c.points;
     Step1Result step1 = c.step1;
-    const Step1Subset taken = restrict_step1_taking_lists(c.points, step1, keep, regrow, 8.0);
+    const Step1Subset taken = restrict_step1_taking_lists(points, step1, keep, regrow, 8.0);
     EXPECT_EQ(taken.original, copied.original);
     EXPECT_EQ(taken.points.p, copied.points.p);
     EXPECT_EQ(taken.step1.rings.offsets, copied.step1.rings.offsets);
@@ -111,6 +112,7 @@ TEST(Subset, TakingTheListsGivesTheSameSubsetAndEmptiesThem) {
     EXPECT_EQ(taken.step1.variation, copied.step1.variation);
     EXPECT_EQ(taken.step1.clustering.label, copied.step1.clustering.label);
     EXPECT_EQ(taken.step1.clustering.size, copied.step1.clustering.size);
+    EXPECT_TRUE(points.p.empty());
     EXPECT_EQ(step1.rings.size(), 0u);
     EXPECT_EQ(step1.adjacency.size(), 0u);
     EXPECT_EQ(step1.normals, c.step1.normals);  // the rest is left as it was
