@@ -24,13 +24,21 @@ target_link_libraries(floor_normals PRIVATE sharplines nanoflann::nanoflann Open
 option(SHARPLINES_BENCH_PEERS "Look for PCL and build its normal-estimation peer" OFF)
 if(SHARPLINES_BENCH_PEERS)
   # Debian's VTK (pulled in by PCL's config) links MPI::MPI_C, which needs the C language.
+  # Without that target (no C compiler, or openmpi's headers missing) VTK's targets file stops
+  # the configure with an error that no QUIET turns off, so PCL is then not looked for at all:
+  # its peer is skipped, the rest builds.
   include(CheckLanguage)
   check_language(C)
   if(CMAKE_C_COMPILER)
     enable_language(C)
     find_package(MPI QUIET COMPONENTS C)
   endif()
-  find_package(PCL QUIET COMPONENTS common features search kdtree io)
+  if(TARGET MPI::MPI_C)
+    find_package(PCL QUIET COMPONENTS common features search kdtree io)
+  else()
+    message(STATUS "PCL peer skipped: MPI for C not found (Debian's VTK, which PCL's config loads, "
+                   "links MPI::MPI_C; install a C compiler and libopenmpi-dev to build it)")
+  endif()
 endif()
 if(PCL_FOUND)
   add_executable(pcl_normals ${CMAKE_CURRENT_SOURCE_DIR}/peers/pcl_normals.cpp)
