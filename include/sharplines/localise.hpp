@@ -29,6 +29,9 @@ struct VertexSide {
   Vec3 normal = Vec3::Zero();  // unit normal of its fitted surface at the vertex; sign arbitrary
   Vec3 inward = Vec3::Zero();  // unit, along the face away from the line: towards its points
   std::uint32_t point = UINT32_MAX;  // the cluster's point nearest the vertex (working index)
+  // Distance from the vertex, as moved, to `point`, in mean edges (0: not measured). Faces
+  // whose points stay far from the vertex do not meet there (curve_geometry.cpp, max_reach).
+  double reach = 0.0;
   // Filled by orient_sides (curve_geometry.hpp): `group`, the connected part of the cloud the
   // point lies on; `along` (+1 or -1; 0 unknown), the sign of `normal` against that part's
   // outward-oriented point normals: along * normal points out of the part.

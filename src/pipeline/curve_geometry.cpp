@@ -21,6 +21,14 @@ struct Relation {
   std::uint8_t flip;
 };
 
+// A vertex's own relation between two of its faces holds for two faces that meet there: each
+// face then has points within about two mean edges of the vertex (the crease's small clusters
+// between). Faces farther off meet at a corner of their extended planes that is not on the
+// part (a groove, a lip of a thin wall between them), and the relation can come out either
+// way, the same way at every vertex of the line: one wrong vote as strong as a long crease's.
+// Measured on t13_data's clean cloud (its side normals 0.017 outward): of 1992 such relations,
+// 4 of 1899 within 2.5 mean edges (5.4 s) were wrong against the mesh, 50 of 93 beyond.
+constexpr double max_reach = 2.5;
 // Relations below this weight decide nothing: faces within 3 degrees of parallel, or a face's
 // normals at consecutive vertices nearly perpendicular (a fit gone wrong).
 constexpr double min_weight = 0.05;
@@ -62,7 +70,8 @@ Forest spanning_forest(std::vector<Relation> relations, std::uint32_t count) {
 // relate(v, i, w, j, weight) between side i of vertex v and side j of w, weight > 0 alike,
 // < 0 opposite: at a vertex, two of its faces, oriented alike when each normal points away
 // from the other face's points or each towards them (n_a . d_b and n_b . d_a of one sign;
-// |weight| the smaller, the sine of the angle between the faces); between neighbouring
+// |weight| the smaller, the sine of the angle between the faces; only for faces that reach
+// the vertex, max_reach); between neighbouring
 // vertices, and between the neighbours of a vertex without sides (an unfitted junction, or
 // the curves meeting there would not be related), one face's normals (weight n . n').
 template <class Relate>
@@ -77,6 +86,7 @@ void line_relations(const ClusterGraph& g, const std::vector<VertexSides>& sides
     const VertexSides& s = sides[v];
     for (std::uint32_t i = 0; i < s.count; ++i)
       for (std::uint32_t j = i + 1; j < s.count; ++j) {
+        if (!(s.side[i].reach <= max_reach && s.side[j].reach <= max_reach)) continue;
         const double p = s.side[i].normal.dot(s.side[j].inward), q = s.side[j].normal.dot(s.side[i].inward);
         relate(v, i, v, j, (p * q < 0 ? -1.0 : 1.0) * std::min(std::abs(p), std::abs(q)));
       }

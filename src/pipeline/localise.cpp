@@ -417,8 +417,14 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
             }
         }
         if (!best || best->norm() > max_move) return;
-        if (sides) (*sides)[v] = describe_sides(faces, side_points, face_cluster, used, used_count, *best, !border && !junction,
-                                                found, clustering);
+        if (sides) {
+          VertexSides& vs = (*sides)[v];
+          vs = describe_sides(faces, side_points, face_cluster, used, used_count, *best, !border && !junction, found,
+                              clustering);
+          for (std::size_t i = 0; i < vs.count; ++i)  // from the vertex as moved (curve_geometry.cpp: max_reach)
+            if (vs.side[i].point < points.size())
+              vs.side[i].reach = (points.p[vs.side[i].point].cast<double>() - (pv + *best)).norm() / spacing;
+        }
         target[v] = pv + *best;
         outcome[v] = junction ? moved_junction : moved;
         quadrics[v] = quads;

@@ -325,3 +325,51 @@ TEST(CurveGeometry, DetectDescribesTheCubeAndTheLBlock) {
     EXPECT_EQ(concave, std::string(shape) == "lblock" ? 1 : 0) << shape;
   }
 }
+
+
+// A line whose two faces do not reach it (the corner of their extended planes, off the part:
+// beside a thin wall, across a groove) relates them by a rule that holds only at a crease, and
+// the same way at every vertex: one strong wrong vote. On a cube's step 1, 200 vertices
+// between its +x and +y faces whose inward directions say the faces are oriented oppositely
+// (one is flipped: the relation a virtual corner can give) turn a face inside out when they
+// are trusted, and decide nothing when their faces' nearest points are 3 mean edges away.
+TEST(CurveGeometry, OrientSidesIgnoresFacesThatDoNotReachTheirVertex) {
+  const SynthShape gen = generate_shape("cube", {.points = 20000});
+  const test::WithStep1 c = test::with_step1(gen.cloud);
+  const ClusterGraph all = build_cluster_graph(c.points, c.step1.adjacency, c.step1.clustering);
+  std::vector<std::uint32_t> on_face[2];  // points of large clusters facing +x, +y
+  for (std::uint32_t p = 0; p < c.points.size(); ++p)
+    for (int k = 0; k < 2; ++k)
+      if (all.large[static_cast<std::size_t>(c.step1.clustering.label[p])] && gen.normals[p][k] > 0.99) on_face[k].push_back(p);
+  ASSERT_GT(on_face[0].size(), 1000u);
+  ASSERT_GT(on_face[1].size(), 1000u);
+  for (double reach : {0.0, 3.0}) {
+    LineGraph line(ClusterGraph{});
+    std::vector<VertexSides> sides;
+    for (std::uint32_t k = 0; k < 200; ++k) {
+      const std::uint32_t v = line.add_vertex(Vec3(1, 1, k / 200.0));
+      if (k > 0) line.add_edge(v - 1, v);
+      VertexSides vs;
+      vs.count = 2;
+      for (int f = 0; f < 2; ++f) {
+        const std::uint32_t p = on_face[f][k * 5];
+        VertexSide& side = vs.side[static_cast<std::size_t>(f)];
+        side.cluster = c.step1.clustering.label[p];
+        side.normal = Vec3::Unit(f);                             // outward, exact
+        side.inward = (f == 0 ? 1.0 : -1.0) * -Vec3::Unit(1 - f);  // +x's right, +y's flipped
+        side.point = p;
+        side.reach = reach;
+      }
+      sides.push_back(vs);
+    }
+    orient_sides(sides, line, c.points, c.step1.adjacency, c.step1.normals, c.step1.clustering);
+    // Inward (-1): the side normal is outward, so its face came out inside out; 0 (unknown)
+    // where the point's step-1 normal is the other face's, at the crease.
+    std::size_t inward = 0, unknown = 0;
+    for (const VertexSides& vs : sides)
+      for (int f = 0; f < 2; ++f) inward += vs.side[f].along == -1, unknown += vs.side[f].along == 0;
+    if (reach == 0.0) EXPECT_GE(inward, 150u) << "trusted, the wrong relation turns a face";
+    else EXPECT_EQ(inward, 0u) << "not trusted, the cloud's own votes decide";
+    EXPECT_LE(unknown, 4u);
+  }
+}
