@@ -13,11 +13,13 @@
 //
 // The rule (measured on the generated parts at noise 0.1 to 1.0 spacing; the alternatives
 // tried are in the README):
-//   normals:   plane fit to the 3-ring; each point then takes, among the fits of its 1-ring
+//   normals:   plane fit to the 2-ring (noise below params.noise.light_below, 0.16 spacing)
+//              or 3-ring (above); each point then takes, among the fits of its 1-ring
 //              (noise below 0.2 spacing) or 2-ring (above), the one of least surface
 //              variation whose plane passes within 1 (0.5) sigma of it, so that points near
-//              a crease take a fit wholly on their own face; then 20 bilateral passes with
-//              an angular width equal to the median angle between adjacent fitted normals;
+//              a crease take a fit wholly on their own face; then 5 (below light_below) or 20
+//              bilateral passes with an angular width equal to the median angle between
+//              adjacent fitted normals;
 //   alpha:     clamp(6 x the median adjacent angle after filtering, 5, params.step1.alpha_max_deg)
 //              degrees, or params.step1.alpha_max_deg when !params.noise.alpha_auto.
 #pragma once

@@ -45,12 +45,18 @@ void for_each_param(P& p, F&& f) {
               "Noise, in units of the median Delaunay edge less noise (report measure.edge_spacing, about 2.2 s; "
               "0.065 is about 0.14 s), above which normals are refitted and filtered (negative: never)"},
     p.noise.threshold);
-  f(ParamSpec{"noise.support_rings", "--normal-support", segment, 1, 5, false, false, "between 1 and 5 rings",
-              "Rings of the wider normal fit on noisy clouds"},
+  f(ParamSpec{"noise.support_rings", "--normal-support", segment, -1, 5, false, false,
+              "between 1 and 5 rings (-1: automatic)",
+              "Rings of the wider normal fit on noisy clouds (-1: 2 below --noise-light, 3 above)"},
     p.noise.support_rings);
-  f(ParamSpec{"noise.iterations", "--normal-iterations", segment, 0, 1000, false, false, "between 0 and 1000",
-              "Bilateral normal passes on noisy clouds"},
+  f(ParamSpec{"noise.iterations", "--normal-iterations", segment, -1, 1000, false, false,
+              "between 0 and 1000 (-1: automatic)",
+              "Bilateral normal passes on noisy clouds (-1: 5 below --noise-light, 20 above)"},
     p.noise.iterations);
+  f(ParamSpec{"noise.light_below", "--noise-light", segment, 0, inf, false, true, "a number, 0 or more",
+              "Noise, in the units of --noise-threshold (0.16 is about 0.35 s), below which the automatic "
+              "--normal-support and --normal-iterations take the light recipe (2 rings, 5 passes)"},
+    p.noise.light_below);
   f(ParamSpec{"noise.shift_rings", "--normal-shift", segment, -1, 5, false, false, "between 0 and 5 rings (-1: automatic)",
               "Rings searched for a shifted normal fit on noisy clouds (-1: automatic, 0: none)"},
     p.noise.shift_rings);

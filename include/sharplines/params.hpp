@@ -21,15 +21,18 @@ struct Step1Params {
 // Noisy clouds (noise.hpp, denoise.hpp): when the estimated noise is above threshold x the edge
 // spacing (0.065 is about 0.14 s), normals are refitted to the support_rings-ring, filtered by
 // `iterations` bilateral passes, and (alpha_auto) alpha is derived from the normal noise left,
-// at most step1.alpha_max_deg.
+// at most step1.alpha_max_deg. The strength follows the noise: -1 (automatic) takes the light
+// recipe (2 rings, 5 passes) below light_below x the edge spacing (0.16: about 0.35 s) and the
+// full one (3 rings, 20 passes) above (docs/REAL_PARTS.md, "Noise path strength").
 struct NoiseParams {
   // Was 0.05 (0.11 s) until 2026-12-24: corpus clouds at 0.1 s noise measure 0.045-0.055 and
   // took the noise path or not at random, and the paper's path is the better one there
   // (corpus mean F1 at 0.1 s, uniform / scanner: 0.782 / 0.739 -> 0.810 / 0.795; the
   // generated shapes at 0.1-0.3 s unchanged; docs/REAL_PARTS.md, "Noise threshold").
   double threshold = 0.065;  // negative: never (the paper's step 1 on every cloud)
-  int support_rings = 3;    // rings of the wider plane fit
-  int iterations = 20;      // bilateral passes
+  int support_rings = -1;   // rings of the wider plane fit (-1: 2 below light_below, 3 above)
+  int iterations = -1;      // bilateral passes (-1: 5 below light_below, 20 above)
+  double light_below = 0.16;  // noise, in edge spacings, below which -1 takes the light recipe
   int shift_rings = -1;     // rings searched for a shifted fit (-1: 1 below a noise of 0.2 edge spacing, about 0.44 s; 2 above)
   bool alpha_auto = true;   // false: step1.alpha_max_deg exactly, noisy or not (--alpha sets it)
 };

@@ -51,7 +51,9 @@ struct Report {
     double nn_spacing = 0, s = 0, noise_s = 0;
     double neighbour_angle_deg = 0;   // median angle between adjacent step-1 normals
     bool filtered = false;            // noise above the threshold: normals refitted and filtered
+    int support_rings = 0;            // rings of the wider normal fit (noise.hpp), 0 when clean
     int shift_rings = 0;              // rings searched for shifted fits (noise.hpp)
+    int filter_passes = 0;            // bilateral passes over the normals
     double fitted_angle_deg = 0;      // ... after the wider (shifted) fit
     double filtered_angle_deg = 0;    // ... after the bilateral passes
     double alpha_deg = 0;             // the growth threshold of the segmentation the lines use

@@ -32,13 +32,22 @@ NoiseAdapted adapt_step1_to_noise(const WorkingPoints& points, Step1Result step1
   // unshifted, 0.933 with the 2-ring); above, the 2-ring within 0.5 sigma (0.6: 0.951
   // against 0.887 with the 1-ring; 1.0: 0.835 against 0.741 and 0.682 unshifted).
   const bool strong = out.noise_ratio >= 0.2;
-  const WideFit fit{.support_rings = noise.support_rings,
+  // The recipe's strength follows the noise: below light_below (0.16 edge spacings, about
+  // 0.35 s) the 2-ring fit and 5 passes, whose narrower support keeps fine detail the 3-ring
+  // and 20 passes blur, above them the full recipe, which the weak one cannot hold at 0.4 s
+  // and beyond (docs/REAL_PARTS.md, "Noise path strength": corpus mean F1 at 0.15 / 0.2 /
+  // 0.3 s 0.702 / 0.706 / 0.703 -> 0.747 / 0.732 / 0.716, generated shapes 0.980 / 0.992 /
+  // 0.990 -> 0.994 / 0.998 / 0.996; at 0.4 s shapes 0.989 -> 0.975, at 1.0 s 0.967 -> 0.794).
+  const bool light = out.noise_ratio < noise.light_below;
+  out.support_rings = noise.support_rings > 0 ? noise.support_rings : light ? 2 : 3;
+  out.filter_passes = noise.iterations >= 0 ? noise.iterations : light ? 5 : 20;
+  const WideFit fit{.support_rings = out.support_rings,
                     .shift_rings = noise.shift_rings >= 0 ? noise.shift_rings : (strong ? 2 : 1),
                     .shift_distance = (strong ? 0.5 : 1.0) * m.noise};
   fit_wide_normals(points, step1.adjacency, fit, step1.normals, step1.variation);
   out.shift_rings = fit.shift_rings;
   out.fitted_angle_deg = median_neighbour_angle_deg(step1.normals, step1.adjacency);
-  bilateral_filter_normals(step1.adjacency, noise.iterations, std::max(out.fitted_angle_deg, 0.1), step1.normals);
+  bilateral_filter_normals(step1.adjacency, out.filter_passes, std::max(out.fitted_angle_deg, 0.1), step1.normals);
   out.filtered_angle_deg = median_neighbour_angle_deg(step1.normals, step1.adjacency);
   out.filtered = true;
   out.alpha_deg = noise.alpha_auto ? std::clamp(6.0 * out.filtered_angle_deg, std::min(5.0, alpha_max), alpha_max)

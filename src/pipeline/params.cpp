@@ -67,6 +67,7 @@ void Params::validate() const {
       if (!in_range(spec, static_cast<double>(value))) invalid(spec.option, spec.rule, value);
     }
   });
+  if (noise.support_rings == 0) invalid("--normal-support", "between 1 and 5 rings (-1: automatic)", 0);
 }
 
 namespace detail {

@@ -29,7 +29,9 @@ std::string Report::to_json(int indent) const {
                   {"noise_s", measure.noise_s},
                   {"neighbour_angle_deg", measure.neighbour_angle_deg},
                   {"filtered", measure.filtered},
+                  {"support_rings", measure.support_rings},
                   {"shift_rings", measure.shift_rings},
+                  {"filter_passes", measure.filter_passes},
                   {"fitted_angle_deg", measure.fitted_angle_deg},
                   {"filtered_angle_deg", measure.filtered_angle_deg},
                   {"alpha_deg", measure.alpha_deg}};

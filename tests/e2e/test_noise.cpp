@@ -54,6 +54,30 @@ TEST(Noise, AtSixTenthsOfSCubeCylindersAndLBlockAreFoundAndClosed) {
   }
 }
 
+// The recipe's strength follows the noise (noise.hpp): the light one (2 rings, 5 passes) at
+// 0.25 s, where it keeps what the full one blurs, the full one (3 rings, 20) at 0.6 s, and
+// given values as they are.
+TEST(Noise, TheRecipeFollowsTheMeasuredNoise) {
+  for (const char* shape : {"cube", "cylinders", "lblock"}) {
+    SCOPED_TRACE(shape);
+    const Detection light = detect(shape, 0.25);
+    EXPECT_TRUE(light.report.measure.filtered);
+    EXPECT_EQ(light.report.measure.support_rings, 2);
+    EXPECT_EQ(light.report.measure.filter_passes, 5);
+    EXPECT_GE(light.eval.f1, 0.95);
+    EXPECT_EQ(light.report.lines.endpoints, 0u);
+    const Detection full = detect(shape, 0.6);
+    EXPECT_EQ(full.report.measure.support_rings, 3);
+    EXPECT_EQ(full.report.measure.filter_passes, 20);
+  }
+  Params given;
+  given.noise.support_rings = 3;
+  given.noise.iterations = 7;
+  const Detection r = detect("cube", 0.25, Sampling::uniform, given);
+  EXPECT_EQ(r.report.measure.support_rings, 3);
+  EXPECT_EQ(r.report.measure.filter_passes, 7);
+}
+
 TEST(Noise, TheEstimateIsWithinThirtyPercentOfTheTruth) {
   for (double noise : {0.2, 0.6, 2.0}) {
     SCOPED_TRACE(noise);

@@ -66,6 +66,9 @@ TEST(Params, ValidateNamesTheOptionAndTheRule) {
   p.noise.shift_rings = -1;  // automatic: allowed
   p.close.n = 0;
   EXPECT_EQ(error_of(p), "");
+  p.noise.support_rings = 0;  // between the automatic -1 and the first ring
+  EXPECT_EQ(error_of(p), "--normal-support must be between 1 and 5 rings (-1: automatic) (got 0)");
+  p.noise.support_rings = -1;
   p.border.angle_deg = std::numeric_limits<double>::quiet_NaN();
   EXPECT_NE(error_of(p).find("--border-angle must be"), std::string::npos);
 }
@@ -97,8 +100,9 @@ TEST(Params, EveryParameterIsInTheReportAndAReportFedBackGivesTheSameParameters)
         }
     });
   });
-  // 35 + outliers.sparse_factor, sparse_region, close.closed_only, sharp.angle_deg + 11 of localise
-  EXPECT_EQ(compared, std::size_t{50});
+  // 35 + outliers.sparse_factor, sparse_region, close.closed_only, sharp.angle_deg + 11 of
+  // localise + noise.light_below
+  EXPECT_EQ(compared, std::size_t{51});
 }
 
 TEST(Params, AnObjectOfSomeParametersKeepsTheRestAtTheirDefaults) {
