@@ -125,6 +125,64 @@ Clustering grow_regions(const Adjacency& adjacency, std::span<const Eigen::Vecto
   return c;
 }
 
+std::size_t split_long_clusters(const Adjacency& adjacency, Clustering& clustering) {
+  const std::size_t n = clustering.label.size(), count = clustering.count();
+  if (count == 0 || adjacency.size() != n) return 0;
+  // Members per cluster (counting sort), for the small ones that could be long at all.
+  const auto small = [&](std::size_t c) { return static_cast<std::uint64_t>(clustering.size[c]) * count < n; };
+  const std::uint32_t min_size = kLongClusterHops + 1;
+  std::vector<std::uint32_t> start(count + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto c = static_cast<std::size_t>(clustering.label[i]);
+    if (small(c) && clustering.size[c] >= min_size) ++start[c + 1];
+  }
+  for (std::size_t c = 0; c < count; ++c) start[c + 1] += start[c];
+  std::vector<std::uint32_t> member(start[count]);
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto c = static_cast<std::size_t>(clustering.label[i]);
+      if (small(c) && clustering.size[c] >= min_size) member[fill[c]++] = static_cast<std::uint32_t>(i);
+    }
+  }
+  std::vector<std::int32_t> depth(n, -1);
+  std::vector<std::uint32_t> queue;
+  // Breadth first within cluster c from `from`: depths set on its members, the queue in order.
+  const auto walk = [&](std::int32_t c, std::uint32_t from) {
+    queue.assign(1, from);
+    depth[from] = 0;
+    for (std::size_t k = 0; k < queue.size(); ++k)
+      for (std::uint32_t j : adjacency[queue[k]])
+        if (clustering.label[j] == c && depth[j] < 0) depth[j] = depth[queue[k]] + 1, queue.push_back(j);
+  };
+  std::size_t cut = 0;
+  for (std::size_t c = 0; c < count; ++c) {
+    if (start[c + 1] == start[c]) continue;
+    const auto label = static_cast<std::int32_t>(c);
+    walk(label, member[start[c]]);  // the farthest from its first point: an end of a diameter
+    const std::uint32_t end = queue.back();
+    for (std::uint32_t i : queue) depth[i] = -1;
+    walk(label, end);
+    const int diameter = depth[queue.back()];
+    if (diameter > kLongClusterHops) {
+      ++cut;
+      const int pieces = diameter / kClusterPieceHops + 1;
+      const auto first_new = static_cast<std::int32_t>(clustering.size.size());
+      clustering.size.resize(clustering.size.size() + static_cast<std::size_t>(pieces - 1), 0);
+      for (std::uint32_t i : queue) {
+        const int piece = depth[i] / kClusterPieceHops;
+        if (piece == 0) continue;
+        const std::int32_t to = first_new + piece - 1;
+        clustering.label[i] = to;
+        ++clustering.size[static_cast<std::size_t>(to)];
+        --clustering.size[c];
+      }
+    }
+    for (std::uint32_t i : queue) depth[i] = -1;
+  }
+  return cut;
+}
+
 Report::Segmentation segmentation_stats(const Clustering& clustering, const Adjacency& rings) {
   Report::Segmentation seg;
   const std::size_t n = clustering.label.size();

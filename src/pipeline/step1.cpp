@@ -294,6 +294,7 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, const P
   t = Clock::now();
   if (progress) progress("region growing", 0, u_count);
   Clustering clusters_m = grow_regions(adjacency_m, normals_m, variation_m, params.step1.alpha_max_deg);
+  split_long_clusters(adjacency_m, clusters_m);
   if (progress) progress("region growing", u_count, u_count);
   if (m.identity) {
     r.clustering = std::move(clusters_m);

@@ -98,6 +98,7 @@ Step1Subset restrict_step1_taking_lists(WorkingPoints& points, Step1Result& step
       sub.step1.variation[a] = static_cast<float>(plane.variation());
     }
     c = grow_regions(sub.step1.adjacency, sub.step1.normals, sub.step1.variation, alpha_max_deg);
+    split_long_clusters(sub.step1.adjacency, c);
     return sub;
   }
   std::vector<std::int32_t> new_label(step1.clustering.count(), -1);

@@ -6,7 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
+#include <random>
+#include <set>
 
 namespace sharplines {
 namespace {
@@ -108,4 +112,46 @@ TEST(DetectShapes, FeaturelessPartsGiveNoSharpLines) {
 }
 
 }  // namespace
+}  // namespace sharplines
+
+namespace sharplines {
+
+// Regular sampling (issue 21, item 5): the vertices of a subdivided box, 50 x 50 squares a
+// face, as a CAD tessellation exports them, give the lines random sampling does. Every point
+// of an edge has the same normal there, so its small cluster ran the edge's whole length
+// (F1 0.81, one line across a face) until step 1 cut such clusters (split_long_clusters).
+TEST(DetectShapes, TheVerticesOfASubdividedBoxGiveItsTwelveEdges) {
+  const int n = 50;
+  std::set<std::array<int, 3>> grid;  // integer coordinates 0..n: each shared point once
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side : {0, n})
+      for (int u = 0; u <= n; ++u)
+        for (int v = 0; v <= n; ++v) {
+          std::array<int, 3> p{};
+          p[static_cast<std::size_t>(axis)] = side;
+          p[static_cast<std::size_t>((axis + 1) % 3)] = u;
+          p[static_cast<std::size_t>((axis + 2) % 3)] = v;
+          grid.insert(p);
+        }
+  PointCloud cloud;
+  for (const auto& p : grid) cloud.points.emplace_back(p[0] / double(n), p[1] / double(n), p[2] / double(n));
+  std::mt19937 rng(1);
+  std::shuffle(cloud.points.begin(), cloud.points.end(), rng);
+  Curves truth;
+  for (int i = 0; i < 8; ++i) truth.positions.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+  for (std::uint32_t i = 0; i < 8; ++i)
+    for (std::uint32_t axis = 0; axis < 3; ++axis)
+      if (!(i & (1u << axis))) truth.curves.push_back({{i, i | (1u << axis)}, false, CurveKind::sharp});
+  truth.spacing = 1.0 / n;
+  Report report;
+  const PipelineResult r = run_pipeline(cloud, Params{}, report);
+  EvalOptions e;
+  e.which = CurveKind::sharp;
+  const EvalResult ev = evaluate_curves(r.curves, truth, e);
+  EXPECT_GE(ev.f1, 0.99);
+  EXPECT_EQ(report.lines.junctions, 8u);
+  EXPECT_EQ(report.lines.cycles, 5u);
+  EXPECT_EQ(report.lines.endpoints, 0u);
+}
+
 }  // namespace sharplines

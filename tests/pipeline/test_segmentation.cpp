@@ -183,3 +183,40 @@ TEST(GrowRegions, UnionFindEqualsBreadthFirstGrowthOnRandomGraphs) {
     for (double alpha : {5.0, 20.0, 60.0}) expect_same_growth(adj, normals, variation, alpha, "random");
   }
 }
+
+// A chain of 11 points in one small cluster (diameter 10 edges) beside a large cluster of 40:
+// cut into the 6 pieces of 2 hops along it, numbered after the last cluster; a chain of 5
+// (diameter 4) and the large cluster stay whole.
+TEST(SplitLongClusters, CutsCreaseLongSmallClustersIntoShortPieces) {
+  std::vector<std::vector<std::uint32_t>> lists(11 + 5 + 40);
+  const auto link = [&](std::uint32_t a, std::uint32_t b) { lists[a].push_back(b), lists[b].push_back(a); };
+  for (std::uint32_t i = 0; i + 1 < 11; ++i) link(i, i + 1);
+  for (std::uint32_t i = 11; i + 1 < 16; ++i) link(i, i + 1);
+  for (std::uint32_t i = 16; i + 1 < 56; ++i) link(i, i + 1);  // large: a chain too, but large
+  link(0, 16);
+  for (auto& l : lists) std::sort(l.begin(), l.end());
+  Clustering c;
+  for (std::uint32_t i = 0; i < 56; ++i) c.label.push_back(i < 11 ? 0 : i < 16 ? 1 : 2);
+  c.size = {11, 5, 40};
+  EXPECT_EQ(split_long_clusters(csr(lists), c), 1u);
+  ASSERT_EQ(c.count(), 3u + 5u);
+  // From the end of the diameter found from point 0: point 10, depth 10 - i.
+  for (std::uint32_t i = 0; i < 11; ++i) {
+    const int piece = (10 - static_cast<int>(i)) / kClusterPieceHops;
+    EXPECT_EQ(c.label[i], piece == 0 ? 0 : 2 + piece) << i;
+  }
+  for (std::uint32_t i = 11; i < 16; ++i) EXPECT_EQ(c.label[i], 1);
+  for (std::uint32_t i = 16; i < 56; ++i) EXPECT_EQ(c.label[i], 2);
+  std::vector<std::uint32_t> counted(c.count(), 0);
+  for (std::int32_t l : c.label) ++counted[static_cast<std::size_t>(l)];
+  EXPECT_EQ(counted, c.size);
+}
+
+// Random sampling's small clusters are a point or two: nothing is cut on a generated cube.
+TEST(SplitLongClusters, LeavesARandomlySampledCubeAlone) {
+  const SynthShape s = generate_shape("cube", {.points = 20000});
+  const Step1Result r = run_step1(WorkingPoints::from(s.cloud), Params{});
+  Clustering c = grow_regions(r.adjacency, r.normals, r.variation, Params{}.step1.alpha_max_deg);
+  EXPECT_GT(c.count(), 100u);
+  EXPECT_EQ(split_long_clusters(r.adjacency, c), 0u);
+}
