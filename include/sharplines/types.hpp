@@ -28,8 +28,16 @@ struct PointCloud {
 struct WorkingPoints {
   std::vector<Eigen::Vector3f> p;
   Vec3 origin = Vec3::Zero();
+  // When the points are a subset of a larger cloud (restrict_step1 sets it): that cloud's
+  // bounding box; else empty (lo > hi), and the box of p itself stands for it. A subset of
+  // points in Morton order is still in the order of the larger box's grid, not of its own
+  // (one stray point left out shrinks the box): the Morton range searches use this box
+  // (src/pipeline/spatial_order.hpp).
+  Eigen::Vector3f whole_lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::infinity());
+  Eigen::Vector3f whole_hi = Eigen::Vector3f::Constant(-std::numeric_limits<float>::infinity());
 
   std::size_t size() const { return p.size(); }
+  bool has_whole_box() const { return (whole_lo.array() <= whole_hi.array()).all(); }
   static WorkingPoints from(const PointCloud& cloud);
 };
 

@@ -239,7 +239,7 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
 
   // Points within the radius: by ranges of the Morton order when the points are in it (the
   // pipeline's), else through a tree. Members are sorted by index before use.
-  const detail::MortonRanges ranges(points.p);
+  const detail::MortonRanges ranges(points);
   CloudAdaptor cloud{&points};
   std::optional<PointTree> tree;
   if (!ranges.valid()) {

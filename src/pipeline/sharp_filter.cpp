@@ -19,7 +19,7 @@ std::vector<double> side_angles_deg(const LineGraph& lines, const ClusterGraph& 
     return angle;
   // Points within the radius: by ranges of the Morton order when the points are in it
   // (run_pipeline's), else by a scan of all (tests' small clouds).
-  const detail::MortonRanges ranges(points.p);
+  const detail::MortonRanges ranges(points);
   const float r2 = static_cast<float>(radius * radius);
   std::vector<std::uint32_t> found;
   const auto within_radius = [&](const Eigen::Vector3f& q) {

@@ -100,7 +100,7 @@ LineGraph smooth_snap(const LineGraph& lines, const ClusterGraph& all, const Wor
   // searched by ranges of that order; others through a tree built here (on 1M points the
   // tree took most of this stage). Both keep exactly the points with d2 < r2, d2 summed
   // in float as nanoflann's L2_Simple does; the members are sorted before use.
-  const detail::MortonRanges ranges(points.p);
+  const detail::MortonRanges ranges(points);
   PointCloudAdaptor cloud{&points};
   std::optional<PointTree> tree;
   if (!ranges.valid()) tree.emplace(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));

@@ -10,20 +10,32 @@
 
 namespace sharplines::detail {
 
-MortonGrid MortonGrid::of(std::span<const Eigen::Vector3f> p) {
+MortonGrid MortonGrid::of_box(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
   MortonGrid g;
-  if (p.empty()) return g;
-  Eigen::Vector3f hi = p[0];
-  g.lo = p[0];
-  for (const Eigen::Vector3f& x : p) {
-    g.lo = g.lo.cwiseMin(x);
-    hi = hi.cwiseMax(x);
-  }
-  g.scale = 2097151.0 / std::max((hi - g.lo).maxCoeff(), 1e-30f);
+  g.lo = lo;
+  g.scale = 2097151.0 / std::max((hi - lo).maxCoeff(), 1e-30f);
   return g;
 }
 
-MortonRanges::MortonRanges(std::span<const Eigen::Vector3f> p) : p_(p), grid_(MortonGrid::of(p)) {
+MortonGrid MortonGrid::of(std::span<const Eigen::Vector3f> p) {
+  if (p.empty()) return MortonGrid();
+  Eigen::Vector3f lo = p[0], hi = p[0];
+  for (const Eigen::Vector3f& x : p) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  return of_box(lo, hi);
+}
+
+MortonGrid MortonGrid::of(const WorkingPoints& points) {
+  return points.has_whole_box() ? of_box(points.whole_lo, points.whole_hi) : of(points.p);
+}
+
+MortonRanges::MortonRanges(std::span<const Eigen::Vector3f> p) : MortonRanges(p, MortonGrid::of(p)) {}
+
+MortonRanges::MortonRanges(const WorkingPoints& points) : MortonRanges(points.p, MortonGrid::of(points)) {}
+
+MortonRanges::MortonRanges(std::span<const Eigen::Vector3f> p, const MortonGrid& grid) : p_(p), grid_(grid) {
   // Each thread checks a contiguous share, one code a point (was two: each pair's both).
   const auto n = static_cast<std::int64_t>(p.size());
   bool sorted = true;

@@ -22,6 +22,10 @@ struct MortonGrid {
   double scale = 0.0;  // cells per unit length
 
   static MortonGrid of(std::span<const Eigen::Vector3f> p);
+  // The grid of points.whole_lo/whole_hi when set (a subset keeps the grid of the cloud it
+  // was taken from), else of points.p.
+  static MortonGrid of(const WorkingPoints& points);
+  static MortonGrid of_box(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi);  // of() of points with that box
   std::uint32_t cell(float x, int axis) const;  // clamped to the grid
   std::uint64_t code(const Eigen::Vector3f& x) const;
 };
@@ -32,6 +36,11 @@ class MortonRanges {
  public:
   // valid() is false when the points are not in the Morton order of their own grid.
   explicit MortonRanges(std::span<const Eigen::Vector3f> p);
+  // The same in the grid of MortonGrid::of(points): the pipeline's points, and the subset
+  // it keeps once it leaves out copies and outliers, are valid.
+  explicit MortonRanges(const WorkingPoints& points);
+  // Ranges over p in `grid` (every point of p inside its box); valid() when p is in its order.
+  MortonRanges(std::span<const Eigen::Vector3f> p, const MortonGrid& grid);
   bool valid() const { return valid_; }
   // Calls f(i) for every point i in the box [lo, hi] (and some outside it), each once.
   template <class F>

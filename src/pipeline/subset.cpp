@@ -77,6 +77,15 @@ Step1Subset restrict_step1_taking_lists(WorkingPoints& points, Step1Result& step
   sub.step1.adjacency = std::exchange(step1.adjacency, Adjacency());
   // The positions in place too: original[s] >= s, so each is read before it is overwritten.
   sub.points.origin = points.origin;
+  // The whole cloud's box: a subset of points in Morton order is in the order of its grid,
+  // not of the subset's own (types.hpp), and the range searches after take that grid.
+  sub.points.whole_lo = points.whole_lo;
+  sub.points.whole_hi = points.whole_hi;
+  if (!sub.points.has_whole_box())
+    for (const Eigen::Vector3f& x : points.p) {
+      sub.points.whole_lo = sub.points.whole_lo.cwiseMin(x);
+      sub.points.whole_hi = sub.points.whole_hi.cwiseMax(x);
+    }
   sub.points.p = std::move(points.p);
   points.p = {};
   sub.step1.normals.resize(m);
