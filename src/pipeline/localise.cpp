@@ -1,11 +1,10 @@
 #include "sharplines/localise.hpp"
 
 #include "pipeline/parallel_error.hpp"
-#include "pipeline/spatial_order.hpp"
+#include "pipeline/points_within.hpp"
 #include "pipeline/taubin.hpp"
 
 #include <Eigen/Dense>
-#include <nanoflann.hpp>
 
 #include <algorithm>
 #include <array>
@@ -17,15 +16,6 @@
 namespace sharplines {
 
 namespace {
-
-struct CloudAdaptor {
-  const WorkingPoints* pts;
-  std::size_t kdtree_get_point_count() const { return pts->size(); }
-  float kdtree_get_pt(std::size_t i, std::size_t dim) const { return pts->p[i][static_cast<Eigen::Index>(dim)]; }
-  template <class BBox> bool kdtree_get_bbox(BBox&) const { return false; }
-};
-using PointTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, CloudAdaptor>, CloudAdaptor,
-                                                      3, std::uint32_t>;
 
 // A face near a vertex: the height h(u, w) = a0 + a1 u + a2 w + a3 u^2 + a4 u w + a5 w^2
 // over the frame (e1, e2, n) at c; a plane has a3 = a4 = a5 = 0. f(x) = n.(x-c) - h: zero
@@ -237,15 +227,8 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
   const double min_sin = std::sin(params.min_angle_deg * std::numbers::pi / 180.0);
   const std::size_t min_points = static_cast<std::size_t>(std::max(params.min_points, 6));
 
-  // Points within the radius: by ranges of the Morton order when the points are in it (the
-  // pipeline's), else through a tree. Members are sorted by index before use.
-  const detail::MortonRanges ranges(points);
-  CloudAdaptor cloud{&points};
-  std::optional<PointTree> tree;
-  if (!ranges.valid()) {
-    tree.emplace(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-  }
-  const float r2 = static_cast<float>(radius * radius);
+  // Points within the radius (points_within.hpp). Members are sorted by index before use.
+  const detail::PointsWithin near(points, radius);
 
   enum Outcome : std::uint8_t { kept = 0, moved = 1, moved_junction = 2 };
   std::vector<Vec3> target(nv);
@@ -267,16 +250,7 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
         const std::uint32_t v = static_cast<std::uint32_t>(vi);
         const Vec3 pv = g.position[v];
         const Eigen::Vector3f q = pv.cast<float>();
-        found.clear();
-        if (tree) {
-          tree->radiusSearch(q.data(), r2, found, nanoflann::SearchParams(32, 0.0f, false));
-        } else {
-          const Eigen::Vector3f half = Eigen::Vector3f::Constant(static_cast<float>(radius));
-          ranges.for_each_in_box(q - half, q + half, [&](std::size_t i) {
-            const float d2 = (points.p[i] - q).squaredNorm();
-            if (d2 < r2) found.emplace_back(static_cast<std::uint32_t>(i), d2);
-          });
-        }
+        near.find(q, found);
         std::sort(found.begin(), found.end());
         // The large clusters in the ball, by points (most first; ties by id).
         labels.clear();

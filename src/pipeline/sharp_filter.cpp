@@ -2,7 +2,7 @@
 
 #include "sharplines/normals.hpp"
 
-#include "pipeline/spatial_order.hpp"
+#include "pipeline/points_within.hpp"
 
 #include <Eigen/Geometry>
 
@@ -17,22 +17,16 @@ std::vector<double> side_angles_deg(const LineGraph& lines, const ClusterGraph& 
   if (!(radius > 0.0) || points.size() == 0 || clustering.label.size() != points.size() ||
       all.vertex_count() != clustering.count())
     return angle;
-  // Points within the radius: by ranges of the Morton order when the points are in it
-  // (run_pipeline's), else by a scan of all (tests' small clouds).
-  const detail::MortonRanges ranges(points);
-  const float r2 = static_cast<float>(radius * radius);
+  // Points within the radius (points_within.hpp; this was a scan of all points for every
+  // vertex when they were not in Morton order: 1M cube with one stray point left out,
+  // G_closed 0.02 -> 5.3 s), by index.
+  const detail::PointsWithin near(points, radius);
+  std::vector<std::pair<std::uint32_t, float>> hits;
   std::vector<std::uint32_t> found;
   const auto within_radius = [&](const Eigen::Vector3f& q) {
+    near.find(q, hits);
     found.clear();
-    const auto test = [&](std::size_t i) {
-      if ((points.p[i] - q).squaredNorm() < r2) found.push_back(static_cast<std::uint32_t>(i));
-    };
-    if (ranges.valid()) {
-      const Eigen::Vector3f half = Eigen::Vector3f::Constant(static_cast<float>(radius));
-      ranges.for_each_in_box(q - half, q + half, test);
-    } else {
-      for (std::size_t i = 0; i < points.size(); ++i) test(i);
-    }
+    for (const auto& hit : hits) found.push_back(hit.first);
     std::sort(found.begin(), found.end());
   };
   std::vector<std::int32_t> slot(all.vertex_count(), -1);

@@ -1,13 +1,11 @@
 #include "sharplines/smooth.hpp"
 
-#include "pipeline/spatial_order.hpp"
+#include "pipeline/points_within.hpp"
 #include "pipeline/taubin.hpp"
 
 #include <Eigen/Dense>
-#include <nanoflann.hpp>
 
 #include <algorithm>
-#include <optional>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -41,15 +39,6 @@ void taubin(ClusterGraph& g, const std::vector<std::uint8_t>& fixed, double lamb
 namespace {
 
 using detail::taubin;
-
-struct PointCloudAdaptor {
-  const WorkingPoints* pts;
-  std::size_t kdtree_get_point_count() const { return pts->size(); }
-  float kdtree_get_pt(std::size_t i, std::size_t dim) const { return pts->p[i][static_cast<Eigen::Index>(dim)]; }
-  template <class BBox> bool kdtree_get_bbox(BBox&) const { return false; }
-};
-using PointTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointCloudAdaptor>,
-                                                      PointCloudAdaptor, 3, std::uint32_t>;
 
 struct Plane {
   Vec3 normal;
@@ -96,33 +85,9 @@ LineGraph smooth_snap(const LineGraph& lines, const ClusterGraph& all, const Wor
   const double radius = params.radius * spacing, max_move = params.max_move * spacing;
   const double min_sin = std::sin(params.min_angle_deg * std::numbers::pi / 180.0);
 
-  // Points within the radius of a vertex. Points in Morton order (run_pipeline's) are
-  // searched by ranges of that order; others through a tree built here (on 1M points the
-  // tree took most of this stage). Both keep exactly the points with d2 < r2, d2 summed
-  // in float as nanoflann's L2_Simple does; the members are sorted before use.
-  const detail::MortonRanges ranges(points);
-  PointCloudAdaptor cloud{&points};
-  std::optional<PointTree> tree;
-  if (!ranges.valid()) tree.emplace(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  // Points within the radius of a vertex (points_within.hpp); the members are sorted before use.
+  const detail::PointsWithin near(points, radius);
   std::vector<std::pair<std::uint32_t, float>> found;
-  const nanoflann::SearchParams unsorted(32, 0.0f, false);
-  const float r2 = static_cast<float>(radius * radius);
-  const auto within_radius = [&](const Eigen::Vector3f& q) {
-    found.clear();
-    if (tree) {
-      tree->radiusSearch(q.data(), r2, found, unsorted);
-      return;
-    }
-    const Eigen::Vector3f half = Eigen::Vector3f::Constant(static_cast<float>(radius));
-    ranges.for_each_in_box(q - half, q + half, [&](std::size_t i) {
-      float d2 = 0.0f;
-      for (int a = 0; a < 3; ++a) {
-        const float d = q[a] - points.p[i][a];
-        d2 += d * d;
-      }
-      if (d2 < r2) found.emplace_back(static_cast<std::uint32_t>(i), d2);
-    });
-  };
   std::vector<std::int32_t> slot(all.vertex_count(), -1);  // candidate index of a large cluster
   std::vector<std::vector<std::uint32_t>> members;
   std::vector<std::uint32_t> candidates, order;
@@ -152,7 +117,7 @@ LineGraph smooth_snap(const LineGraph& lines, const ClusterGraph& all, const Wor
     for (std::uint32_t k = 0; k < candidates.size(); ++k) slot[candidates[k]] = static_cast<std::int32_t>(k);
     members.assign(candidates.size(), {});
     const Eigen::Vector3f q = g.position[v].cast<float>();
-    within_radius(q);
+    near.find(q, found);
     for (const auto& [i, d2] : found) {
       const std::int32_t s = slot[static_cast<std::size_t>(clustering.label[i])];
       if (s >= 0) members[static_cast<std::size_t>(s)].push_back(i);

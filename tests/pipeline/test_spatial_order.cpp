@@ -1,4 +1,5 @@
 // The Morton order every stage runs in, its box queries, and the way back to input order.
+#include "pipeline/points_within.hpp"
 #include "pipeline/spatial_order.hpp"
 #include "pipeline/thread_count.hpp"
 
@@ -105,6 +106,63 @@ TEST(SpatialOrder, BoxQueriesFindExactlyThePointsInTheBox) {
   EXPECT_EQ(hits, 1u);
   const std::vector<Eigen::Vector3f> none;
   MortonRanges(none).for_each_in_box(p[0], p[0], [](std::size_t) { FAIL(); });
+}
+
+// The radius search of the later stages finds exactly the points within the radius, by
+// ranges on points in Morton order (and on a subset of them given the whole cloud's box),
+// through its tree on others.
+TEST(SpatialOrder, PointsWithinFindTheSamePointsEitherWay) {
+  const std::vector<Eigen::Vector3f> raw = random_points(20000, 3);
+  const std::vector<std::uint32_t> order = morton_order(raw);
+  WorkingPoints sorted, unsorted, subset;
+  sorted.p = gather(raw, order);
+  unsorted.p = raw;
+  // The subset without the points of the outer rim in x: its own box is smaller.
+  std::vector<std::uint32_t> subset_of;  // subset point -> sorted point
+  for (std::size_t s = 0; s < sorted.p.size(); ++s)
+    if (std::abs(sorted.p[s].x() - 0.5f) < 2.0f) {
+      subset.p.push_back(sorted.p[s]);
+      subset_of.push_back(static_cast<std::uint32_t>(s));
+    }
+  ASSERT_LT(subset.p.size(), sorted.p.size());
+  const float radius = 0.15f;
+  const PointsWithin by_sorted(sorted, radius), by_unsorted(unsorted, radius);
+  EXPECT_TRUE(by_sorted.by_ranges());
+  EXPECT_FALSE(by_unsorted.by_ranges());
+  EXPECT_FALSE(PointsWithin(subset, radius).by_ranges());
+  subset.whole_lo = subset.whole_hi = sorted.p[0];
+  for (const Eigen::Vector3f& x : sorted.p) {
+    subset.whole_lo = subset.whole_lo.cwiseMin(x);
+    subset.whole_hi = subset.whole_hi.cwiseMax(x);
+  }
+  const PointsWithin by_subset(subset, radius);
+  EXPECT_TRUE(by_subset.by_ranges());
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(-2.2f, 3.2f);
+  std::vector<std::pair<std::uint32_t, float>> found;
+  const auto indices = [&](const PointsWithin& near, const Eigen::Vector3f& q, auto&& to_sorted) {
+    near.find(q, found);
+    std::vector<std::uint32_t> out;
+    for (const auto& [i, d2] : found) out.push_back(to_sorted(i));
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  std::vector<std::uint32_t> sorted_of(raw.size());  // input point -> sorted point
+  for (std::size_t s = 0; s < order.size(); ++s) sorted_of[order[s]] = static_cast<std::uint32_t>(s);
+  std::size_t hits = 0;
+  for (int t = 0; t < 200; ++t) {
+    const Eigen::Vector3f q(u(rng), u(rng), 0.25f * u(rng));
+    std::vector<std::uint32_t> expected, in_subset;
+    for (std::size_t s = 0; s < sorted.p.size(); ++s)
+      if ((sorted.p[s] - q).squaredNorm() < radius * radius) expected.push_back(static_cast<std::uint32_t>(s));
+    for (std::uint32_t s : expected)
+      if (std::abs(sorted.p[s].x() - 0.5f) < 2.0f) in_subset.push_back(s);
+    hits += expected.size();
+    EXPECT_EQ(indices(by_sorted, q, [](std::uint32_t i) { return i; }), expected);
+    EXPECT_EQ(indices(by_unsorted, q, [&](std::uint32_t i) { return sorted_of[i]; }), expected);
+    EXPECT_EQ(indices(by_subset, q, [&](std::uint32_t i) { return subset_of[i]; }), in_subset);
+  }
+  EXPECT_GT(hits, 200u);
 }
 
 TEST(SpatialOrder, PerPointResultsGoBackToInputOrder) {

@@ -1,5 +1,6 @@
 #include "sharplines/subset.hpp"
 
+#include "pipeline/spatial_order.hpp"
 #include "pipeline/step1_fixture.hpp"
 
 #include "sharplines/synth.hpp"
@@ -57,6 +58,54 @@ TEST(Subset, KeepingEveryPointChangesNothing) {
   };
   EXPECT_EQ(large_sizes(regrown.step1.clustering).size(), 6u);
   EXPECT_EQ(large_sizes(regrown.step1.clustering), large_sizes(c.step1.clustering));
+}
+
+// One stray point far out sets the cloud's box; left out (an outlier), the rest are no
+// longer in the Morton order of their own box's grid, but still in the whole cloud's, which
+// the subset carries: the stages' range searches stay valid (sharp_filter had fallen back to
+// scanning every point for every line vertex: 1M cube, G_closed 0.02 -> 5.3 s).
+TEST(Subset, AStrayPointLeftOutKeepsTheSubsetInMortonRanges) {
+  const PointCloud cube = cube_cloud(3000);
+  WorkingPoints w = WorkingPoints::from(cube);
+  w.p.push_back(Eigen::Vector3f::Constant(100.0f) * (w.p[0].norm() + 1.0f));
+  w.p = detail::gather(w.p, detail::morton_order(w.p));
+  Cloud c = with_step1(w);
+  ASSERT_TRUE(detail::MortonRanges(c.points).valid());
+  std::vector<std::uint8_t> keep(c.points.size(), 1);
+  const auto far = std::max_element(c.points.p.begin(), c.points.p.end(),
+                                    [](const V3& a, const V3& b) { return a.norm() < b.norm(); });
+  keep[static_cast<std::size_t>(far - c.points.p.begin())] = 0;
+  Eigen::Vector3f lo = c.points.p[0], hi = c.points.p[0];
+  for (const V3& x : c.points.p) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+
+  const Step1Subset s = restrict_step1_taking_lists(c.points, c.step1, keep, true, 8.0);
+  ASSERT_EQ(s.points.size(), cube.size());
+  EXPECT_FALSE(detail::MortonRanges(s.points.p).valid());  // the subset's own grid
+  EXPECT_TRUE(s.points.has_whole_box());
+  EXPECT_EQ(s.points.whole_lo, lo);
+  EXPECT_EQ(s.points.whole_hi, hi);
+  const detail::MortonRanges ranges(s.points);
+  ASSERT_TRUE(ranges.valid());
+  // And its box queries find what a scan finds.
+  const V3 h = V3::Constant(0.05f);
+  for (std::size_t q = 0; q < s.points.size(); q += 97) {
+    std::vector<std::size_t> expected, got;
+    const V3 a = s.points.p[q] - h, b = s.points.p[q] + h;
+    const auto inside = [&](std::size_t i) {
+      return (s.points.p[i].array() >= a.array()).all() && (s.points.p[i].array() <= b.array()).all();
+    };
+    for (std::size_t i = 0; i < s.points.size(); ++i)
+      if (inside(i)) expected.push_back(i);
+    ranges.for_each_in_box(a, b, [&](std::size_t i) {
+      if (inside(i)) got.push_back(i);
+    });
+    std::sort(got.begin(), got.end());
+    EXPECT_EQ(got, expected);
+  }
+  // A subset of the subset keeps the whole cloud's box.
+  const Step1Subset again = restrict_step1(s.points, s.step1, std::vector<std::uint8_t>(s.points.size(), 1), false, 8.0);
+  EXPECT_EQ(again.points.whole_lo, lo);
+  EXPECT_EQ(again.points.whole_hi, hi);
 }
 
 TEST(Subset, DroppedPointsLeaveNoTraceAndTheRestIsRenumbered) {

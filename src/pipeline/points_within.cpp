@@ -1,0 +1,50 @@
+#include "pipeline/points_within.hpp"
+
+#include <nanoflann.hpp>
+
+namespace sharplines::detail {
+
+namespace {
+
+struct Adaptor {  // nanoflann's view of the working points
+  const WorkingPoints* pts;
+  std::size_t kdtree_get_point_count() const { return pts->size(); }
+  float kdtree_get_pt(std::size_t i, std::size_t dim) const { return pts->p[i][static_cast<Eigen::Index>(dim)]; }
+  template <class BBox>
+  bool kdtree_get_bbox(BBox&) const { return false; }
+};
+
+}  // namespace
+
+struct PointsWithin::Tree {
+  Adaptor adaptor;
+  nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Adaptor>, Adaptor, 3, std::uint32_t> index;
+  explicit Tree(const WorkingPoints& p)
+      : adaptor{&p}, index(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {}
+};
+
+PointsWithin::PointsWithin(const WorkingPoints& points, double radius)
+    : points_(points), radius_(static_cast<float>(radius)), r2_(static_cast<float>(radius * radius)), ranges_(points) {
+  if (!ranges_.valid() && points.size() > 0) tree_ = std::make_unique<Tree>(points);
+}
+
+PointsWithin::~PointsWithin() = default;
+
+void PointsWithin::find(const Eigen::Vector3f& q, std::vector<std::pair<std::uint32_t, float>>& found) const {
+  found.clear();
+  if (tree_) {
+    tree_->index.radiusSearch(q.data(), r2_, found, nanoflann::SearchParams(32, 0.0f, false));
+    return;
+  }
+  const Eigen::Vector3f half = Eigen::Vector3f::Constant(radius_);
+  ranges_.for_each_in_box(q - half, q + half, [&](std::size_t i) {
+    float d2 = 0.0f;
+    for (int a = 0; a < 3; ++a) {
+      const float d = q[a] - points_.p[i][a];
+      d2 += d * d;
+    }
+    if (d2 < r2_) found.emplace_back(static_cast<std::uint32_t>(i), d2);
+  });
+}
+
+}  // namespace sharplines::detail

@@ -1,0 +1,41 @@
+// The points within a radius of a query point, for the stages after step 1 that search the
+// cloud around line vertices (sharp_filter, smooth_snap, localise). Internal to src/pipeline.
+#pragma once
+
+#include "pipeline/spatial_order.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace sharplines::detail {
+
+class PointsWithin {
+ public:
+  // By ranges of the Morton order when the points are in it (the pipeline's, and the subset
+  // it keeps: MortonRanges(points)), else through a k-d tree built here (on 1M points the
+  // tree took most of smooth_snap's time).
+  PointsWithin(const WorkingPoints& points, double radius);
+  ~PointsWithin();
+  PointsWithin(const PointsWithin&) = delete;
+  PointsWithin& operator=(const PointsWithin&) = delete;
+
+  // found: (index, d2) of exactly the points with d2 < radius^2, d2 summed in float over x,
+  // y, z as nanoflann's L2_Simple does (so both ways find the same points), in no
+  // particular order. Safe to call from several threads, each with its own `found`.
+  void find(const Eigen::Vector3f& q, std::vector<std::pair<std::uint32_t, float>>& found) const;
+
+  bool by_ranges() const { return ranges_.valid(); }  // for tests
+
+ private:
+  struct Tree;
+  const WorkingPoints& points_;
+  float radius_, r2_;
+  MortonRanges ranges_;
+  std::unique_ptr<Tree> tree_;
+};
+
+}  // namespace sharplines::detail
