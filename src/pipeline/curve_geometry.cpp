@@ -1,5 +1,6 @@
 #include "sharplines/curve_geometry.hpp"
 
+#include "pipeline/points_within.hpp"
 #include "pipeline/union_find.hpp"
 
 #include <algorithm>
@@ -301,6 +302,83 @@ void orient_sides(std::vector<VertexSides>& sides, const ClusterGraph& lines, co
         const std::uint64_t key = (std::uint64_t{std::min(piece[a], piece[b])} << 32) | std::max(piece[a], piece[b]);
         edge_votes.emplace_back(key, oriented(a).dot(oriented(b)));
       }
+  // Two sheets facing each other along a point's normal (the two sides of a thin wall, or of a
+  // slot) face opposite ways, whatever lies between them: on a closed surface the first
+  // surface a ray along the normal meets, either way, is met from the side its own outward
+  // normal points to. Across a thin wall's rim the cloud's edges carry the orientation the
+  // wrong way (the rim's normals lie between the walls'), and the lines' relations there
+  // pair faces that do not meet. Each sampled point looks along its normal both ways, within
+  // a cylinder of one mean edge, for the first point past an empty gap of 0.75 mean edges
+  // (its own sheet's noise ends before it), up to 4 mean edges away; when that point's normal
+  // is parallel to its own, their pieces vote for outward normals opposed. Every 32nd point
+  // looks (at 1M cube points 0.04 s; every 8th: 0.13 s for little more). Measured on the
+  // corpus (geometry_quality.py): outward clean / 0.3 s 0.938 / 0.922 -> 0.983 / 0.924,
+  // convexity right 0.956 / 0.895 -> 0.981 / 0.898 (TR12J_OCC clean 0.268 -> 0.945), no part
+  // worse; a thin-walled cup's side normals 0.85 -> 0.96 outward.
+  constexpr std::uint32_t sheet_stride = 32;
+  if (n > 0) {
+    double edge_sum = 0.0;
+    std::size_t edges = 0;
+    for (std::uint32_t a = 0; a < n; a += 16)
+      for (std::uint32_t b : adjacency[a]) edge_sum += (points.p[b] - points.p[a]).norm(), ++edges;
+    const float edge = edges ? static_cast<float>(edge_sum / static_cast<double>(edges)) : 0.0f;
+    const float across = 1.0f * edge, gap = 0.75f * edge, depth = 4.0f * edge;
+    if (edge > 0.0f) {
+      // The cylinder's own box through the Morton ranges (on a face whose normal runs along an
+      // axis, a sixteenth of the ball around it); the ball where the points are not in Morton
+      // order (tests' small clouds).
+      const detail::MortonRanges ranges(points);
+      const detail::PointsWithin within(points, ranges.valid() ? 0.0 : std::sqrt(depth * depth + across * across));
+      const auto samples = static_cast<std::int64_t>((n + sheet_stride - 1) / sheet_stride);
+      std::vector<std::vector<std::pair<std::uint64_t, float>>> chunk_votes(static_cast<std::size_t>((samples + 1023) / 1024));
+      // In chunks of samples, in parallel; the votes are sorted by (key, value) below, so the
+      // order they are found in decides nothing.
+#pragma omp parallel
+      {
+        std::vector<std::pair<std::uint32_t, float>> found;
+        std::vector<std::pair<float, std::uint32_t>> ray[2];
+#pragma omp for schedule(dynamic, 1)
+        for (std::int64_t chunk = 0; chunk < static_cast<std::int64_t>(chunk_votes.size()); ++chunk) {
+          auto& out = chunk_votes[static_cast<std::size_t>(chunk)];
+          for (std::int64_t k = chunk * 1024; k < std::min<std::int64_t>(samples, (chunk + 1) * 1024); ++k) {
+            const auto a = static_cast<std::uint32_t>(k) * sheet_stride;
+            const Eigen::Vector3f na = normals[a];
+            if (ranges.valid()) {
+              const Eigen::Vector3f half =
+                  (depth * na.cwiseAbs() + across * (Eigen::Vector3f::Ones() - na.cwiseAbs2()).cwiseMax(0.0f).cwiseSqrt());
+              found.clear();
+              ranges.for_each_in_box(points.p[a] - half, points.p[a] + half, [&](std::size_t b) {
+                found.emplace_back(static_cast<std::uint32_t>(b), (points.p[b] - points.p[a]).squaredNorm());
+              });
+            } else {
+              within.find(points.p[a], found);
+            }
+            ray[0].clear(), ray[1].clear();
+            for (const auto& [b, d2] : found) {
+              if (b == a) continue;
+              const float t = na.dot(points.p[b] - points.p[a]);
+              if (d2 - t * t > across * across) continue;
+              ray[t > 0.0f].emplace_back(std::abs(t), b);
+            }
+            for (auto& r : ray) {
+              std::sort(r.begin(), r.end());
+              float previous = 0.0f;
+              for (const auto& [t, b] : r) {
+                if (t - previous > gap) {
+                  if (std::abs(na.dot(normals[b])) > 0.9f && piece[a] != piece[b])
+                    out.emplace_back((std::uint64_t{std::min(piece[a], piece[b])} << 32) | std::max(piece[a], piece[b]),
+                                     -oriented(a).dot(oriented(b)));
+                  break;
+                }
+                previous = t;
+              }
+            }
+          }
+        }
+      }
+      for (const auto& votes : chunk_votes) edge_votes.insert(edge_votes.end(), votes.begin(), votes.end());
+    }
+  }
   // The lines vote too (line_relations), between the pieces their sides stand on. A crease
   // of a hundred vertices is a strong vote between its two faces, where the cloud's own edges
   // across it, between normals 90 degrees apart, say little (measured: CrankArm 0.86 of the side normals outward with the cloud's votes

@@ -6,6 +6,7 @@
 #include "sharplines/cluster_graph.hpp"
 #include "sharplines/curves.hpp"
 #include "sharplines/detect.hpp"
+#include "sharplines/mesh_sample.hpp"
 #include "sharplines/synth.hpp"
 
 #include "pipeline/step1_fixture.hpp"
@@ -372,4 +373,92 @@ TEST(CurveGeometry, OrientSidesIgnoresFacesThatDoNotReachTheirVertex) {
     else EXPECT_EQ(inward, 0u) << "not trusted, the cloud's own votes decide";
     EXPECT_LE(unknown, 4u);
   }
+}
+
+// A cup with walls 4 s thick: an open box's outer and inner surfaces joined at its rim, as a
+// thin-walled part's are. Its outer and inner sides face opposite ways, the rim is 4 s wide
+// (its two creases share their neighbourhoods), and the cavity's edges are concave: the side
+// normals must come out of the material, whichever surface they are on (0.85 of them did
+// before the sheets' votes of orient_sides, 0.96 with them).
+TEST(CurveGeometry, ThinWalledCupIsOrientedOutOfItsMaterial) {
+  const double L = 10, H = 12, t = 0.5;  // outer half-width, height, wall (about 4 s below)
+  TriangleMesh mesh;
+  const auto quad = [&](const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+    const auto at = static_cast<std::uint32_t>(mesh.positions.size());
+    mesh.positions.insert(mesh.positions.end(), {a, b, c, d});
+    mesh.triangles.push_back({at, at + 1, at + 2});
+    mesh.triangles.push_back({at, at + 2, at + 3});
+  };
+  // A box's four walls and its bottom, from half-width w, z from z0 to H.
+  const auto box = [&](double w, double z0) {
+    for (int k = 0; k < 4; ++k) {
+      const double a = k * 3.141592653589793 / 2, b = (k + 1) * 3.141592653589793 / 2;
+      const auto corner = [&](double angle, double z) {
+        return Vec3(w * std::sqrt(2.0) * std::cos(angle + 3.141592653589793 / 4),
+                    w * std::sqrt(2.0) * std::sin(angle + 3.141592653589793 / 4), z);
+      };
+      quad(corner(a, z0), corner(b, z0), corner(b, H), corner(a, H));
+    }
+    quad(Vec3(-w, -w, z0), Vec3(w, -w, z0), Vec3(w, w, z0), Vec3(-w, w, z0));
+  };
+  box(L, 0);
+  box(L - t, t);
+  const double m = L - t;  // the rim: four strips between the two squares at z = H
+  quad(Vec3(-L, -L, H), Vec3(L, -L, H), Vec3(L, -m, H), Vec3(-L, -m, H));
+  quad(Vec3(-L, m, H), Vec3(L, m, H), Vec3(L, L, H), Vec3(-L, L, H));
+  quad(Vec3(-L, -m, H), Vec3(-m, -m, H), Vec3(-m, m, H), Vec3(-L, m, H));
+  quad(Vec3(m, -m, H), Vec3(L, -m, H), Vec3(L, m, H), Vec3(m, m, H));
+  MeshSampleOptions options;
+  options.points = 40000;
+  const MeshSample sample = sample_mesh(mesh, options);
+  ASSERT_NEAR(t / sample.spacing, 4.0, 0.5);
+  const Detection d = detect(sample.cloud);
+  const Curves& c = d.curves;
+  // The outward normal of the surface a side normal n at x lies on: the outer walls' and the
+  // bottom's point away from the cup, the cavity's into it, the rim's up.
+  const auto outward = [&](const Vec3& x, const Vec3& n) {
+    int k = 0;
+    n.cwiseAbs().maxCoeff(&k);
+    Vec3 e = Vec3::Zero();
+    if (k < 2) e[k] = (std::abs(x[k]) > L - t / 2 ? 1.0 : -1.0) * (x[k] > 0 ? 1.0 : -1.0);
+    else e[2] = x.z() < t / 2 ? -1.0 : 1.0;
+    return e;
+  };
+  std::size_t scored = 0, right = 0;
+  for (std::size_t v = 0; v < c.positions.size(); ++v)
+    for (const Vec3* n : {&c.side_normal_a[v], &c.side_normal_b[v]}) {
+      if (n->isZero()) continue;
+      ++scored;
+      right += n->dot(outward(c.positions[v], *n)) > 0.9;
+    }
+  ASSERT_GT(scored, 1000u);
+  EXPECT_GT(static_cast<double>(right) / static_cast<double>(scored), 0.95) << right << " of " << scored;
+  // Convexity, per curve that follows one kind of true edge (most of its vertices within
+  // 1.5 s of it): the outer box's and the rim's edges are convex, the cavity's concave. The
+  // cavity's bottom edges come out 2 s off, pulled towards the outer bottom edge 4 s away
+  // (the localisation pairs faces across the wall there): not judged.
+  const double near = 1.5 * sample.spacing, m2 = L - t;
+  const auto on = [&](double a, double b) { return std::abs(a - b) < near; };
+  const auto kind_at = [&](const Vec3& x) {  // 1 convex, -1 concave, 0 neither
+    const double ax = std::abs(x.x()), ay = std::abs(x.y()), z = x.z();
+    const bool outer_x = on(ax, L), outer_y = on(ay, L), inner_x = on(ax, m2) && ay < m2 + near,
+               inner_y = on(ay, m2) && ax < m2 + near;
+    if ((outer_x && outer_y) || ((outer_x || outer_y) && (on(z, 0) || on(z, H)))) return 1;
+    if ((inner_x || inner_y) && on(z, H)) return 1;
+    if ((inner_x && inner_y && z > t) || ((inner_x || inner_y) && on(z, t))) return -1;
+    return 0;
+  };
+  std::size_t judged = 0, wrong = 0;
+  for (std::size_t i = 0; i < c.curves.size(); ++i) {
+    if (c.curves[i].kind != CurveKind::sharp || c.geometry[i].convexity == Convexity::unknown) continue;
+    int votes[3] = {0, 0, 0};
+    for (std::uint32_t v : c.curves[i].vertices) ++votes[kind_at(c.positions[v]) + 1];
+    const int size = static_cast<int>(c.curves[i].vertices.size());
+    const int kind = 5 * votes[2] >= 4 * size ? 1 : 5 * votes[0] >= 4 * size ? -1 : 0;
+    if (kind == 0) continue;
+    ++judged;
+    wrong += (c.geometry[i].convexity == Convexity::concave) != (kind < 0);
+  }
+  EXPECT_GE(judged, 12u);
+  EXPECT_EQ(wrong, 0u);
 }
