@@ -19,7 +19,8 @@
 //              variation whose plane passes within 1 (0.5) sigma of it, so that points near
 //              a crease take a fit wholly on their own face; then 5 (below light_below) or 20
 //              bilateral passes with an angular width equal to the median angle between
-//              adjacent fitted normals;
+//              adjacent fitted normals; a 2-ring fit whose normals come out a median 6
+//              degrees apart or more (a thin wall) is redone as the full recipe;
 //   alpha:     clamp(6 x the median adjacent angle after filtering, 5, params.step1.alpha_max_deg)
 //              degrees, or params.step1.alpha_max_deg when !params.noise.alpha_auto.
 #pragma once

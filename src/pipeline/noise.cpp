@@ -41,12 +41,25 @@ NoiseAdapted adapt_step1_to_noise(const WorkingPoints& points, Step1Result step1
   const bool light = out.noise_ratio < noise.light_below;
   out.support_rings = noise.support_rings > 0 ? noise.support_rings : light ? 2 : 3;
   out.filter_passes = noise.iterations >= 0 ? noise.iterations : light ? 5 : 20;
-  const WideFit fit{.support_rings = out.support_rings,
-                    .shift_rings = noise.shift_rings >= 0 ? noise.shift_rings : (strong ? 2 : 1),
-                    .shift_distance = (strong ? 0.5 : 1.0) * m.noise};
+  WideFit fit{.support_rings = out.support_rings,
+              .shift_rings = noise.shift_rings >= 0 ? noise.shift_rings : (strong ? 2 : 1),
+              .shift_distance = (strong ? 0.5 : 1.0) * m.noise};
   fit_wide_normals(points, step1.adjacency, fit, step1.normals, step1.variation);
   out.shift_rings = fit.shift_rings;
   out.fitted_angle_deg = median_neighbour_angle_deg(step1.normals, step1.adjacency);
+  // Where the light fit leaves the normals scattered, its support is too small for the
+  // surface (the thin-walled parts: a median 8.6-18 degrees between neighbours at 0.15-0.3 s,
+  // every other part of the corpus 0.9-4.1 and the generated shapes about 2 at 0.34 s): the
+  // full recipe instead (t13_data at 0.15 / 0.2 / 0.3 s 0.426 / 0.331 / 0.270 -> 0.481 /
+  // 0.470 / 0.469 as before the light one; TR12J_OCC 0.294 / 0.234 / 0.222 -> 0.221 / 0.217
+  // / 0.235).
+  constexpr double scattered_deg = 6.0;
+  if (light && noise.support_rings <= 0 && out.fitted_angle_deg > scattered_deg) {
+    out.support_rings = fit.support_rings = 3;
+    if (noise.iterations < 0) out.filter_passes = 20;
+    fit_wide_normals(points, step1.adjacency, fit, step1.normals, step1.variation);
+    out.fitted_angle_deg = median_neighbour_angle_deg(step1.normals, step1.adjacency);
+  }
   bilateral_filter_normals(step1.adjacency, out.filter_passes, std::max(out.fitted_angle_deg, 0.1), step1.normals);
   out.filtered_angle_deg = median_neighbour_angle_deg(step1.normals, step1.adjacency);
   out.filtered = true;

@@ -4,9 +4,12 @@
 // their levels are doubled, and the robustness tests keep T = 4 s explicitly. The full
 // table, noise 0 to 1 s at T = 2 s, is docs/QUALITY.md (scripts/quality.sh).
 #include "sharplines/eval.hpp"
+#include "sharplines/mesh_sample.hpp"
 #include "sharplines/noise.hpp"
 #include "sharplines/pipeline.hpp"
 #include "sharplines/synth.hpp"
+
+#include "pipeline/cup_mesh.hpp"
 
 #include <gtest/gtest.h>
 
@@ -76,6 +79,23 @@ TEST(Noise, TheRecipeFollowsTheMeasuredNoise) {
   const Detection r = detect("cube", 0.25, Sampling::uniform, given);
   EXPECT_EQ(r.report.measure.support_rings, 3);
   EXPECT_EQ(r.report.measure.filter_passes, 7);
+}
+
+// Where the light recipe leaves the normals scattered (a thin wall within its 2-ring's reach:
+// a cup with 4 s walls at 0.25 s, a median 16 degrees between neighbours), the full one runs
+// instead (6 degrees).
+TEST(Noise, ThinWallsTakeTheFullRecipe) {
+  MeshSampleOptions o;
+  o.points = 40000;
+  o.noise = 0.25;
+  const MeshSample cup = sample_mesh(test::thin_walled_cup(10, 12, 0.5), o);
+  Report report;
+  run_pipeline(cup.cloud, Params{}, report);
+  EXPECT_TRUE(report.measure.filtered);
+  EXPECT_LT(report.measure.noise_ratio, Params{}.noise.light_below);
+  EXPECT_EQ(report.measure.support_rings, 3);
+  EXPECT_EQ(report.measure.filter_passes, 20);
+  EXPECT_LT(report.measure.fitted_angle_deg, 8.0);
 }
 
 TEST(Noise, TheEstimateIsWithinThirtyPercentOfTheTruth) {
