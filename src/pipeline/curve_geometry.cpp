@@ -253,7 +253,8 @@ void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<Ve
 }
 
 void orient_sides(std::vector<VertexSides>& sides, const ClusterGraph& lines, const WorkingPoints& points,
-                  const Adjacency& adjacency, const std::vector<Eigen::Vector3f>& normals, const Clustering& clustering) {
+                  const Adjacency& adjacency, const std::vector<Eigen::Vector3f>& normals, const Clustering& clustering,
+                  bool opposed_sheets) {
   const std::size_t n = normals.size();
   if (points.size() != n || adjacency.size() != n || clustering.label.size() != n)
     throw std::invalid_argument("orient_sides: points, adjacency, normals and clustering do not match");
@@ -314,9 +315,11 @@ void orient_sides(std::vector<VertexSides>& sides, const ClusterGraph& lines, co
   // looks (at 1M cube points 0.04 s; every 8th: 0.13 s for little more). Measured on the
   // corpus (geometry_quality.py): outward clean / 0.3 s 0.938 / 0.922 -> 0.983 / 0.924,
   // convexity right 0.956 / 0.895 -> 0.981 / 0.898 (TR12J_OCC clean 0.268 -> 0.945), no part
-  // worse; a thin-walled cup's side normals 0.85 -> 0.96 outward.
+  // worse; a thin-walled cup's side normals 0.85 -> 0.96 outward. Not on noisy clouds
+  // (opposed_sheets false): at 0.3 s they turned t13_data's inside over (0.995 -> 0.507; the
+  // corpus 0.969 -> 0.938 at 0.3 s), why is not found.
   constexpr std::uint32_t sheet_stride = 32;
-  if (n > 0) {
+  if (n > 0 && opposed_sheets) {
     double edge_sum = 0.0;
     std::size_t edges = 0;
     for (std::uint32_t a = 0; a < n; a += 16)
