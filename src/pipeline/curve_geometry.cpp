@@ -1,5 +1,6 @@
 #include "sharplines/curve_geometry.hpp"
 
+#include "pipeline/parallel_error.hpp"
 #include "pipeline/points_within.hpp"
 #include "pipeline/union_find.hpp"
 
@@ -335,13 +336,15 @@ void orient_sides(std::vector<VertexSides>& sides, const ClusterGraph& lines, co
       const auto samples = static_cast<std::int64_t>((n + sheet_stride - 1) / sheet_stride);
       std::vector<std::vector<std::pair<std::uint64_t, float>>> chunk_votes(static_cast<std::size_t>((samples + 1023) / 1024));
       // In chunks of samples, in parallel; the votes are sorted by (key, value) below, so the
-      // order they are found in decides nothing.
+      // order they are found in decides nothing. An exception in the region (bad_alloc) is
+      // carried out of it rather than ending the program.
+      detail::ParallelError error;
 #pragma omp parallel
       {
         std::vector<std::pair<std::uint32_t, float>> found;
         std::vector<std::pair<float, std::uint32_t>> ray[2];
 #pragma omp for schedule(dynamic, 1)
-        for (std::int64_t chunk = 0; chunk < static_cast<std::int64_t>(chunk_votes.size()); ++chunk) {
+        for (std::int64_t chunk = 0; chunk < static_cast<std::int64_t>(chunk_votes.size()); ++chunk) error.run([&] {
           auto& out = chunk_votes[static_cast<std::size_t>(chunk)];
           for (std::int64_t k = chunk * 1024; k < std::min<std::int64_t>(samples, (chunk + 1) * 1024); ++k) {
             const auto a = static_cast<std::uint32_t>(k) * sheet_stride;
@@ -377,8 +380,9 @@ void orient_sides(std::vector<VertexSides>& sides, const ClusterGraph& lines, co
               }
             }
           }
-        }
+        });
       }
+      error.rethrow();
       for (const auto& votes : chunk_votes) edge_votes.insert(edge_votes.end(), votes.begin(), votes.end());
     }
   }
