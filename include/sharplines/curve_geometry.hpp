@@ -71,11 +71,12 @@ void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<Ve
 // side's fitted normal against its point's outward normal, 0 when more than 60 degrees
 // apart. Serial and ordered: the same whatever the threads.
 // Two sheets facing each other along a point's normal (a thin wall's sides, a slot's) vote for
-// opposed outward normals too (opposed_sheets; the pipeline's clean clouds only).
+// opposed outward normals too when sheet_edge (the mean edge the search is scaled by) is
+// positive: the pipeline's clean clouds only.
 // Inputs:  sides   one per vertex of `lines` (localise_lines' output)
 //          points, adjacency, normals, clustering  what localise_lines saw (step 1's)
 void orient_sides(std::vector<VertexSides>& sides, const ClusterGraph& lines, const WorkingPoints& points,
                   const Adjacency& adjacency, const std::vector<Eigen::Vector3f>& normals, const Clustering& clustering,
-                  bool opposed_sheets = true);
+                  double sheet_edge = 0.0);
 
 }  // namespace sharplines

@@ -255,7 +255,7 @@ void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<Ve
 
 void orient_sides(std::vector<VertexSides>& sides, const ClusterGraph& lines, const WorkingPoints& points,
                   const Adjacency& adjacency, const std::vector<Eigen::Vector3f>& normals, const Clustering& clustering,
-                  bool opposed_sheets) {
+                  double sheet_edge) {
   const std::size_t n = normals.size();
   if (points.size() != n || adjacency.size() != n || clustering.label.size() != n)
     throw std::invalid_argument("orient_sides: points, adjacency, normals and clustering do not match");
@@ -317,74 +317,55 @@ void orient_sides(std::vector<VertexSides>& sides, const ClusterGraph& lines, co
   // corpus (geometry_quality.py): outward clean / 0.3 s 0.938 / 0.922 -> 0.983 / 0.924,
   // convexity right 0.956 / 0.895 -> 0.981 / 0.898 (TR12J_OCC clean 0.268 -> 0.945), no part
   // worse; a thin-walled cup's side normals 0.85 -> 0.96 outward. Not on noisy clouds
-  // (opposed_sheets false): at 0.3 s they turned t13_data's inside over (0.995 -> 0.507; the
+  // (sheet_edge 0): at 0.3 s they turned t13_data's inside over (0.995 -> 0.507; the
   // corpus 0.969 -> 0.938 at 0.3 s), why is not found.
   constexpr std::uint32_t sheet_stride = 32;
-  if (n > 0 && opposed_sheets) {
-    double edge_sum = 0.0;
-    std::size_t edges = 0;
-    for (std::uint32_t a = 0; a < n; a += 16)
-      for (std::uint32_t b : adjacency[a]) edge_sum += (points.p[b] - points.p[a]).norm(), ++edges;
-    const float edge = edges ? static_cast<float>(edge_sum / static_cast<double>(edges)) : 0.0f;
+  if (n > 0 && sheet_edge > 0.0) {
+    const float edge = static_cast<float>(sheet_edge);
     const float across = 1.0f * edge, gap = 0.75f * edge, depth = 4.0f * edge;
-    if (edge > 0.0f) {
-      // The cylinder's own box through the Morton ranges (on a face whose normal runs along an
-      // axis, a sixteenth of the ball around it); the ball where the points are not in Morton
-      // order (tests' small clouds).
-      const detail::MortonRanges ranges(points);
-      const detail::PointsWithin within(points, ranges.valid() ? 0.0 : std::sqrt(depth * depth + across * across));
-      const auto samples = static_cast<std::int64_t>((n + sheet_stride - 1) / sheet_stride);
-      std::vector<std::vector<std::pair<std::uint64_t, float>>> chunk_votes(static_cast<std::size_t>((samples + 1023) / 1024));
-      // In chunks of samples, in parallel; the votes are sorted by (key, value) below, so the
-      // order they are found in decides nothing. An exception in the region (bad_alloc) is
-      // carried out of it rather than ending the program.
-      detail::ParallelError error;
+    const detail::PointsWithin within(points, std::sqrt(depth * depth + across * across));
+    const auto samples = static_cast<std::int64_t>((n + sheet_stride - 1) / sheet_stride);
+    std::vector<std::vector<std::pair<std::uint64_t, float>>> chunk_votes(static_cast<std::size_t>((samples + 1023) / 1024));
+    // In chunks of samples, in parallel; the votes are sorted by (key, value) below, so the
+    // order they are found in decides nothing. An exception in the region (bad_alloc) is
+    // carried out of it rather than ending the program.
+    detail::ParallelError error;
 #pragma omp parallel
-      {
-        std::vector<std::pair<std::uint32_t, float>> found;
-        std::vector<std::pair<float, std::uint32_t>> ray[2];
+    {
+      std::vector<std::pair<std::uint32_t, float>> found;
+      std::vector<std::pair<float, std::uint32_t>> ray[2];
 #pragma omp for schedule(dynamic, 1)
-        for (std::int64_t chunk = 0; chunk < static_cast<std::int64_t>(chunk_votes.size()); ++chunk) error.run([&] {
-          auto& out = chunk_votes[static_cast<std::size_t>(chunk)];
-          for (std::int64_t k = chunk * 1024; k < std::min<std::int64_t>(samples, (chunk + 1) * 1024); ++k) {
-            const auto a = static_cast<std::uint32_t>(k) * sheet_stride;
-            const Eigen::Vector3f na = normals[a];
-            if (ranges.valid()) {
-              const Eigen::Vector3f half =
-                  (depth * na.cwiseAbs() + across * (Eigen::Vector3f::Ones() - na.cwiseAbs2()).cwiseMax(0.0f).cwiseSqrt());
-              found.clear();
-              ranges.for_each_in_box(points.p[a] - half, points.p[a] + half, [&](std::size_t b) {
-                found.emplace_back(static_cast<std::uint32_t>(b), (points.p[b] - points.p[a]).squaredNorm());
-              });
-            } else {
-              within.find(points.p[a], found);
-            }
-            ray[0].clear(), ray[1].clear();
-            for (const auto& [b, d2] : found) {
-              if (b == a) continue;
-              const float t = na.dot(points.p[b] - points.p[a]);
-              if (d2 - t * t > across * across) continue;
-              ray[t > 0.0f].emplace_back(std::abs(t), b);
-            }
-            for (auto& r : ray) {
-              std::sort(r.begin(), r.end());
-              float previous = 0.0f;
-              for (const auto& [t, b] : r) {
-                if (t - previous > gap) {
-                  if (std::abs(na.dot(normals[b])) > 0.9f && piece[a] != piece[b])
-                    out.emplace_back((std::uint64_t{std::min(piece[a], piece[b])} << 32) | std::max(piece[a], piece[b]),
-                                     -oriented(a).dot(oriented(b)));
-                  break;
-                }
-                previous = t;
+      for (std::int64_t chunk = 0; chunk < static_cast<std::int64_t>(chunk_votes.size()); ++chunk) error.run([&] {
+        auto& out = chunk_votes[static_cast<std::size_t>(chunk)];
+        for (std::int64_t k = chunk * 1024; k < std::min<std::int64_t>(samples, (chunk + 1) * 1024); ++k) {
+          const auto a = static_cast<std::uint32_t>(k) * sheet_stride;
+          const Eigen::Vector3f na = normals[a];
+          within.find(points.p[a], found);
+          ray[0].clear(), ray[1].clear();
+          for (const auto& [b, d2] : found) {
+            if (b == a) continue;
+            const float t = na.dot(points.p[b] - points.p[a]);
+            if (d2 - t * t > across * across) continue;
+            ray[t > 0.0f].emplace_back(std::abs(t), b);
+          }
+          for (auto& r : ray) {
+            std::sort(r.begin(), r.end());
+            float previous = 0.0f;
+            for (const auto& [t, b] : r) {
+              if (t - previous > gap) {
+                if (std::abs(na.dot(normals[b])) > 0.9f && piece[a] != piece[b])
+                  out.emplace_back((std::uint64_t{std::min(piece[a], piece[b])} << 32) | std::max(piece[a], piece[b]),
+                                   -oriented(a).dot(oriented(b)));
+                break;
               }
+              previous = t;
             }
           }
-        });
-      }
-      error.rethrow();
-      for (const auto& votes : chunk_votes) edge_votes.insert(edge_votes.end(), votes.begin(), votes.end());
+        }
+      });
     }
+    error.rethrow();
+    for (const auto& votes : chunk_votes) edge_votes.insert(edge_votes.end(), votes.begin(), votes.end());
   }
   // The lines vote too (line_relations), between the pieces their sides stand on. A crease
   // of a hundred vertices is a strong vote between its two faces, where the cloud's own edges

@@ -372,7 +372,8 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
     LineGraph out = timed(seconds, [&] {
       LineGraph moved = localise_lines(s, all, points, step1.clustering, edge, params.localise,
                                        report.measure.filtered, &ls, &sides);
-      orient_sides(sides, moved, points, step1.adjacency, step1.normals, step1.clustering, !report.measure.filtered);
+      orient_sides(sides, moved, points, step1.adjacency, step1.normals, step1.clustering,
+                   report.measure.filtered ? 0.0 : edge);
       return moved;
     });
     report.localise = {ls.moved, ls.junctions, ls.quadrics, ls.unfitted, seconds};
