@@ -92,6 +92,10 @@ void run_sample(const SampleArgs& a) {
               "%zu duplicate triangles, %zu unused vertices; %zu triangles, %zu vertices, area %.6g\n",
               a.mesh.c_str(), mesh.triangles.size(), mesh.positions.size(), r.welded_vertices,
               r.degenerate_triangles, r.duplicate_triangles, r.unused_vertices, s.triangles, s.vertices, s.area);
+  if (s.t_junctions > 0)
+    std::printf("%s: %zu T-junctions (a border vertex inside another triangle's edge): those edges are split for the "
+                "ground truth, which scores them by their angle\n",
+                a.mesh.c_str(), s.t_junctions);
   if (s.non_manifold_edges > 0)
     std::fprintf(stderr,
                  "sharplines: warning: %s: %zu non-manifold edges (3 or more triangles); sharp in the ground truth "

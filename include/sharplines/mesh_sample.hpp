@@ -41,6 +41,7 @@ struct CreaseOptions {
 struct MeshFeatures {
   Curves curves;                      // kinds sharp, border, ambiguous; spacing 0
   std::size_t non_manifold_edges = 0;  // edges of 3 or more triangles
+  std::size_t t_junctions = 0;         // border vertices found on another triangle's border edge
 };
 
 // The feature curves of a (repaired) mesh. The dihedral angle of an edge is the angle
@@ -51,6 +52,9 @@ struct MeshFeatures {
 // vertex where the sharp + border graph has a degree other than 2 (the ambiguous group:
 // where the graph of all three has), and where the group's own degree is not 2; cycles with
 // no such vertex are closed curves. Positions are the mesh vertices the curves use.
+// T-junctions first: a border edge with border vertices of other triangles inside it (within
+// 1e-5 of the border's bounding box) is split there, so that two faces triangulated apart
+// share their edge and it is scored by its angle, not as an open border.
 //
 // Inputs:  mesh     a repaired mesh (repair_mesh): no degenerate or duplicate triangles
 //          options  the two angles, 0 < ambiguous_angle <= sharp_angle <= 180
@@ -72,6 +76,7 @@ struct MeshSample {
   double spacing = 0.0;      // s: mean nearest-neighbour distance of the clean points
   MeshRepair repair;
   std::size_t non_manifold_edges = 0;
+  std::size_t t_junctions = 0;  // MeshFeatures::t_junctions
   std::size_t triangles = 0, vertices = 0;  // of the repaired mesh
   double area = 0.0;                        // of the repaired mesh
 };

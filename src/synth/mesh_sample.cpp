@@ -6,11 +6,15 @@
 #include "sharplines/error.hpp"
 #include "sharplines/spacing.hpp"
 
+#include <nanoflann.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <limits>
 #include <numeric>
 #include <string>
+#include <unordered_set>
 
 namespace sharplines {
 
@@ -56,6 +60,121 @@ std::vector<Edge> sorted_edges(const TriangleMesh& m) {
 double dihedral_degrees(const Vec3& n1, bool forward1, const Vec3& n2, bool forward2) {
   const Vec3 m2 = forward1 == forward2 ? Vec3(-n2) : n2;
   return std::atan2(n1.cross(m2).norm(), n1.dot(m2)) * 180.0 / std::numbers::pi;
+}
+
+// Border vertices on another triangle's border edge (a T-junction: the faces on either side
+// are triangulated apart, as CAD exports often do where two faces meet) leave that edge
+// unshared, so it would read as an open border where the surface is in fact closed. Splitting
+// each such edge at the vertices on it makes the two sides share their pieces again: an edge
+// split at every border vertex in its interior, on both sides, gives the same pieces.
+struct VertexCloud {  // nanoflann's view of the border vertices
+  const TriangleMesh* mesh;
+  const std::vector<std::uint32_t>* ids;
+  std::size_t kdtree_get_point_count() const { return ids->size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t dim) const {
+    return mesh->positions[(*ids)[i]][static_cast<Eigen::Index>(dim)];
+  }
+  template <class BBox>
+  bool kdtree_get_bbox(BBox&) const { return false; }
+};
+
+std::uint64_t edge_key(std::uint32_t u, std::uint32_t v) {
+  return (std::uint64_t(std::min(u, v)) << 32) | std::max(u, v);
+}
+
+TriangleMesh split_t_junctions(const TriangleMesh& mesh, std::size_t& t_junctions) {
+  t_junctions = 0;
+  const std::vector<Edge> edges = sorted_edges(mesh);
+  std::unordered_set<std::uint64_t> border;  // edges of one triangle, and the pieces they are cut into
+  std::vector<std::uint32_t> border_vertices;
+  std::vector<char> touches_border(mesh.triangles.size(), 0);
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i + 1;
+    while (j < edges.size() && edges[j].a == edges[i].a && edges[j].b == edges[i].b) ++j;
+    if (j - i == 1) {
+      border.insert(edge_key(edges[i].a, edges[i].b));
+      border_vertices.push_back(edges[i].a);
+      border_vertices.push_back(edges[i].b);
+      touches_border[edges[i].face] = 1;
+    }
+    i = j;
+  }
+  if (border.empty()) return mesh;
+  std::sort(border_vertices.begin(), border_vertices.end());
+  border_vertices.erase(std::unique(border_vertices.begin(), border_vertices.end()), border_vertices.end());
+
+  // Within 1e-5 of the box's diagonal: a tessellator's vertex on an edge is off it by the
+  // rounding of float coordinates (STL), about 1e-7 of them.
+  Vec3 lo = mesh.positions[border_vertices[0]], hi = lo;
+  for (std::uint32_t v : border_vertices) lo = lo.cwiseMin(mesh.positions[v]), hi = hi.cwiseMax(mesh.positions[v]);
+  const double eps = 1e-5 * std::max((hi - lo).norm(), std::numeric_limits<double>::min());
+
+  const VertexCloud cloud{&mesh, &border_vertices};
+  nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, VertexCloud>, VertexCloud, 3, std::uint32_t>
+      tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  std::vector<std::pair<std::uint32_t, double>> found;
+  std::vector<std::pair<double, std::uint32_t>> on_edge;  // (parameter along the edge, vertex)
+  std::vector<char> split_vertex(mesh.positions.size(), 0);
+  // The border vertices strictly inside segment u-v, in order from u.
+  auto vertices_on = [&](std::uint32_t u, std::uint32_t v) {
+    on_edge.clear();
+    const Vec3 a = mesh.positions[u], d = mesh.positions[v] - a;
+    const double length = d.norm();
+    if (!(length > 2 * eps)) return;
+    const Vec3 mid = a + 0.5 * d;
+    const double r = 0.5 * length + eps;
+    tree.radiusSearch(mid.data(), r * r, found, nanoflann::SearchParams(32, 0.0, false));
+    for (const auto& [k, d2] : found) {
+      const std::uint32_t w = border_vertices[k];
+      if (w == u || w == v) continue;
+      const Vec3 aw = mesh.positions[w] - a;
+      const double along = aw.dot(d) / length;
+      if (along <= eps || along >= length - eps || (aw - along / length * d).norm() > eps) continue;
+      on_edge.emplace_back(along, w);
+    }
+    std::sort(on_edge.begin(), on_edge.end());
+  };
+
+  TriangleMesh out;
+  out.positions = mesh.positions;
+  out.triangles.reserve(mesh.triangles.size());
+  std::vector<Triangle> pending;
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    if (!touches_border[f]) {
+      out.triangles.push_back(mesh.triangles[f]);
+      continue;
+    }
+    // Split one border edge at a time, fanning from the opposite corner; the pieces are
+    // checked again for the triangle's other border edges.
+    pending.assign(1, mesh.triangles[f]);
+    while (!pending.empty()) {
+      const Triangle t = pending.back();
+      pending.pop_back();
+      bool split = false;
+      for (int k = 0; k < 3 && !split; ++k) {
+        const std::uint32_t x = t[k], y = t[(k + 1) % 3], z = t[(k + 2) % 3];
+        if (!border.count(edge_key(x, y))) continue;
+        vertices_on(x, y);
+        if (on_edge.empty()) continue;
+        split = true;
+        std::uint32_t prev = x;
+        std::vector<Triangle> fan;
+        for (const auto& [along, w] : on_edge) {
+          fan.push_back({prev, w, z});
+          border.insert(edge_key(prev, w));
+          t_junctions += !split_vertex[w];
+          split_vertex[w] = 1;
+          prev = w;
+        }
+        fan.push_back({prev, y, z});
+        border.insert(edge_key(prev, y));
+        // In reverse, so that the pieces come out in order along the edge.
+        pending.insert(pending.end(), fan.rbegin(), fan.rend());
+      }
+      if (!split) out.triangles.push_back(t);
+    }
+  }
+  return out;
 }
 
 struct FeatureEdge {
@@ -204,9 +323,10 @@ RepairedMesh repair_mesh(const TriangleMesh& in) {
   return out;
 }
 
-MeshFeatures mesh_feature_curves(const TriangleMesh& mesh, const CreaseOptions& options) {
+MeshFeatures mesh_feature_curves(const TriangleMesh& input, const CreaseOptions& options) {
   check_angles(options);
   MeshFeatures out;
+  const TriangleMesh mesh = split_t_junctions(input, out.t_junctions);
   std::vector<Vec3> normal(mesh.triangles.size());
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) normal[f] = area_vector(mesh, mesh.triangles[f]).normalized();
 
@@ -310,6 +430,7 @@ MeshSample sample_mesh(const TriangleMesh& input, const MeshSampleOptions& optio
   out.ground_truth = std::move(features.curves);
   out.ground_truth.spacing = out.spacing;
   out.non_manifold_edges = features.non_manifold_edges;
+  out.t_junctions = features.t_junctions;
   return out;
 }
 

@@ -489,6 +489,8 @@ ScanResult scan_mesh(const TriangleMesh& input, const ScanOptions& o) {
     }
 
   sample.non_manifold_edges = features.non_manifold_edges;
+
+  sample.t_junctions = features.t_junctions;
   features.curves.spacing = s;
   // 4 s: a face seen at 70 degrees has returns 3 s apart across the rays (1 / cos 70 = 2.9).
   const Restrictor restrictor(mesh, normal, clean, 4.0 * s);

@@ -174,6 +174,55 @@ TEST(MeshFeatureCurves, FinOnAPlaneIsANonManifoldSharpEdge) {
   EXPECT_EQ(count(mesh_feature_curves(m).curves, CurveKind::sharp), 0u);
 }
 
+TEST(MeshFeatureCurves, FacesTriangulatedApartShareTheirEdge) {
+  // Two faces at 90 degrees along the x axis from 0 to 3, triangulated apart as CAD exports
+  // do: one has a vertex at x = 1 on the common line, the other at x = 2. Each vertex is a
+  // T-junction in the other face's edge; split there, the line is one sharp edge.
+  TriangleMesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {3, 0, 0}, {0, 1, 0}, {3, 1, 0},  // face z = 0
+                 {2, 0, 0}, {0, 0, 1}, {3, 0, 1}};                         // face y = 0
+  m.triangles = {{0, 1, 3}, {1, 2, 4}, {1, 4, 3}, {0, 6, 5}, {5, 6, 7}, {5, 7, 2}};
+  const MeshFeatures f = mesh_feature_curves(m);
+  EXPECT_EQ(f.t_junctions, 2u);
+  EXPECT_NEAR(f.curves.length(CurveKind::sharp), 3.0, 1e-12);
+  EXPECT_NEAR(f.curves.length(CurveKind::border), 10.0, 1e-12);
+
+  // The x = 2 vertex 1e-3 off the line (in its own face's plane) makes no T-junction, and
+  // x = 1 is as far from the other face's edges: both sides stay border, 16 in all.
+  m.positions[5] = Vec3(2, 0, 1e-3);
+  const MeshFeatures g = mesh_feature_curves(m);
+  EXPECT_EQ(g.t_junctions, 0u);
+  EXPECT_EQ(count(g.curves, CurveKind::sharp), 0u);
+  EXPECT_NEAR(g.curves.length(CurveKind::border), 16.0, 1e-5);
+}
+
+TEST(MeshFeatureCurves, CubeWithItsTopTriangulatedApartIsClosed) {
+  // The open box and a top face of its own, a 2 x 2 grid whose edge midpoints lie inside the
+  // box's top edges: 4 T-junctions, and the cube's 12 sharp edges with no border.
+  TriangleMesh m = grid_cube(1, true);
+  auto vertex = [&](const Vec3& p) {
+    for (std::uint32_t v = 0; v < m.positions.size(); ++v)
+      if (m.positions[v] == p) return v;
+    m.positions.push_back(p);
+    return static_cast<std::uint32_t>(m.positions.size() - 1);
+  };
+  std::uint32_t top[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) top[i][j] = vertex(Vec3(0.5 * i, 0.5 * j, 1.0));
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) {
+      m.triangles.push_back({top[i][j], top[i + 1][j], top[i + 1][j + 1]});
+      m.triangles.push_back({top[i][j], top[i + 1][j + 1], top[i][j + 1]});
+    }
+  const MeshFeatures before = mesh_feature_curves(grid_cube(1, true));
+  ASSERT_NEAR(before.curves.length(CurveKind::border), 4.0, 1e-12);
+  const MeshFeatures f = mesh_feature_curves(m);
+  EXPECT_EQ(f.t_junctions, 4u);
+  EXPECT_EQ(count(f.curves, CurveKind::sharp), 12u);
+  EXPECT_NEAR(f.curves.length(CurveKind::sharp), 12.0, 1e-12);
+  EXPECT_EQ(count(f.curves, CurveKind::border), 0u);
+}
+
 TEST(MeshFeatureCurves, RefusesAnglesOutOfRange) {
   const TriangleMesh m = grid_cube(1);
   EXPECT_THROW(mesh_feature_curves(m, {0.0, 0.0}), InputError);
