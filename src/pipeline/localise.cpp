@@ -303,6 +303,13 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
           std::stable_sort(by_size.begin(), by_size.end(), [&](std::size_t x, std::size_t y) {
             return side_points[x].size() > side_points[y].size();
           });
+          // A border vertex lies on one face: the one whose surface passes nearest to it, not
+          // the most populated one in the ball (at an occlusion shadow that is often the wall
+          // beside the seen floor, and the projection onto it left the data).
+          if (border)
+            std::stable_sort(by_size.begin(), by_size.end(), [&](std::size_t x, std::size_t y) {
+              return faces[x].distance(Vec3::Zero()) < faces[y].distance(Vec3::Zero());
+            });
           const std::size_t want = border ? 1 : junction ? std::min<std::size_t>(g.degree(v), 4) : 3;
           if (by_size.size() > want) by_size.resize(want);
           std::vector<std::vector<Vec3>> sp;

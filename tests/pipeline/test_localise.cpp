@@ -217,6 +217,33 @@ TEST(LocaliseLines, AVertexWithOneFaceStaysAndIsCounted) {
   EXPECT_EQ(out.position[v], s.line.position[v]);
 }
 
+// An occlusion shadow: the seen floor z = 0 (y >= 0) ends at the x axis, a wall y = -2h
+// stands beside it, seen head-on at twice the floor's density, so that within the fit's
+// radius it has more points than the floor. The border vertices along the floor's end stay
+// on the floor; projected onto the most populated face, they went 2h across to the wall,
+// off the data (Pump_TopCover's clean scan: 13% of its border vertices over 2 s off the part).
+TEST(LocaliseLines, ABorderVertexStaysOnTheFaceItLiesOn) {
+  const double h = 0.1;
+  Scene s = start(2);
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> ux(-12 * h, 32 * h), ut(0, 12 * h);
+  for (int i = 0; i < 44 * 12; ++i) s.add(Vec3(ux(rng), ut(rng), 0.0), 0, false);
+  for (int i = 0; i < 2 * 44 * 12; ++i) s.add(Vec3(ux(rng), -2 * h, ut(rng)), 1, false);
+  s.finish();
+  for (int k = 0; k <= 20; ++k) {
+    const std::uint32_t v = s.vertex(Vec3(k * h, 0.2 * h, 0.0));
+    s.line.kind[v] = CurveKind::border;
+    if (k > 0) s.line.add_edge(v - 1, v);
+  }
+  LocaliseStats st;
+  const LineGraph out = localise_lines(s.line, s.all, s.points, s.clustering, h, LocaliseParams{}, false, &st);
+  EXPECT_EQ(st.moved, 21u);
+  for (std::uint32_t v = 0; v < out.vertex_count(); ++v) {
+    EXPECT_NEAR(out.position[v].z(), 0.0, 0.01 * h) << v;
+    EXPECT_NEAR(out.position[v].y(), 0.2 * h, 0.1 * h) << v;
+  }
+}
+
 TEST(LocaliseLines, OneAndTwoThreadsGiveTheSameBits) {
   const double h = 0.1;
   const Scene s = wedge(pi / 3, h, 0.3 * h, 6);
