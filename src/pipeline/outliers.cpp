@@ -102,8 +102,14 @@ std::vector<std::uint8_t> find_outliers(const WorkingPoints& points, const Adjac
     // union-find over all edges and two arrays of n (1M cube, 2 threads: the outliers
   // stage 0.145-0.170 -> 0.140 s).
     if (sparse_count > 0) {
-      const std::vector<std::uint32_t> sparse_root = detail::component_roots(
-          adjacency, [&](std::uint32_t i, std::uint32_t j) { return sparse[i] && sparse[j]; });
+      // Over the edges no longer than the parts' cut: the Delaunay rings join mixed pixels
+      // strewn behind different silhouettes by long edges into sets large enough to be kept.
+      // Corpus scans, noisy: F1 with border 0.732 -> 0.755, line length over 2 s off the part
+      // 3.1% -> 1.7% (sh1 0.767 -> 0.882, Pump_Nut 0.894 -> 0.946, part1 0.803 -> 0.874),
+      // clean and misregistered scans within 0.001 (test_scan_detect.cpp).
+      const std::vector<std::uint32_t> sparse_root = detail::component_roots(adjacency, [&](std::uint32_t i, std::uint32_t j) {
+        return sparse[i] && sparse[j] && static_cast<double>(length2(i, j)) <= cut2;
+      });
       std::vector<std::uint32_t> region(n, 0);
       for (std::size_t i = 0; i < n; ++i)
         if (sparse[i] && (first_copy.empty() || first_copy[i] == i)) ++region[sparse_root[i]];
