@@ -176,6 +176,12 @@ void for_each_param(P& p, F&& f) {
   f(ParamSpec{"localise.noisy_max_gap", "--localise-noisy-max-gap", detect, 0, inf, true, false, "positive",
               "The same on noisy clouds (mean edges)"},
     p.localise.noisy_max_gap);
+  f(ParamSpec{"localise.max_off", "--localise-max-off", detect, 0, inf, true, false, "positive",
+              "A line vertex moves only to a place this close (mean edges) to a point of the cloud"},
+    p.localise.max_off);
+  f(ParamSpec{"localise.noisy_max_off", "--localise-noisy-max-off", detect, 0, inf, true, false, "positive",
+              "The same on noisy clouds (mean edges)"},
+    p.localise.noisy_max_off);
   f(ParamSpec{"localise.min_angle_deg", "--localise-min-angle", detect, 0, 90, false, true, "between 0 and 90 degrees",
               "Faces closer to parallel than this (degrees) are not intersected"},
     p.localise.min_angle_deg);

@@ -140,6 +140,16 @@ struct LocaliseParams {
   // noisy (0.3 s); on the bearing's fillets 3.9 in the median (docs/LOCALISATION.md).
   double max_gap = 3.0;
   double noisy_max_gap = 5.0;
+  // A sharp or junction vertex moves only to a place this close to a point of the cloud, in
+  // local mean edges (from the 8th nearest point to the vertex: scanners' density varies),
+  // clean and noisy: where two faces meet through a fillet their planes' corner lies off the
+  // part (the bearing's clean scan: 22% of its sharp vertices over 1 s off the surface, 9%
+  // with this). A point drawn evenly on a surface is farther than 1.0 local edge from every
+  // sample with probability exp(-pi 1.1^2) = 2%; 0.7 turned 13% of sh1's (scanner sampling)
+  // exact vertices away. Corpus against no limit: mean F1 +0.002 to +0.009 (0-1.0 s, both
+  // samplings), no part lower by 0.01; noisy 2.0 instead of 1.5: hinge, sh2 lower.
+  double max_off = 1.0;
+  double noisy_max_off = 1.5;
   double min_angle_deg = 10.0;  // faces closer to parallel than this are not intersected
   int min_points = 10;          // points of a face within the radius needed for a fit
   double curved_f = 10.0;       // F statistic above which a face is fitted by a quadric

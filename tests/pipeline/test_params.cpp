@@ -100,9 +100,9 @@ TEST(Params, EveryParameterIsInTheReportAndAReportFedBackGivesTheSameParameters)
         }
     });
   });
-  // 35 + outliers.sparse_factor, sparse_region, close.closed_only, sharp.angle_deg + 11 of
+  // 35 + outliers.sparse_factor, sparse_region, close.closed_only, sharp.angle_deg + 13 of
   // localise + noise.light_below
-  EXPECT_EQ(compared, std::size_t{51});
+  EXPECT_EQ(compared, std::size_t{53});
 }
 
 TEST(Params, AnObjectOfSomeParametersKeepsTheRestAtTheirDefaults) {
