@@ -244,6 +244,45 @@ TEST(LocaliseLines, ABorderVertexStaysOnTheFaceItLiesOn) {
   }
 }
 
+// Two faces at 60 degrees (a rounded knife edge) meeting through a fillet of radius 1.6h:
+// their planes' corner lies 1.6h off the fillet, with no point near it. The line along the
+// fillet stays on it (max_off; max_gap is widened so that it does not decide); without
+// the limit it went to the corner.
+TEST(LocaliseLines, AVertexDoesNotMoveToTheCornerOfTwoPlanesOffThePart) {
+  const double h = 0.1, r = 1.6 * h;
+  Scene s = start(2);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> ux(-12 * h, 32 * h), u01(0, 1);
+  const double half = pi / 6;  // half the 60 degrees between the faces
+  const Vec3 da(0, 1, 0), db(0, std::cos(2 * half), std::sin(2 * half));
+  const double tangent = r / std::tan(half);  // from the corner to where the fillet starts
+  const Vec3 centre = r / std::sin(half) * Vec3(0, std::cos(half), std::sin(half));
+  for (int i = 0; i < 2 * 44 * 12; ++i) {
+    const int face = i % 2;
+    s.add(Vec3(ux(rng), 0, 0) + (tangent + 12 * h * u01(rng)) * (face ? db : da), face, false);
+  }
+  const double arc = (pi - 2 * half) * r;  // 120 degrees of the circle, each point a small cluster
+  for (int i = 0; i < static_cast<int>(44 * arc / h / h); ++i) {
+    const double a = -pi / 2 - (pi - 2 * half) * u01(rng);
+    s.add(Vec3(ux(rng), 0, 0) + centre + r * Vec3(0, std::cos(a), std::sin(a)), 0, true);
+  }
+  s.finish();
+  const Vec3 middle = centre - r * Vec3(0, std::cos(half), std::sin(half));
+  for (int k = 0; k <= 20; ++k) {
+    const std::uint32_t v = s.vertex(Vec3(k * h, 0, 0) + middle);
+    if (k > 0) s.line.add_edge(v - 1, v);
+  }
+  LocaliseParams params;
+  params.max_gap = 5.0;
+  LocaliseStats st;
+  const LineGraph out = localise_lines(s.line, s.all, s.points, s.clustering, h, params, false, &st);
+  EXPECT_EQ(st.moved, 0u);
+  for (std::uint32_t v = 0; v < out.vertex_count(); ++v) EXPECT_NEAR(axis_distance(out.position[v]), r, 0.2 * h) << v;
+  params.max_off = 100;
+  const LineGraph unlimited = localise_lines(s.line, s.all, s.points, s.clustering, h, params, false, &st);
+  EXPECT_LT(max_axis_distance(unlimited), 0.3 * h);
+}
+
 TEST(LocaliseLines, OneAndTwoThreadsGiveTheSameBits) {
   const double h = 0.1;
   const Scene s = wedge(pi / 3, h, 0.3 * h, 6);
