@@ -17,7 +17,8 @@ namespace sharplines {
 // spacing 0 turns this test off), and the points of parts of fewer than params.min_part
 // points once the edges of `adjacency` longer than params.edge_factor median edges are cut
 // (the largest part never is), and the sparse points (second shortest edge above
-// params.sparse_factor median edges) in connected sets of fewer than params.sparse_region. Exact duplicates count once (pass first_copy from step 1,
+// params.sparse_factor median edges) in sets of fewer than params.sparse_region, connected over
+// the edges the parts keep (at most edge_factor median edges). Exact duplicates count once (pass first_copy from step 1,
 // or empty). Deterministic; linear in points + adjacency entries.
 //
 // Inputs:  points      working points (P)

@@ -52,8 +52,8 @@ struct OutlierParams {
   double off_surface_noise = 3.0;
   double off_surface_spacing = 1.5;
   // Sparse points: a point whose second shortest adjacency edge is longer than sparse_factor x
-  // the cloud's median edge is sparse; sparse points in a connected set (over their edges) of
-  // fewer than sparse_region points are outliers: a scanner's mixed pixels, strewn thinly
+  // the cloud's median edge is sparse; sparse points in a connected set (over their edges of
+  // at most edge_factor median edges) of fewer than sparse_region points are outliers: a scanner's mixed pixels, strewn thinly
   // behind every silhouette, where a real region sampled sparsely (a far side, grazing
   // views) is large and kept. sparse_factor 0: off.
   double sparse_factor = 2.5;
@@ -143,11 +143,11 @@ struct LocaliseParams {
   // A sharp or junction vertex moves only to a place this close to a point of the cloud, in
   // local mean edges (from the 8th nearest point to the vertex: scanners' density varies),
   // clean and noisy: where two faces meet through a fillet their planes' corner lies off the
-  // part (the bearing's clean scan: 22% of its sharp vertices over 1 s off the surface, 9%
-  // with this). A point drawn evenly on a surface is farther than 1.0 local edge from every
-  // sample with probability exp(-pi 1.1^2) = 2%; 0.7 turned 13% of sh1's (scanner sampling)
-  // exact vertices away. Corpus against no limit: mean F1 +0.002 to +0.009 (0-1.0 s, both
-  // samplings), no part lower by 0.01; noisy 2.0 instead of 1.5: hinge, sh2 lower.
+  // part. A point drawn evenly on a surface is farther than 1.0 local edge from every sample
+  // with probability exp(-pi 1.1^2) = 2%; 0.7 turned 13% of sh1's exact vertices away
+  // (scanner sampling). Corpus against no limit: mean F1 +0.002 to +0.009 (0-1.0 s, both
+  // samplings), no part lower by 0.01; noisy 2.0 instead of 1.5: hinge, sh2 lower
+  // (docs/LOCALISATION.md, "Off the part").
   double max_off = 1.0;
   double noisy_max_off = 1.5;
   double min_angle_deg = 10.0;  // faces closer to parallel than this are not intersected

@@ -224,7 +224,7 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
   const double radius = (noisy ? params.noisy_radius : params.radius) * spacing, max_move = params.max_move * spacing;
   const double exclude = params.exclude * spacing;
   const double max_gap = (noisy ? params.noisy_max_gap : params.max_gap) * spacing;
-  const double max_off = (noisy ? params.noisy_max_off : params.max_off) * spacing;
+  const double max_off = noisy ? params.noisy_max_off : params.max_off;  // in local mean edges
   const double min_sin = std::sin(params.min_angle_deg * std::numbers::pi / 180.0);
   const std::size_t min_points = static_cast<std::size_t>(std::max(params.min_points, 6));
 
@@ -245,6 +245,7 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
     std::vector<Vec3> kept_points;
     std::vector<Face> faces;
     std::vector<std::int32_t> face_cluster;  // per face: its most populated cluster
+    std::vector<float> distances2;
 #pragma omp for schedule(dynamic, 64)
     for (std::int64_t vi = 0; vi < static_cast<std::int64_t>(nv); ++vi) {
       error.run([&] {
@@ -403,15 +404,14 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
           // In the spacing where the vertex was (density varies: scanners), from its 8th
           // nearest point: for points spread evenly over a surface, about sqrt(8 / pi) over
           // the root of the density, and the mean edge about 1.1 over it.
-          double r8 = INFINITY;
+          double local_edge = spacing;
           if (found.size() >= 8) {
-            std::vector<float> d2(found.size());
-            for (std::size_t i = 0; i < found.size(); ++i) d2[i] = found[i].second;
-            std::nth_element(d2.begin(), d2.begin() + 7, d2.end());
-            r8 = std::sqrt(static_cast<double>(d2[7]));
+            distances2.clear();
+            for (const auto& hit : found) distances2.push_back(hit.second);
+            std::nth_element(distances2.begin(), distances2.begin() + 7, distances2.end());
+            local_edge = 1.1 * std::sqrt(std::numbers::pi / 8.0) * std::sqrt(static_cast<double>(distances2[7]));
           }
-          const double local_edge = std::isfinite(r8) ? 1.1 * std::sqrt(std::numbers::pi / 8.0) * r8 : spacing;
-          const double limit = max_off / spacing * local_edge;
+          const double limit = max_off * local_edge;
           double off2 = INFINITY;
           for (const auto& hit : found) off2 = std::min(off2, (points.p[hit.first].cast<double>() - pv - *best).squaredNorm());
           if (off2 > limit * limit) return;
