@@ -62,10 +62,13 @@ struct VertexSides {
 //   of the three most populated faces, the pair whose intersection is closest to v;
 // - a junction (degree >= 3) moves to the least-squares common point of its three or four
 //   most populated faces (Gauss-Newton on their tangent planes);
-// - a border vertex (kind border) moves onto the surface of its most populated face.
+// - a border vertex (kind border) moves onto the surface of the face passing nearest to it
+//   (the most populated one can be a wall beside an occlusion shadow's floor).
 // A vertex whose faces cannot be fitted, are within min_angle_deg of parallel, do not all
-// come within max_gap (noisy_max_gap) of the point found, or would move more than max_move
-// stays where it is and is counted unfitted. Then `smooth_iterations` Taubin passes
+// come within max_gap (noisy_max_gap) of the point found, or would move more than max_move,
+// and a sharp or junction vertex whose new place lies farther than max_off (noisy_max_off)
+// local mean edges (from its 8th nearest point) from every point of the cloud (the corner of
+// two planes meeting through a fillet, off the part), stays where it is and is counted unfitted. Then `smooth_iterations` Taubin passes
 // (lambda 0.5, mu -0.53) move the unfitted degree-2 vertices only, the others fixed, so that
 // they follow their neighbours. Each vertex is computed from the input alone: the result
 // does not depend on the thread count.
