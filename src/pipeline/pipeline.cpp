@@ -123,11 +123,15 @@ struct Surface {
 
   const WorkingPoints& kept() const { return restricted ? subset.points : points; }
   const Step1Result& kept_step1() const { return restricted ? subset.step1 : step1; }
-  // The border test is the rings' last reader: freed after it, about 28 bytes a point fewer
-  // under the later stages (orient_sides holds 5 a point and its votes then). Not the run's
-  // peak (step 1's): /usr/bin/time's maximum at 1M points moves by +-5 MB from run to run
-  // either way.
-  void release_rings() { step1.rings = subset.step1.rings = Adjacency(); }
+  // The border test is the rings' last reader: freed after it, 28 bytes a point fewer under
+  // the later stages (orient_sides holds 5 a point and its votes then). Two assignments of a
+  // temporary, not `a = b = Adjacency()`: that copy-assigns the emptied b to a, and a copy
+  // keeps a's capacity (the rings stayed allocated to the end: 131 MB of heap at 1M in
+  // orient_sides, massif).
+  void release_rings() {
+    step1.rings = Adjacency();
+    subset.step1.rings = Adjacency();
+  }
 };
 
 // Step 1, the outliers and the noise stage: the part of the method detect and segment share.
@@ -200,7 +204,8 @@ Surface prepare_surface(const PointCloud& cloud, const Params& params, Report& r
 // adjacency first (peak memory: the per-point arrays below are allocated after).
 PointLabels labels_of(Surface& s, std::vector<std::uint8_t> border, bool with_border) {
   const std::size_t n = s.n;
-  s.step1.rings = s.step1.adjacency = Adjacency();
+  s.step1.rings = Adjacency();  // each from a temporary: see release_rings
+  s.step1.adjacency = Adjacency();
   PointLabels out;
   out.first_copy = std::move(s.step1.first_copy);
   out.outlier = std::move(s.outlier);
