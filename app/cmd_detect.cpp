@@ -21,6 +21,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sharplines::app {
@@ -105,7 +106,7 @@ void run(const DetectOptions& o) {
   read_options.format = o.format;
   ReadStats read_stats;
   auto t = std::chrono::steady_clock::now();
-  const PointCloud cloud = read_points(o.input, read_options, &read_stats);
+  PointCloud cloud = read_points(o.input, read_options, &read_stats);
   report.timings.read = seconds_since(t);
   report.dropped_non_finite = read_stats.dropped_non_finite;
   if (read_stats.dropped_non_finite > 0)
@@ -120,7 +121,12 @@ void run(const DetectOptions& o) {
   PipelineResult result;
   {
     ProgressLine line(o.quiet);  // cleared before anything else is printed
-    result = run_pipeline(cloud, params, report, line.callback());
+    // The labels, the sheet and the viewer page draw the input points; without them the
+    // pipeline takes the cloud and frees its doubles once it has its own copy (24 bytes a
+    // point less at the run's peak; the cloud is empty afterwards).
+    const bool cloud_needed = !o.labels.empty() || !o.render.empty() || !o.html.empty();
+    result = cloud_needed ? run_pipeline(cloud, params, report, line.callback())
+                          : run_pipeline(std::move(cloud), params, report, line.callback());
   }
 
   t = std::chrono::steady_clock::now();

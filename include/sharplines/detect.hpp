@@ -59,6 +59,11 @@ struct Detection {
 // Throws Cancelled when progress returned false.
 Detection detect(const PointCloud& cloud, const Params& params = {}, const DetectProgress& progress = {},
                  const std::string& name = "points");
+// The same, of a cloud the caller no longer needs (detect(std::move(cloud))): its points are
+// freed early (run_pipeline's rvalue overload, 24 bytes a point less at the peak) and it is
+// left empty. Same result, bit for bit.
+Detection detect(PointCloud&& cloud, const Params& params = {}, const DetectProgress& progress = {},
+                 const std::string& name = "points");
 
 // The checks detect makes before any work, as the command line makes them: at least 4
 // points (a plane fit and a ring need 3 others), every coordinate finite, params valid, and

@@ -97,5 +97,10 @@ struct PipelineResult {
 // Throws InputError when params are invalid.
 PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Report& report,
                             const Progress& progress = {});
+// The same run of a cloud the caller no longer needs (std::move(cloud)): its points are freed
+// once the pipeline has its own (float, Morton-ordered) copy, 24 bytes a point less at the
+// run's peak; the cloud is left empty. Same result, bit for bit, as the call above.
+PipelineResult run_pipeline(PointCloud&& cloud, const Params& params, Report& report,
+                            const Progress& progress = {});
 
 }  // namespace sharplines

@@ -25,6 +25,7 @@
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 namespace py = pybind11;
 namespace sl = sharplines;
@@ -266,6 +267,7 @@ py::dict labels_and_lines(const sl::Detection& d, std::size_t n) {
 py::dict detect(const py::handle& points, const py::dict& keywords, const std::optional<std::string>& config_text,
                 const std::string& config_name, const py::object& progress, const std::string& name, bool force) {
   sl::PointCloud cloud = to_cloud(points, name);
+  const std::size_t points_count = cloud.size();  // the cloud is handed to detect
   sl::Params params;
   if (config_text) params = sl::params_from_json(*config_text, config_name);
   apply_keywords(params, keywords);
@@ -305,12 +307,12 @@ py::dict detect(const py::handle& points, const py::dict& keywords, const std::o
   sl::Detection d;
   try {
     py::gil_scoped_release release;
-    d = sl::detect(cloud, params, relay, name);
+    d = sl::detect(std::move(cloud), params, relay, name);  // its points freed early: 24 bytes a point
   } catch (const sl::Cancelled& e) {
     if (raised) throw std::move(*raised);
     throw;
   }
-  return labels_and_lines(d, cloud.size());
+  return labels_and_lines(d, points_count);
 }
 
 py::list parameters() {

@@ -3,6 +3,7 @@
 #include "sharplines/error.hpp"
 
 #include <algorithm>
+#include <utility>
 
 namespace sharplines {
 
@@ -25,8 +26,11 @@ void check_input(const PointCloud& cloud, const Params& params, const std::strin
                              "faster than k (15k points: 0.6 s at k = 20, 34 s at 640)");
 }
 
-Detection detect(const PointCloud& cloud, const Params& params, const DetectProgress& progress,
-                 const std::string& name) {
+namespace {
+
+// detect of a cloud run_pipeline reads (`owned` null) or takes (`owned`: the cloud itself).
+Detection detect_cloud(const PointCloud& cloud, PointCloud* owned, const Params& params, const DetectProgress& progress,
+                       const std::string& name) {
   check_input(cloud, params, name);
   Detection d;
   d.report.input_file = name;
@@ -38,12 +42,24 @@ Detection detect(const PointCloud& cloud, const Params& params, const DetectProg
     relay = [&progress](std::string_view stage, std::size_t done, std::size_t total) {
       if (!progress(stage, done, total)) throw Cancelled(std::string(stage));
     };
-  PipelineResult r = run_pipeline(cloud, params, d.report, relay);
+  PipelineResult r = owned ? run_pipeline(std::move(*owned), params, d.report, relay)
+                           : run_pipeline(cloud, params, d.report, relay);
   d.curves = std::move(r.curves);
   d.labels = std::move(r.labels);
   d.stages = std::move(r.stages);
   d.origin = r.origin;
   return d;
+}
+
+}  // namespace
+
+Detection detect(const PointCloud& cloud, const Params& params, const DetectProgress& progress,
+                 const std::string& name) {
+  return detect_cloud(cloud, nullptr, params, progress, name);
+}
+
+Detection detect(PointCloud&& cloud, const Params& params, const DetectProgress& progress, const std::string& name) {
+  return detect_cloud(cloud, &cloud, params, progress, name);
 }
 
 }  // namespace sharplines

@@ -98,9 +98,11 @@ Report::Lines count_lines(const ClusterGraph& g, const Curves& curves, const Vec
 }
 
 // The cloud's working points in Morton order (spatial_order.hpp); order[s] is the input
-// index of sorted point s.
-WorkingPoints in_morton_order(const PointCloud& cloud, std::vector<std::uint32_t>& order) {
+// index of sorted point s. `consumed` (the cloud itself, or null): its doubles are freed as
+// soon as the float copy is made (24 bytes a point fewer under every later stage).
+WorkingPoints in_morton_order(const PointCloud& cloud, PointCloud* consumed, std::vector<std::uint32_t>& order) {
   WorkingPoints input = WorkingPoints::from(cloud);
+  if (consumed) std::vector<Vec3>().swap(consumed->points);
   order = detail::morton_order(input.p);
   WorkingPoints points;
   points.origin = input.origin;
@@ -135,15 +137,16 @@ struct Surface {
 };
 
 // Step 1, the outliers and the noise stage: the part of the method detect and segment share.
-Surface prepare_surface(const PointCloud& cloud, const Params& params, Report& report, const Progress& progress,
-                        std::vector<std::uint32_t>& order) {
+// `consumed`: see in_morton_order; `cloud` is empty once the points are ordered.
+Surface prepare_surface(const PointCloud& cloud, PointCloud* consumed, const Params& params, Report& report,
+                        const Progress& progress, std::vector<std::uint32_t>& order) {
   const auto step = [&](std::string_view stage, std::size_t done, std::size_t total) {
     if (progress) progress(stage, done, total);
   };
   const std::size_t n = cloud.size();
   Surface s;
   step("order", 0, n);
-  s.points = timed(report.timings.order, [&] { return in_morton_order(cloud, order); });
+  s.points = timed(report.timings.order, [&] { return in_morton_order(cloud, consumed, order); });
   s.n = n;
   step("order", n, n);
 
@@ -276,14 +279,17 @@ PointLabels run_segmentation(const PointCloud& cloud, const Params& params, Repo
   // As run_pipeline does it, and for the same reasons: in input order, step 1 would also
   // carry its rings and adjacency back (scattered writes: 0.65 s of 5.4 s at 1M, one thread).
   std::vector<std::uint32_t> order;
-  Surface surface = prepare_surface(cloud, params, report, progress, order);
+  Surface surface = prepare_surface(cloud, nullptr, params, report, progress, order);
   PointLabels labels = to_input_order(labels_of(surface, {}, false), order, report);
   report.timings.total = seconds_since(t_total);
   return labels;
 }
 
-PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Report& report,
-                            const Progress& progress) {
+namespace {
+
+// run_pipeline, of a cloud it may free (`consumed`: see in_morton_order).
+PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Params& params, Report& report,
+                        const Progress& progress) {
   params.validate();
   const detail::ThreadCount thread_count(params.threads);  // every stage, not only step 1
   const auto t_total = Clock::now();
@@ -297,7 +303,7 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   // then walks memory locally, and the lines do not depend on the order of the file. Only
   // the per-point results are carried back to input order, at the end.
   std::vector<std::uint32_t> order;
-  Surface surface = prepare_surface(cloud, params, report, progress, order);
+  Surface surface = prepare_surface(cloud, consumed, params, report, progress, order);
   const WorkingPoints& points = surface.kept();
   const Step1Result& step1 = surface.kept_step1();
 
@@ -401,6 +407,17 @@ PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Repor
   report.lines.dropped_not_sharp_length = sharp_stats.dropped_length;
   report.timings.total = seconds_since(t_total);  // the command line adds reading and writing
   return result;
+}
+
+}  // namespace
+
+PipelineResult run_pipeline(const PointCloud& cloud, const Params& params, Report& report,
+                            const Progress& progress) {
+  return pipeline(cloud, nullptr, params, report, progress);
+}
+
+PipelineResult run_pipeline(PointCloud&& cloud, const Params& params, Report& report, const Progress& progress) {
+  return pipeline(cloud, &cloud, params, report, progress);
 }
 
 }  // namespace sharplines

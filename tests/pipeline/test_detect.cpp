@@ -12,6 +12,7 @@
 #include <limits>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -55,6 +56,61 @@ TEST(Detect, GivesWhatRunPipelineGives) {
   ASSERT_EQ(d.curves.positions.size(), r.curves.positions.size());
   for (std::size_t i = 0; i < r.curves.positions.size(); ++i) EXPECT_EQ(d.curves.positions[i], r.curves.positions[i]);
   EXPECT_EQ(d.labels.clustering.label, r.labels.clustering.label);
+}
+
+// The lines, the per-point labels and the report's counts of two runs, bit for bit.
+void expect_same_run(const sharplines::Curves& a_curves, const sharplines::PointLabels& a,
+                     const sharplines::Report& a_report, const sharplines::Curves& b_curves,
+                     const sharplines::PointLabels& b, const sharplines::Report& b_report) {
+  EXPECT_EQ(a_curves.positions, b_curves.positions);
+  ASSERT_EQ(a_curves.curves.size(), b_curves.curves.size());
+  for (std::size_t i = 0; i < a_curves.curves.size(); ++i) {
+    EXPECT_EQ(a_curves.curves[i].vertices, b_curves.curves[i].vertices);
+    EXPECT_EQ(a_curves.curves[i].closed, b_curves.curves[i].closed);
+  }
+  EXPECT_EQ(a_curves.side_normal_a, b_curves.side_normal_a);
+  EXPECT_EQ(a_curves.side_normal_b, b_curves.side_normal_b);
+  EXPECT_EQ(a.normals, b.normals);
+  EXPECT_EQ(a.variation, b.variation);
+  EXPECT_EQ(a.clustering.label, b.clustering.label);
+  EXPECT_EQ(a.clustering.size, b.clustering.size);
+  EXPECT_EQ(a.border, b.border);
+  EXPECT_EQ(a.first_copy, b.first_copy);
+  EXPECT_EQ(a.outlier, b.outlier);
+  EXPECT_EQ(a_report.input_points, b_report.input_points);
+  EXPECT_EQ(a_report.duplicates, b_report.duplicates);
+  EXPECT_EQ(a_report.outliers, b_report.outliers);
+  EXPECT_EQ(a_report.measure.filtered, b_report.measure.filtered);
+  EXPECT_EQ(a_report.lines.length, b_report.lines.length);
+}
+
+// Clean, with a repeated point and a stray one (the restricted path: subset.hpp), and noisy.
+std::vector<PointCloud> clouds_of_every_path() {
+  PointCloud repeated = cube_cloud();
+  repeated.points.push_back(repeated.points[17]);
+  repeated.points.push_back(sharplines::Vec3(3.0, 3.0, 3.0));
+  return {cube_cloud(), repeated, sharplines::generate_shape("cube", {.points = 6000, .noise = 0.3}).cloud};
+}
+
+// The rvalue overloads free the cloud early (pipeline.hpp); nothing else may change.
+TEST(Detect, MovedCloudGivesWhatTheCloudGivesAndIsLeftEmpty) {
+  for (const PointCloud& cloud : clouds_of_every_path()) {
+    sharplines::Report kept_report, moved_report;
+    const sharplines::PipelineResult kept = sharplines::run_pipeline(cloud, {}, kept_report);
+    PointCloud copy = cloud;
+    const sharplines::PipelineResult moved = sharplines::run_pipeline(std::move(copy), {}, moved_report);
+    EXPECT_TRUE(copy.empty());
+    expect_same_run(kept.curves, kept.labels, kept_report, moved.curves, moved.labels, moved_report);
+    EXPECT_EQ(moved_report.input_points, cloud.size());
+    EXPECT_EQ(moved.labels.normals.size(), cloud.size());
+
+    const Detection d = sharplines::detect(cloud);
+    copy = cloud;
+    const Detection m = sharplines::detect(std::move(copy));
+    EXPECT_TRUE(copy.empty());
+    expect_same_run(d.curves, d.labels, d.report, m.curves, m.labels, m.report);
+  }
+  EXPECT_EQ(sharplines::detect(PointCloud(clouds_of_every_path()[1])).report.outliers, 1u);  // the path is taken
 }
 
 TEST(Detect, RefusesTooFewPointsNonFiniteOnesAndBadParamsNamingTheInput) {
