@@ -8,6 +8,25 @@
 #include <stdexcept>
 
 namespace sharplines {
+namespace {
+
+// Turns `root` (per point: the smallest index of its component, union_find.hpp, or, where
+// `member` is false, the point's own index and no component) into dense component numbers,
+// in the order of their roots, in place: root[i] <= i, so a point's root is renumbered before
+// the point. Returns the number of components. Per-component counts then take a few bytes a
+// component instead of 4 a point (find_outliers' arrays were 18 bytes a point at the 10M
+// cube's outlier test, on top of step 1's products).
+template <class Member>
+std::uint32_t number_components(std::vector<std::uint32_t>& root, Member&& member) {
+  std::uint32_t count = 0;
+  for (std::size_t i = 0; i < root.size(); ++i) {
+    if (!member(i)) continue;
+    root[i] = root[i] == i ? count++ : root[root[i]];
+  }
+  return count;
+}
+
+}  // namespace
 
 std::vector<std::uint8_t> find_outliers(const WorkingPoints& points, const Adjacency& adjacency,
                                         const std::vector<std::uint32_t>& first_copy, double noise,
@@ -34,15 +53,28 @@ std::vector<std::uint8_t> find_outliers(const WorkingPoints& points, const Adjac
   const double cut2 = median2 * params.edge_factor * params.edge_factor;
   std::vector<float>().swap(sample);
 
-  // Parts: the components of the edges no longer than the cut, each rooted at its smallest
-  // index (union_find.hpp).
-  const std::vector<std::uint32_t> root = detail::component_roots(
-      adjacency, [&](std::uint32_t i, std::uint32_t j) { return static_cast<double>(length2(i, j)) <= cut2; });
-  std::vector<std::uint32_t> part_size(n, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    if (first_copy.empty() || first_copy[i] == i) ++part_size[root[i]];
+  // Parts: the components of the edges no longer than the cut, numbered in the order of their
+  // smallest index (union_find.hpp). The three tests below each only add flags, so they run
+  // one after the other, each array freed before the next test's are made (peak memory).
   std::vector<std::uint8_t> outlier(n, 0);
   bool any = false;
+  {
+    std::vector<std::uint32_t> part = detail::component_roots(
+        adjacency, [&](std::uint32_t i, std::uint32_t j) { return static_cast<double>(length2(i, j)) <= cut2; });
+    std::vector<std::uint32_t> part_size(number_components(part, [](std::size_t) { return true; }), 0);
+    for (std::size_t i = 0; i < n; ++i)
+      if (first_copy.empty() || first_copy[i] == i) ++part_size[part[i]];
+    // The largest part is never an outlier: a cloud smaller than min_part is still a cloud.
+    // (The first of the largest: the one with the smallest index.)
+    const std::uint32_t largest =
+        static_cast<std::uint32_t>(std::max_element(part_size.begin(), part_size.end()) - part_size.begin());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (part[i] != largest && part_size[part[i]] < static_cast<std::size_t>(params.min_part)) {
+        outlier[i] = 1;
+        any = true;
+      }
+    }
+  }
   // Off the surface: the distance to the plane fitted to the neighbours, the point left out.
   if (spacing > 0) {
     const double limit = params.off_surface_noise * noise + params.off_surface_spacing * spacing;
@@ -102,23 +134,14 @@ std::vector<std::uint8_t> find_outliers(const WorkingPoints& points, const Adjac
     // union-find over all edges and two arrays of n (1M cube, 2 threads: the outliers
   // stage 0.145-0.170 -> 0.140 s).
     if (sparse_count > 0) {
-      const std::vector<std::uint32_t> sparse_root = detail::component_roots(
+      // Numbered over the sparse points only (the others are sets of their own, not counted).
+      std::vector<std::uint32_t> set = detail::component_roots(
           adjacency, [&](std::uint32_t i, std::uint32_t j) { return sparse[i] && sparse[j]; });
-      std::vector<std::uint32_t> region(n, 0);
+      std::vector<std::uint32_t> region(number_components(set, [&](std::size_t i) { return sparse[i] != 0; }), 0);
       for (std::size_t i = 0; i < n; ++i)
-        if (sparse[i] && (first_copy.empty() || first_copy[i] == i)) ++region[sparse_root[i]];
+        if (sparse[i] && (first_copy.empty() || first_copy[i] == i)) ++region[set[i]];
       for (std::size_t i = 0; i < n; ++i)
-        if (sparse[i] && region[sparse_root[i]] < static_cast<std::uint32_t>(params.sparse_region)) outlier[i] = 1, any = true;
-    }
-  }
-  // The largest part is never an outlier: a cloud smaller than min_part is still a cloud.
-  std::uint32_t largest = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (part_size[i] > part_size[largest]) largest = static_cast<std::uint32_t>(i);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (root[i] != largest && part_size[root[i]] < static_cast<std::size_t>(params.min_part)) {
-      outlier[i] = 1;
-      any = true;
+        if (sparse[i] && region[set[i]] < static_cast<std::uint32_t>(params.sparse_region)) outlier[i] = 1, any = true;
     }
   }
   if (!any) return {};
