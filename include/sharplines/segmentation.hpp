@@ -55,5 +55,7 @@ std::size_t split_long_clusters(const Adjacency& adjacency, Clustering& clusteri
 // The report's summary of a clustering: large (size >= mean) and small cluster counts, the
 // mean size of the small ones, and the mean ring size.
 Report::Segmentation segmentation_stats(const Clustering& clustering, const Adjacency& rings);
+// The same, of rings known by their number of entries in all (rings.indices.size()).
+Report::Segmentation segmentation_stats(const Clustering& clustering, std::size_t ring_entries);
 
 }  // namespace sharplines

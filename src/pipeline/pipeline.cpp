@@ -22,6 +22,7 @@
 #include "sharplines/smooth.hpp"
 #include "sharplines/subset.hpp"
 
+#include "pipeline/ring_mask.hpp"
 #include "pipeline/spatial_order.hpp"
 #include "pipeline/thread_count.hpp"
 #include "pipeline/union_find.hpp"
@@ -116,24 +117,27 @@ struct Surface {
   WorkingPoints points;         // all points, Morton order (positions empty once restricted:
                                 // subset.points took them)
   std::size_t n = 0;            // all points
-  Step1Result step1;            // over `points` (as step 1 made them unless noisy and unrestricted)
+  Step1Result step1;            // over `points` (as step 1 made them unless noisy and unrestricted);
+                                // its rings empty: they are `ring_mask`
+  detail::RingMask ring_mask;   // the rings, as bits over the kept points' adjacency (ring_mask.hpp)
   std::vector<std::uint8_t> outlier;  // over `points`; empty when none
   bool restricted = false;      // steps 2-7 see `subset`, not `points`
-  Step1Subset subset;
+  Step1Subset subset;           // its `original` emptied: `dropped` says the same
+  std::vector<std::uint32_t> dropped;  // the points subset left out, increasing
+  detail::SetAside set_aside;   // with subset's, step 1's normals and variation of all points
   bool regrown = false;         // subset's clustering grown anew (outliers left out, or noise)
   bool filtered = false;        // subset's normals refitted and filtered (noise)
 
   const WorkingPoints& kept() const { return restricted ? subset.points : points; }
   const Step1Result& kept_step1() const { return restricted ? subset.step1 : step1; }
-  // The border test is the rings' last reader: freed after it, 28 bytes a point fewer under
-  // the later stages (orient_sides holds 5 a point and its votes then). Two assignments of a
-  // temporary, not `a = b = Adjacency()`: that copy-assigns the emptied b to a, and a copy
-  // keeps a's capacity (the rings stayed allocated to the end: 131 MB of heap at 1M in
-  // orient_sides, massif).
-  void release_rings() {
-    step1.rings = Adjacency();
-    subset.step1.rings = Adjacency();
+  // The rings, as lists again, for the border test: their one reader after the restriction,
+  // and their last (the bits are freed: 1.2 bytes a point fewer under the test).
+  Adjacency take_rings() {
+    Adjacency rings = detail::rings_of(kept_step1().adjacency, ring_mask);
+    ring_mask = {};
+    return rings;
   }
+  void release_rings() { ring_mask = {}; }
 };
 
 // Step 1, the outliers and the noise stage: the part of the method detect and segment share.
@@ -150,12 +154,12 @@ Surface prepare_surface(const PointCloud& cloud, PointCloud* consumed, const Par
   s.n = n;
   step("order", n, n);
 
-  s.step1 = run_step1(s.points, params, progress);
+  s.step1 = detail::run_step1_masking_rings(s.points, params, progress, &s.ring_mask);
   report.timings.neighbours = s.step1.timings.neighbours;
   report.timings.rings = s.step1.timings.rings;
   report.timings.normals = s.step1.timings.normals;
   report.timings.region_growing = s.step1.timings.region_growing;
-  report.segmentation = segmentation_stats(s.step1.clustering, s.step1.rings);
+  report.segmentation = segmentation_stats(s.step1.clustering, s.ring_mask.entries);
 
   // One measurement serves the outlier test and the noise stage (the medians it takes are
   // not moved by the few points the outliers are).
@@ -177,8 +181,14 @@ Surface prepare_surface(const PointCloud& cloud, PointCloud* consumed, const Par
     // Outliers may have joined a region; copies never change one (they share its normal).
     s.regrown = report.outliers > 0;
     s.subset = timed(report.timings.outliers, [&] {
-      return restrict_step1_taking_lists(s.points, s.step1, keep, s.regrown, params.step1.alpha_max_deg);
+      return detail::restrict_step1_masked(s.points, s.step1, s.ring_mask, keep, first_copy, s.regrown,
+                                           params.step1.alpha_max_deg, s.set_aside);
     });
+    // labels_of needs to know which points were kept, not each one's index: the few left out
+    // instead (4 bytes a point fewer under steps 2-7, the border test among them).
+    for (std::size_t i = 0; i < keep.size(); ++i)
+      if (!keep[i]) s.dropped.push_back(static_cast<std::uint32_t>(i));
+    std::vector<std::uint32_t>().swap(s.subset.original);  // `= {}` would keep the capacity
   }
   step("outliers", n, n);
 
@@ -192,7 +202,7 @@ Surface prepare_surface(const PointCloud& cloud, PointCloud* consumed, const Par
   kept_step1 = std::move(adapted.step1);
   report.measure = adapted.measure;
   if (report.measure.filtered) {
-    report.segmentation = segmentation_stats(kept_step1.clustering, kept_step1.rings);
+    report.segmentation = segmentation_stats(kept_step1.clustering, s.ring_mask.entries);
     s.regrown = s.filtered = true;
   }
   step("noise", kept.size(), kept.size());
@@ -200,15 +210,20 @@ Surface prepare_surface(const PointCloud& cloud, PointCloud* consumed, const Par
 }
 
 // The per-point labels of all points (Morton order) from the surface steps 2-7 saw: the
-// border flags (when `with_border`; over the kept points), the kept points' normals when they
-// were filtered (noise; the refits of restrict_step1 alone are not published), and their
-// clustering when regrown (copies take their first's cluster, each outlier a cluster of its
-// own after the others; sizes count every point, as step 1's do). Frees step 1's rings and
-// adjacency first (peak memory: the per-point arrays below are allocated after).
+// border flags (when `with_border`; over the kept points), step 1's normals, or the kept
+// points' when they were filtered (noise; the refits of restrict_step1 alone are not
+// published), and step 1's clustering, or the kept points' when regrown (copies take their
+// first's cluster, each outlier a cluster of its own after the others; sizes count every
+// point, as step 1's do). A restriction took step 1's arrays (ring_mask.hpp): they are made
+// again from the subset's and what it set aside. Frees step 1's rings and adjacency first
+// (peak memory: the per-point arrays below are allocated after).
 PointLabels labels_of(Surface& s, std::vector<std::uint8_t> border, bool with_border) {
   const std::size_t n = s.n;
-  s.step1.rings = Adjacency();  // each from a temporary: see release_rings
+  // Each from a temporary: `a = b = Adjacency()` would copy-assign the emptied b to a, and a
+  // copy keeps a's capacity.
+  s.ring_mask = {};
   s.step1.adjacency = Adjacency();
+  s.subset.step1.adjacency = Adjacency();  // not read after steps 2-7 either (28 bytes a point)
   PointLabels out;
   out.first_copy = std::move(s.step1.first_copy);
   out.outlier = std::move(s.outlier);
@@ -221,8 +236,15 @@ PointLabels labels_of(Surface& s, std::vector<std::uint8_t> border, bool with_bo
   }
   const Step1Subset& subset = s.subset;
   const auto first = [&](std::size_t i) { return out.first_copy.empty() ? i : std::size_t{out.first_copy[i]}; };
-  std::vector<std::uint32_t> kept_index(n, ~0u);
-  for (std::size_t k = 0; k < subset.original.size(); ++k) kept_index[subset.original[k]] = static_cast<std::uint32_t>(k);
+  std::vector<std::uint32_t> kept_index(n);
+  for (std::size_t i = 0, d = 0, k = 0; i < n; ++i) {
+    if (d < s.dropped.size() && s.dropped[d] == i) {
+      kept_index[i] = ~0u;
+      ++d;
+    } else {
+      kept_index[i] = static_cast<std::uint32_t>(k++);
+    }
+  }
   if (with_border) {
     out.border.assign(n, 0);
     for (std::size_t i = 0; i < n && !border.empty(); ++i) {
@@ -230,18 +252,41 @@ PointLabels labels_of(Surface& s, std::vector<std::uint8_t> border, bool with_bo
       if (k != ~0u) out.border[i] = border[k];
     }
   }
-  out.normals = std::move(s.step1.normals);
-  out.variation = std::move(s.step1.variation);
-  out.clustering = std::move(s.step1.clustering);
-  if (s.filtered)
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t k = kept_index[first(i)];
-      if (k != ~0u) {
-        out.normals[i] = subset.step1.normals[k];
-        out.variation[i] = subset.step1.variation[k];
-      }
+  // The points that are no copy: the kept ones' from the subset, the others' set aside; when
+  // not filtered, the refitted ones' as step 1 had them. Then each copy its first's (step 1
+  // gives copies their first's normal: step1.cpp).
+  out.normals.resize(n);
+  out.variation.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (const std::uint32_t k = kept_index[i]; k != ~0u && first(i) == i) {
+      out.normals[i] = subset.step1.normals[k];
+      out.variation[i] = subset.step1.variation[k];
     }
-  if (s.regrown) {
+  const auto put = [&](const detail::Step1Values& v) {
+    for (std::size_t j = 0; j < v.index.size(); ++j) {
+      out.normals[v.index[j]] = v.normals[j];
+      out.variation[v.index[j]] = v.variation[j];
+    }
+  };
+  put(s.set_aside.dropped);
+  if (!s.filtered) put(s.set_aside.refitted);
+  for (std::size_t i = 0; i < n; ++i)
+    if (first(i) != i) {
+      out.normals[i] = out.normals[first(i)];  // first(i) < i: done already
+      out.variation[i] = out.variation[first(i)];
+    }
+  if (!s.regrown) {
+    // Copies alone were left out: no cluster lost every point, so the subset's labels are
+    // step 1's; the sizes count the copies again.
+    Clustering c;
+    c.label.resize(n);
+    c.size.assign(subset.step1.clustering.count(), 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      c.label[i] = subset.step1.clustering.label[kept_index[first(i)]];
+      ++c.size[static_cast<std::size_t>(c.label[i])];
+    }
+    out.clustering = std::move(c);
+  } else {
     Clustering c;
     c.label.assign(n, -1);
     c.size.assign(subset.step1.clustering.count(), 0);
@@ -335,7 +380,8 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
   if (params.border.enabled) {
     step("border", 0, points.size());
     border = timed(report.timings.border, [&] {
-      return detect_border(points, step1.rings, step1.adjacency, step1.normals, step1.clustering, params.border);
+      return detect_border(points, surface.take_rings(), step1.adjacency, step1.normals, step1.clustering,
+                           params.border);
     });
     step("border", points.size(), points.size());
     if (std::find(border.begin(), border.end(), std::uint8_t{1}) != border.end()) {

@@ -184,6 +184,10 @@ std::size_t split_long_clusters(const Adjacency& adjacency, Clustering& clusteri
 }
 
 Report::Segmentation segmentation_stats(const Clustering& clustering, const Adjacency& rings) {
+  return segmentation_stats(clustering, rings.indices.size());
+}
+
+Report::Segmentation segmentation_stats(const Clustering& clustering, std::size_t ring_entries) {
   Report::Segmentation seg;
   const std::size_t n = clustering.label.size();
   if (n == 0 || clustering.count() == 0) return seg;
@@ -198,7 +202,7 @@ Report::Segmentation segmentation_stats(const Clustering& clustering, const Adja
     }
   }
   seg.small_avg_size = seg.clusters_small ? static_cast<double>(small_points) / static_cast<double>(seg.clusters_small) : 0.0;
-  seg.ring_avg_size = static_cast<double>(rings.indices.size()) / static_cast<double>(n);
+  seg.ring_avg_size = static_cast<double>(ring_entries) / static_cast<double>(n);
   return seg;
 }
 

@@ -10,6 +10,7 @@
 
 #include "pipeline/cell_neighbours.hpp"
 #include "pipeline/parallel_error.hpp"
+#include "pipeline/ring_mask.hpp"
 #include "pipeline/ring_scratch.hpp"
 #include "pipeline/spatial_order.hpp"
 #include "pipeline/thread_count.hpp"
@@ -161,9 +162,9 @@ void give_back_freed_memory() {
 #endif
 }
 
-}  // namespace
-
-Step1Result run_step1(const WorkingPoints& points, const Params& params, const Progress& progress) {
+// run_step1; with `ring_mask`, the rings are given as its bits (ring_mask.hpp).
+Step1Result run_step1_impl(const WorkingPoints& points, const Params& params, const Progress& progress,
+                           detail::RingMask* ring_mask) {
   params.validate();
   const std::size_t n = points.size();
   for (std::size_t i = 0; i < n; ++i)
@@ -288,6 +289,10 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, const P
   std::vector<std::uint32_t>().swap(ring_size);
   give_back_freed_memory();
   Adjacency adjacency_m = symmetrise(rings_m);
+  // The rings as bits over the adjacency while the regions grow: 28 bytes a point fewer at
+  // step 1's peak (ring_mask.hpp); made again below unless the caller keeps the bits.
+  detail::RingMask mask_m = detail::mask_rings(rings_m, adjacency_m);
+  rings_m = Adjacency();
   double rings_time = seconds_since(t);
 
   // Region growing over the unique points (a parallel union-find: segmentation.cpp).
@@ -334,9 +339,14 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, const P
   const double normals_time = seconds_since(t);
   t = Clock::now();
   if (m.identity) {
-    r.rings = std::move(rings_m);
+    if (ring_mask)
+      *ring_mask = std::move(mask_m);
+    else
+      r.rings = detail::rings_of(adjacency_m, mask_m);
     r.adjacency = std::move(adjacency_m);
   } else {
+    rings_m = detail::rings_of(adjacency_m, mask_m);
+    mask_m = {};
     r.rings = to_input_order(rings_m, m);
     rings_m = Adjacency();
     if (m.has_duplicates) {
@@ -345,6 +355,10 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, const P
     }
     r.adjacency = adjacency_to_input_order(adjacency_m, m);
     adjacency_m = Adjacency();
+    if (ring_mask) {  // the copies' rings are not in their adjacency: left out (ring_mask.hpp)
+      *ring_mask = detail::mask_rings(r.rings, r.adjacency);
+      r.rings = Adjacency();
+    }
   }
   rings_time += seconds_since(t);
 
@@ -354,6 +368,17 @@ Step1Result run_step1(const WorkingPoints& points, const Params& params, const P
   r.timings.normals = normals_time + pass * part_normal / parts;
   r.timings.region_growing = growing_time;
   return r;
+}
+
+}  // namespace
+
+Step1Result run_step1(const WorkingPoints& points, const Params& params, const Progress& progress) {
+  return run_step1_impl(points, params, progress, nullptr);
+}
+
+Step1Result detail::run_step1_masking_rings(const WorkingPoints& points, const Params& params, const Progress& progress,
+                                            RingMask* ring_mask) {
+  return run_step1_impl(points, params, progress, ring_mask);
 }
 
 }  // namespace sharplines

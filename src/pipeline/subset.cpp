@@ -3,7 +3,10 @@
 #include "sharplines/normals.hpp"
 #include "sharplines/segmentation.hpp"
 
+#include "pipeline/ring_mask.hpp"
+
 #include <algorithm>
+#include <span>
 #include <stdexcept>
 #include <utility>
 
@@ -52,11 +55,52 @@ Step1Subset restrict_step1(const WorkingPoints& points, const Step1Result& step1
   return restrict_step1_taking_lists(positions, copy, keep, regrow, alpha_max_deg);
 }
 
-Step1Subset restrict_step1_taking_lists(WorkingPoints& points, Step1Result& step1,
-                                        const std::vector<std::uint8_t>& keep, bool regrow, double alpha_max_deg) {
+namespace {
+
+// restrict_lists of an adjacency and its ring bits together (ring_mask.hpp), in place the
+// same way: bit k is written once bits k and after of its old place have been read.
+// `changed` receives the kept points whose ring (its set bits) lost an entry.
+void restrict_masked(Adjacency& lists, detail::RingMask& mask, const std::vector<std::uint8_t>& keep,
+                     const std::vector<std::uint32_t>& new_index, std::vector<std::uint32_t>* changed) {
+  const std::size_t n = lists.size();
+  std::uint32_t old_begin = lists.offsets[0];
+  std::uint32_t w = 0;  // entries written
+  std::size_t s = 0;    // kept points so far
+  std::size_t ring_entries = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t old_end = lists.offsets[i + 1];
+    if (keep[i]) {
+      bool lost = false;
+      for (std::uint32_t e = old_begin; e < old_end; ++e) {
+        const bool in_ring = mask.test(e);
+        if (const std::uint32_t j = new_index[lists.indices[e]]; j != dropped) {
+          lists.indices[w] = j;
+          mask.set(w++, in_ring);
+          ring_entries += in_ring;
+        } else {
+          lost = lost || in_ring;
+        }
+      }
+      if (changed && lost) changed->push_back(static_cast<std::uint32_t>(s));
+      lists.offsets[++s] = w;
+    }
+    old_begin = old_end;
+  }
+  lists.offsets.resize(s + 1);
+  lists.indices.resize(w);
+  mask.bits.resize((std::size_t{w} + 63) / 64);
+  if (w % 64 != 0) mask.bits.back() &= (std::uint64_t{1} << (w % 64)) - 1;  // no stale bits past the end
+  mask.entries = ring_entries;
+}
+
+// restrict_step1_taking_lists (`mask` null), or restrict_step1_masked (`first_copy` and
+// `set_aside` then given too).
+Step1Subset restrict_impl(WorkingPoints& points, Step1Result& step1, detail::RingMask* mask,
+                          const std::vector<std::uint8_t>& keep, bool regrow, double alpha_max_deg,
+                          const std::vector<std::uint32_t>* first_copy, detail::SetAside* set_aside) {
   const std::size_t n = points.size();
-  if (keep.size() != n || step1.rings.size() != n || step1.adjacency.size() != n || step1.normals.size() != n ||
-      step1.variation.size() != n || step1.clustering.label.size() != n)
+  if (keep.size() != n || (!mask && step1.rings.size() != n) || step1.adjacency.size() != n ||
+      step1.normals.size() != n || step1.variation.size() != n || step1.clustering.label.size() != n)
     throw std::invalid_argument("restrict_step1: points, step 1 products and keep flags differ in size");
   Step1Subset sub;
   // The points whose ring lost members (to outliers), for the refit below.
@@ -69,8 +113,12 @@ Step1Subset restrict_step1_taking_lists(WorkingPoints& points, Step1Result& step
         new_index[i] = static_cast<std::uint32_t>(sub.original.size());
         sub.original.push_back(static_cast<std::uint32_t>(i));
       }
-    restrict_lists(step1.rings, keep, new_index, regrow ? &ring_changed : nullptr);
-    restrict_lists(step1.adjacency, keep, new_index, nullptr);
+    if (mask) {
+      restrict_masked(step1.adjacency, *mask, keep, new_index, regrow ? &ring_changed : nullptr);
+    } else {
+      restrict_lists(step1.rings, keep, new_index, regrow ? &ring_changed : nullptr);
+      restrict_lists(step1.adjacency, keep, new_index, nullptr);
+    }
   }
   const std::size_t m = sub.original.size();
   sub.step1.rings = std::exchange(step1.rings, Adjacency());
@@ -88,12 +136,29 @@ Step1Subset restrict_step1_taking_lists(WorkingPoints& points, Step1Result& step
     }
   sub.points.p = std::move(points.p);
   points.p = {};
-  sub.step1.normals.resize(m);
-  sub.step1.variation.resize(m);
-  for (std::size_t s = 0; s < m; ++s) {
-    sub.points.p[s] = sub.points.p[sub.original[s]];
-    sub.step1.normals[s] = step1.normals[sub.original[s]];
-    sub.step1.variation[s] = step1.variation[sub.original[s]];
+  if (mask) {
+    // The normals and variation in place too, the dropped points' set aside first (a copy's
+    // are its first's: not kept twice).
+    for (std::size_t i = 0; i < n; ++i)
+      if (!keep[i] && (first_copy->empty() || (*first_copy)[i] == i))
+        set_aside->dropped.add(static_cast<std::uint32_t>(i), step1.normals[i], step1.variation[i]);
+    for (std::size_t s = 0; s < m; ++s) {
+      sub.points.p[s] = sub.points.p[sub.original[s]];
+      step1.normals[s] = step1.normals[sub.original[s]];
+      step1.variation[s] = step1.variation[sub.original[s]];
+    }
+    step1.normals.resize(m);  // the capacity stays: a shrink would copy
+    step1.variation.resize(m);
+    sub.step1.normals = std::move(step1.normals);
+    sub.step1.variation = std::move(step1.variation);
+  } else {
+    sub.step1.normals.resize(m);
+    sub.step1.variation.resize(m);
+    for (std::size_t s = 0; s < m; ++s) {
+      sub.points.p[s] = sub.points.p[sub.original[s]];
+      sub.step1.normals[s] = step1.normals[sub.original[s]];
+      sub.step1.variation[s] = step1.variation[sub.original[s]];
+    }
   }
   sub.points.p.resize(m);
 
@@ -101,11 +166,20 @@ Step1Subset restrict_step1_taking_lists(WorkingPoints& points, Step1Result& step
   if (regrow) {
     // Points that lost ring members (to outliers) get the normal of their remaining ring:
     // a stray point in a ring tilts its plane.
+    std::vector<std::uint32_t> ring;
     for (std::uint32_t a : ring_changed) {
-      const LocalPlane plane = fit_local_plane(sub.points.p[a], sub.points.p, sub.step1.rings[a]);
+      if (mask) {  // the ring's entries, in their order, from the bits
+        ring.clear();
+        for (std::uint32_t e = sub.step1.adjacency.offsets[a]; e < sub.step1.adjacency.offsets[a + 1]; ++e)
+          if (mask->test(e)) ring.push_back(sub.step1.adjacency.indices[e]);
+      }
+      const LocalPlane plane =
+          fit_local_plane(sub.points.p[a], sub.points.p, mask ? std::span<const std::uint32_t>(ring) : sub.step1.rings[a]);
+      if (mask) set_aside->refitted.add(sub.original[a], sub.step1.normals[a], sub.step1.variation[a]);
       sub.step1.normals[a] = plane.normal.cast<float>();
       sub.step1.variation[a] = static_cast<float>(plane.variation());
     }
+    if (mask) step1.clustering = Clustering();  // not read again (peak memory: 4 bytes a point)
     c = grow_regions(sub.step1.adjacency, sub.step1.normals, sub.step1.variation, alpha_max_deg);
     split_long_clusters(sub.step1.adjacency, c);
     return sub;
@@ -124,7 +198,22 @@ Step1Subset restrict_step1_taking_lists(WorkingPoints& points, Step1Result& step
     c.label[s] = new_label[static_cast<std::size_t>(step1.clustering.label[sub.original[s]])];
     ++c.size[static_cast<std::size_t>(c.label[s])];
   }
+  if (mask) step1.clustering = Clustering();
   return sub;
+}
+
+}  // namespace
+
+Step1Subset restrict_step1_taking_lists(WorkingPoints& points, Step1Result& step1,
+                                        const std::vector<std::uint8_t>& keep, bool regrow, double alpha_max_deg) {
+  return restrict_impl(points, step1, nullptr, keep, regrow, alpha_max_deg, nullptr, nullptr);
+}
+
+Step1Subset detail::restrict_step1_masked(WorkingPoints& points, Step1Result& step1, RingMask& mask,
+                                          const std::vector<std::uint8_t>& keep,
+                                          const std::vector<std::uint32_t>& first_copy, bool regrow,
+                                          double alpha_max_deg, SetAside& set_aside) {
+  return restrict_impl(points, step1, &mask, keep, regrow, alpha_max_deg, &first_copy, &set_aside);
 }
 
 }  // namespace sharplines

@@ -1,5 +1,6 @@
 #include "sharplines/subset.hpp"
 
+#include "pipeline/ring_mask.hpp"
 #include "pipeline/spatial_order.hpp"
 #include "pipeline/step1_fixture.hpp"
 
@@ -165,6 +166,106 @@ TEST(Subset, TakingThePositionsAndListsGivesTheSameSubsetAndEmptiesThem) {
     EXPECT_EQ(step1.rings.size(), 0u);
     EXPECT_EQ(step1.adjacency.size(), 0u);
     EXPECT_EQ(step1.normals, c.step1.normals);  // the rest is left as it was
+  }
+}
+
+namespace {
+
+void expect_same_lists(const Adjacency& a, const Adjacency& b) {
+  EXPECT_EQ(a.offsets, b.offsets);
+  EXPECT_EQ(a.indices, b.indices);
+}
+
+WorkingPoints in_morton_order(const PointCloud& cloud) {
+  WorkingPoints w = WorkingPoints::from(cloud);
+  w.p = detail::gather(w.p, detail::morton_order(w.p));
+  return w;
+}
+
+}  // namespace
+
+// The pipeline's rings as bits over the adjacency (ring_mask.hpp): the same rings again, and
+// step 1's other products unchanged, in Morton order (the bits from step 1's own lists) and
+// in any order (from the lists in the points' order).
+TEST(RingMask, GivesTheRingsBackAndStepOneTheSameProducts) {
+  for (const WorkingPoints& points : {in_morton_order(cube_cloud(3000)), WorkingPoints::from(cube_cloud(3000))}) {
+    const Step1Result plain = run_step1(points, Params{});
+    const detail::RingMask bits = detail::mask_rings(plain.rings, plain.adjacency);
+    EXPECT_EQ(bits.entries, plain.rings.indices.size());
+    expect_same_lists(detail::rings_of(plain.adjacency, bits), plain.rings);
+    detail::RingMask mask;
+    const Step1Result masked = detail::run_step1_masking_rings(points, Params{}, {}, &mask);
+    EXPECT_EQ(masked.rings.indices.size(), 0u);
+    expect_same_lists(detail::rings_of(masked.adjacency, mask), plain.rings);
+    EXPECT_EQ(mask.entries, plain.rings.indices.size());
+    expect_same_lists(masked.adjacency, plain.adjacency);
+    EXPECT_EQ(masked.normals, plain.normals);
+    EXPECT_EQ(masked.variation, plain.variation);
+    EXPECT_EQ(masked.clustering.label, plain.clustering.label);
+    EXPECT_EQ(masked.clustering.size, plain.clustering.size);
+  }
+}
+
+// The restriction of the pipeline (the rings as bits, the normals taken) gives the subset
+// restrict_step1_taking_lists gives, and with what it set aside, step 1's normal and
+// variation of every point: what labels_of rebuilds the full arrays from.
+TEST(RingMask, MaskedRestrictionGivesTheSameSubsetAndSetsStepOnesValuesAside) {
+  PointCloud cloud = cube_cloud(3000);
+  for (std::size_t i = 0; i < 3000; i += 7) cloud.points.push_back(cloud.points[i]);  // copies
+  const WorkingPoints points = in_morton_order(cloud);
+  detail::RingMask full_mask;
+  const Step1Result step1 = detail::run_step1_masking_rings(points, Params{}, {}, &full_mask);
+  const Step1Result plain = run_step1(points, Params{});
+  ASSERT_FALSE(step1.first_copy.empty());
+  std::vector<std::uint8_t> keep(points.size(), 1);
+  std::mt19937 rng(4);
+  for (std::size_t i = 0; i < keep.size(); ++i) keep[i] = step1.first_copy[i] == i && rng() % 40 != 0;
+  for (bool regrow : {false, true}) {
+    WorkingPoints p1 = points, p2 = points;
+    Step1Result s1 = plain, s2 = step1;
+    detail::RingMask mask = full_mask;
+    detail::SetAside aside;
+    const Step1Subset taken = restrict_step1_taking_lists(p1, s1, keep, regrow, 8.0);
+    const Step1Subset masked =
+        detail::restrict_step1_masked(p2, s2, mask, keep, step1.first_copy, regrow, 8.0, aside);
+    EXPECT_EQ(masked.original, taken.original);
+    EXPECT_EQ(masked.points.p, taken.points.p);
+    expect_same_lists(masked.step1.adjacency, taken.step1.adjacency);
+    expect_same_lists(detail::rings_of(masked.step1.adjacency, mask), taken.step1.rings);
+    EXPECT_EQ(mask.entries, taken.step1.rings.indices.size());
+    EXPECT_EQ(masked.step1.normals, taken.step1.normals);
+    EXPECT_EQ(masked.step1.variation, taken.step1.variation);
+    EXPECT_EQ(masked.step1.clustering.label, taken.step1.clustering.label);
+    EXPECT_EQ(masked.step1.clustering.size, taken.step1.clustering.size);
+    EXPECT_TRUE(s2.normals.empty());
+    EXPECT_TRUE(s2.clustering.label.empty());
+    // Step 1's values of every point that is no copy: set aside, or the subset's.
+    std::map<std::uint32_t, std::size_t> dropped, refitted;
+    for (std::size_t j = 0; j < aside.dropped.index.size(); ++j) dropped[aside.dropped.index[j]] = j;
+    for (std::size_t j = 0; j < aside.refitted.index.size(); ++j) refitted[aside.refitted.index[j]] = j;
+    EXPECT_EQ(refitted.empty(), !regrow);
+    std::size_t k = 0;
+    for (std::uint32_t i = 0; i < points.size(); ++i) {
+      if (step1.first_copy[i] != i) {
+        EXPECT_EQ(dropped.count(i), 0u);  // a copy's are its first's
+        continue;
+      }
+      Eigen::Vector3f normal;
+      float variation = 0;
+      if (keep[i]) {
+        ASSERT_EQ(masked.original[k], i);
+        const auto r = refitted.find(i);
+        normal = r != refitted.end() ? aside.refitted.normals[r->second] : masked.step1.normals[k];
+        variation = r != refitted.end() ? aside.refitted.variation[r->second] : masked.step1.variation[k];
+        ++k;
+      } else {
+        ASSERT_EQ(dropped.count(i), 1u);
+        normal = aside.dropped.normals[dropped[i]];
+        variation = aside.dropped.variation[dropped[i]];
+      }
+      EXPECT_EQ(normal, plain.normals[i]) << i;
+      EXPECT_EQ(variation, plain.variation[i]) << i;
+    }
   }
 }
 
