@@ -6,6 +6,10 @@
 
 #include <unistd.h>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 namespace sharplines::app {
 
 namespace {
@@ -39,6 +43,14 @@ void restart_with_huge_pages(char** argv) {
     ::setenv("GLIBC_TUNABLES", current.c_str(), 1);
   else
     ::unsetenv("GLIBC_TUNABLES");
+}
+
+void give_large_blocks_back() {
+#if defined(__GLIBC__)
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  if (tunables != nullptr && std::string(tunables).find("mmap_threshold") != std::string::npos) return;  // the user's
+  ::mallopt(M_MMAP_THRESHOLD, 1 << 20);
+#endif
 }
 
 }  // namespace sharplines::app

@@ -14,4 +14,13 @@ namespace sharplines::app {
 // restart fails.
 void restart_with_huge_pages(char** argv);
 
+// Fixes glibc's mmap threshold at 1 MiB, unless GLIBC_TUNABLES sets it: every array of a
+// MiB or more is then mapped on its own and given back when freed. Why: glibc raises the
+// threshold to the largest mapped block freed so far (up to 32 MiB), so after the cloud's 24
+// MB are freed the later arrays of a 1M-point run went to the heap, where their freed pages
+// stayed resident as other arrays were made: peak RSS 118-123 B/pt at a heap peak of 97 MB;
+// with the fixed threshold 106 B/pt, same time (1.54-1.76 s either way). At 10M every array
+// is above 32 MiB already.
+void give_large_blocks_back();
+
 }  // namespace sharplines::app

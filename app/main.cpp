@@ -105,6 +105,7 @@ using sharplines::app::printable;
 
 int main(int argc, char** argv) {
   sharplines::app::restart_with_huge_pages(argv);
+  sharplines::app::give_large_blocks_back();
   CLI::App app{"sharplines: closed sharp feature lines from point clouds (Demarsin et al. 2007)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "sharplines 0.1.0");
