@@ -1,12 +1,14 @@
 #include "sharplines/border.hpp"
 
 #include "pipeline/parallel_error.hpp"
+#include "pipeline/ring_mask.hpp"
 #include "pipeline/ring_walk.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <type_traits>
 
 namespace sharplines {
 
@@ -137,7 +139,8 @@ namespace {
 // Cheaper than gap_sides_close: only the few directions inside a gap are sorted, and no
 // set of ids is kept (a point met twice gives the same direction twice: harmless).
 // False when a gap does not close this way: the caller then goes on.
-bool ring_gaps_close_through_sides(const WorkingPoints& points, const Adjacency& rings, std::uint32_t p,
+template <class Rings>
+bool ring_gaps_close_through_sides(const WorkingPoints& points, const Rings& rings, std::uint32_t p,
                                    const Eigen::Vector3d& u, const Eigen::Vector3d& v, const GapAngle& threshold,
                                    std::span<const std::uint32_t> own, std::span<const Direction> dirs, double far2,
                                    std::vector<Direction>& inside) {
@@ -192,7 +195,8 @@ bool ring_gaps_close_through_sides(const WorkingPoints& points, const Adjacency&
 // the threshold closes every such gap. `near` holds the positions of p's ring on entry, and
 // (first, last) its gap. Round r draws on points of the (r + 1)-ring, so `rounds` up to
 // ring_depth - 1 stay within the ring_depth-ring and a true answer is that of the full test.
-bool gap_sides_close(const WorkingPoints& points, const Adjacency& rings, std::uint32_t p, const Eigen::Vector3d& u,
+template <class Rings>
+bool gap_sides_close(const WorkingPoints& points, const Rings& rings, std::uint32_t p, const Eigen::Vector3d& u,
                      const Eigen::Vector3d& v, const GapAngle& threshold, int rounds, int first, int last,
                      std::vector<std::uint32_t>& ids, std::vector<std::uint32_t>& members,
                      std::vector<Eigen::Vector3f>& near, std::vector<Direction>& dirs) {
@@ -216,11 +220,11 @@ bool gap_sides_close(const WorkingPoints& points, const Adjacency& rings, std::u
   return false;
 }
 
-}  // namespace
-
-std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjacency& rings,
-                                        const Adjacency& adjacency, const std::vector<Eigen::Vector3f>& normals,
-                                        const Clustering& clustering, const BorderParams& params) {
+// detect_border of rings as lists (Adjacency) or as bits over the adjacency (MaskedRings).
+template <class Rings>
+std::vector<std::uint8_t> border_of(const WorkingPoints& points, const Rings& rings, const Adjacency& adjacency,
+                                    const std::vector<Eigen::Vector3f>& normals, const Clustering& clustering,
+                                    const BorderParams& params) {
   const std::size_t n = points.size();
   if (rings.size() != n || adjacency.size() != n || normals.size() != n || clustering.label.size() != n)
     throw std::invalid_argument("detect_border: points, rings, adjacency, normals and clusters differ in size");
@@ -231,7 +235,7 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
 #pragma omp parallel
   {
     std::vector<Eigen::Vector3f> near;
-    std::vector<std::uint32_t> ids, members;
+    std::vector<std::uint32_t> ids, members, own_ring;
     std::vector<Direction> dirs, inside;
     detail::RingWalk walk;
 #pragma omp for schedule(dynamic, 4096)
@@ -243,7 +247,14 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
       // either; the result is that of the full ring_depth-ring. Most points stop at the 1-ring
       // or at the rings of the two neighbours bounding its gap (an obtuse Delaunay angle,
       // closed by the triangle across from it), a few random accesses instead of dozens.
-      const std::span<const std::uint32_t> own = rings[p];
+      std::span<const std::uint32_t> own;
+      if constexpr (std::is_same_v<Rings, Adjacency>) {
+        own = rings[p];
+      } else {  // indexed below: a copy of the few entries
+        const auto ring = rings[p];
+        own_ring.assign(ring.begin(), ring.end());
+        own = own_ring;
+      }
       near.clear();
       for (std::uint32_t q : own) near.push_back(points.p[q]);
       int end = 0;
@@ -288,6 +299,20 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
       for (std::uint32_t v : piece) border[v] = 0;
   }
   return border;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjacency& rings,
+                                        const Adjacency& adjacency, const std::vector<Eigen::Vector3f>& normals,
+                                        const Clustering& clustering, const BorderParams& params) {
+  return border_of(points, rings, adjacency, normals, clustering, params);
+}
+
+std::vector<std::uint8_t> detail::detect_border_masked(const WorkingPoints& points, const Adjacency& adjacency,
+                                                       const RingMask& mask, const std::vector<Eigen::Vector3f>& normals,
+                                                       const Clustering& clustering, const BorderParams& params) {
+  return border_of(points, detail::MaskedRings(adjacency, mask), adjacency, normals, clustering, params);
 }
 
 }  // namespace sharplines

@@ -130,13 +130,7 @@ struct Surface {
 
   const WorkingPoints& kept() const { return restricted ? subset.points : points; }
   const Step1Result& kept_step1() const { return restricted ? subset.step1 : step1; }
-  // The rings, as lists again, for the border test: their one reader after the restriction,
-  // and their last (the bits are freed: 1.2 bytes a point fewer under the test).
-  Adjacency take_rings() {
-    Adjacency rings = detail::rings_of(kept_step1().adjacency, ring_mask);
-    ring_mask = {};
-    return rings;
-  }
+  // The border test reads the rings from the bits (ring_mask.hpp), their last reader.
   void release_rings() { ring_mask = {}; }
 };
 
@@ -380,8 +374,8 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
   if (params.border.enabled) {
     step("border", 0, points.size());
     border = timed(report.timings.border, [&] {
-      return detect_border(points, surface.take_rings(), step1.adjacency, step1.normals, step1.clustering,
-                           params.border);
+      return detail::detect_border_masked(points, step1.adjacency, surface.ring_mask, step1.normals,
+                                          step1.clustering, params.border);
     });
     step("border", points.size(), points.size());
     if (std::find(border.begin(), border.end(), std::uint8_t{1}) != border.end()) {

@@ -7,11 +7,15 @@
 // point), alive under step 1's region growing, the outlier test and the restriction.
 #pragma once
 
+#include "sharplines/border.hpp"
 #include "sharplines/pipeline.hpp"
 #include "sharplines/subset.hpp"
 #include "sharplines/types.hpp"
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <vector>
 
 namespace sharplines::detail {
@@ -35,6 +39,82 @@ RingMask mask_rings(const Adjacency& rings, const Adjacency& adjacency);
 
 // The rings again, as they were (each list in its order).
 Adjacency rings_of(const Adjacency& adjacency, const RingMask& mask);
+
+// The rings read from the bits in place, as an Adjacency of them reads: [i] is a range of
+// point i's ring, in its order (for range-for and vector::assign; no random access). A list
+// whose bits are all set (all but the points with a one-sided neighbour) is walked as it
+// is, without a bit test an entry: the border test took 408 instead of 229 million
+// instructions at 200k points with the tests, 250 without (callgrind).
+class MaskedRings {
+ public:
+  class iterator {
+   public:
+    using iterator_category = std::input_iterator_tag;
+    using value_type = std::uint32_t;
+    using difference_type = std::ptrdiff_t;
+    using pointer = const std::uint32_t*;
+    using reference = std::uint32_t;
+    iterator(const std::uint32_t* indices, const RingMask* mask, std::uint32_t e, std::uint32_t end)
+        : indices_(indices), mask_(mask), e_(e), end_(end) {
+      skip();
+    }
+    std::uint32_t operator*() const { return indices_[e_]; }
+    iterator& operator++() {
+      ++e_;
+      skip();
+      return *this;
+    }
+    iterator operator++(int) {
+      iterator old = *this;
+      ++*this;
+      return old;
+    }
+    bool operator==(const iterator& o) const { return e_ == o.e_; }
+    bool operator!=(const iterator& o) const { return e_ != o.e_; }
+
+   private:
+    void skip() {
+      if (mask_)  // null: every entry is the ring's
+        while (e_ < end_ && !mask_->test(e_)) ++e_;
+    }
+    const std::uint32_t* indices_;
+    const RingMask* mask_;
+    std::uint32_t e_, end_;
+  };
+  struct List {
+    iterator first, last;
+    iterator begin() const { return first; }
+    iterator end() const { return last; }
+  };
+
+  MaskedRings(const Adjacency& adjacency, const RingMask& mask) : adjacency_(&adjacency), mask_(&mask) {}
+  std::size_t size() const { return adjacency_->size(); }
+  List operator[](std::size_t i) const {
+    const std::uint32_t b = adjacency_->offsets[i], e = adjacency_->offsets[i + 1];
+    const RingMask* mask = all_set(b, e) ? nullptr : mask_;
+    const std::uint32_t* indices = adjacency_->indices.data();
+    return {iterator(indices, mask, b, e), iterator(indices, mask, e, e)};
+  }
+
+ private:
+  bool all_set(std::uint32_t b, std::uint32_t e) const {  // a word or two: masks, not bits
+    while (b < e) {
+      const std::uint32_t lo = b & 63, hi = std::min<std::uint32_t>(64, lo + (e - b));
+      const std::uint64_t want = (hi == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << hi) - 1) & ~((std::uint64_t{1} << lo) - 1);
+      if ((mask_->bits[b >> 6] & want) != want) return false;
+      b += hi - lo;
+    }
+    return true;
+  }
+  const Adjacency* adjacency_;
+  const RingMask* mask_;
+};
+
+// detect_border (border.hpp) of rings given as bits over `adjacency`: the same flags, without
+// the lists (28 bytes a point: they were the run's peak, made again for the test alone).
+std::vector<std::uint8_t> detect_border_masked(const WorkingPoints& points, const Adjacency& adjacency,
+                                               const RingMask& mask, const std::vector<Eigen::Vector3f>& normals,
+                                               const Clustering& clustering, const BorderParams& params);
 
 // run_step1 (pipeline.hpp) that gives its rings as bits over its adjacency: step1.rings is
 // left empty and *ring_mask filled (never null). Same everything else, bit for bit.

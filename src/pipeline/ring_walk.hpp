@@ -19,7 +19,9 @@ class RingWalk {
     frontier_.assign(1, centre);
   }
   // Adds the next ring; false when nothing was left to add.
-  bool expand(const Adjacency& lists) {
+  // `lists`: an Adjacency, or anything whose [v] is a range of indices (MaskedRings).
+  template <class Lists>
+  bool expand(const Lists& lists) {
     next_.clear();
     for (std::uint32_t v : frontier_)
       for (std::uint32_t w : lists[v]) next_.push_back(w);
@@ -34,7 +36,8 @@ class RingWalk {
     return !frontier_.empty();
   }
   // start(centre), then up to `depth` rings: members() is the depth-ring of centre.
-  void reach(std::uint32_t centre, const Adjacency& lists, int depth) {
+  template <class Lists>
+  void reach(std::uint32_t centre, const Lists& lists, int depth) {
     start(centre);
     for (int d = 0; d < depth; ++d)
       if (!expand(lists)) break;

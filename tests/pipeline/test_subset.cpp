@@ -12,6 +12,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <string>
 #include <vector>
 
 using namespace sharplines;
@@ -203,6 +204,22 @@ TEST(RingMask, GivesTheRingsBackAndStepOneTheSameProducts) {
     EXPECT_EQ(masked.variation, plain.variation);
     EXPECT_EQ(masked.clustering.label, plain.clustering.label);
     EXPECT_EQ(masked.clustering.size, plain.clustering.size);
+  }
+}
+
+// The border test reading the rings from the bits flags what it flags with the lists, on an
+// open part (its border found) and a closed one.
+TEST(RingMask, BorderTestOfTheBitsIsTheTestOfTheLists) {
+  for (const char* shape : {"opencube", "cube"}) {
+    const WorkingPoints points = in_morton_order(generate_shape(shape, {.points = 4000}).cloud);
+    detail::RingMask mask;
+    const Step1Result step1 = detail::run_step1_masking_rings(points, Params{}, {}, &mask);
+    const Adjacency rings = detail::rings_of(step1.adjacency, mask);
+    const std::vector<std::uint8_t> lists = detect_border(points, rings, step1.adjacency, step1.normals, step1.clustering);
+    const std::vector<std::uint8_t> bits =
+        detail::detect_border_masked(points, step1.adjacency, mask, step1.normals, step1.clustering, BorderParams{});
+    EXPECT_EQ(bits, lists) << shape;
+    EXPECT_EQ(std::count(lists.begin(), lists.end(), std::uint8_t{1}) > 0, std::string(shape) == "opencube");
   }
 }
 
