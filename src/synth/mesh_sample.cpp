@@ -115,8 +115,9 @@ TriangleMesh split_t_junctions(const TriangleMesh& mesh, std::size_t& t_junction
   std::vector<std::pair<std::uint32_t, double>> found;
   std::vector<std::pair<double, std::uint32_t>> on_edge;  // (parameter along the edge, vertex)
   std::vector<char> split_vertex(mesh.positions.size(), 0);
-  // The border vertices strictly inside segment u-v, in order from u.
-  auto vertices_on = [&](std::uint32_t u, std::uint32_t v) {
+  // The border vertices strictly inside segment u-v, in order from u, but `corner` (the
+  // triangle's own third corner: a sliver's lies within eps of its edge).
+  auto vertices_on = [&](std::uint32_t u, std::uint32_t v, std::uint32_t corner) {
     on_edge.clear();
     const Vec3 a = mesh.positions[u], d = mesh.positions[v] - a;
     const double length = d.norm();
@@ -126,7 +127,7 @@ TriangleMesh split_t_junctions(const TriangleMesh& mesh, std::size_t& t_junction
     tree.radiusSearch(mid.data(), r * r, found, nanoflann::SearchParams(32, 0.0, false));
     for (const auto& [k, d2] : found) {
       const std::uint32_t w = border_vertices[k];
-      if (w == u || w == v) continue;
+      if (w == u || w == v || w == corner) continue;
       const Vec3 aw = mesh.positions[w] - a;
       const double along = aw.dot(d) / length;
       if (along <= eps || along >= length - eps || (aw - along / length * d).norm() > eps) continue;
@@ -138,7 +139,12 @@ TriangleMesh split_t_junctions(const TriangleMesh& mesh, std::size_t& t_junction
   TriangleMesh out;
   out.positions = mesh.positions;
   out.triangles.reserve(mesh.triangles.size());
-  std::vector<Triangle> pending;
+  std::vector<Triangle> pending, pieces;
+  std::vector<std::uint32_t> used;  // the vertices a triangle's pieces were cut at
+  // Each split cuts an edge into strictly shorter ones between existing vertices, so it ends;
+  // the cap bounds the work on pathological input (float coordinates of 1e30 and slivers, as
+  // the fuzzer makes them): such a triangle is left whole.
+  constexpr std::size_t kMaxPieces = 64;
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     if (!touches_border[f]) {
       out.triangles.push_back(mesh.triangles[f]);
@@ -147,23 +153,26 @@ TriangleMesh split_t_junctions(const TriangleMesh& mesh, std::size_t& t_junction
     // Split one border edge at a time, fanning from the opposite corner; the pieces are
     // checked again for the triangle's other border edges.
     pending.assign(1, mesh.triangles[f]);
-    while (!pending.empty()) {
+    pieces.clear();
+    used.clear();
+    std::size_t splits = 0;
+    while (!pending.empty() && splits <= kMaxPieces) {
       const Triangle t = pending.back();
       pending.pop_back();
       bool split = false;
       for (int k = 0; k < 3 && !split; ++k) {
         const std::uint32_t x = t[k], y = t[(k + 1) % 3], z = t[(k + 2) % 3];
         if (!border.count(edge_key(x, y))) continue;
-        vertices_on(x, y);
+        vertices_on(x, y, z);
         if (on_edge.empty()) continue;
         split = true;
+        splits += on_edge.size();
         std::uint32_t prev = x;
         std::vector<Triangle> fan;
         for (const auto& [along, w] : on_edge) {
           fan.push_back({prev, w, z});
           border.insert(edge_key(prev, w));
-          t_junctions += !split_vertex[w];
-          split_vertex[w] = 1;
+          used.push_back(w);
           prev = w;
         }
         fan.push_back({prev, y, z});
@@ -171,8 +180,17 @@ TriangleMesh split_t_junctions(const TriangleMesh& mesh, std::size_t& t_junction
         // In reverse, so that the pieces come out in order along the edge.
         pending.insert(pending.end(), fan.rbegin(), fan.rend());
       }
-      if (!split) out.triangles.push_back(t);
+      if (!split) pieces.push_back(t);
     }
+    if (splits > kMaxPieces) {
+      pieces.assign(1, mesh.triangles[f]);
+      used.clear();
+    }
+    for (std::uint32_t w : used) {
+      t_junctions += !split_vertex[w];
+      split_vertex[w] = 1;
+    }
+    out.triangles.insert(out.triangles.end(), pieces.begin(), pieces.end());
   }
   return out;
 }

@@ -196,6 +196,18 @@ TEST(MeshFeatureCurves, FacesTriangulatedApartShareTheirEdge) {
   EXPECT_NEAR(g.curves.length(CurveKind::border), 16.0, 1e-5);
 }
 
+TEST(MeshFeatureCurves, ASliversOwnCornerIsNoTJunction) {
+  // Its third corner lies within the tolerance of its longest edge; splitting that edge there
+  // made triangles of two equal corners, and pieces the fuzzer's input split again without end
+  // (tests/fuzz_corpus/mesh/stl_sliver_t_junction_loop).
+  TriangleMesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0.5, 1e-7, 0}};
+  m.triangles = {{0, 1, 2}};
+  const MeshFeatures f = mesh_feature_curves(m);
+  EXPECT_EQ(f.t_junctions, 0u);
+  EXPECT_NEAR(f.curves.length(CurveKind::border), 2.0, 1e-6);
+}
+
 TEST(MeshFeatureCurves, CubeWithItsTopTriangulatedApartIsClosed) {
   // The open box and a top face of its own, a 2 x 2 grid whose edge midpoints lie inside the
   // box's top edges: 4 T-junctions, and the cube's 12 sharp edges with no border.
