@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -14,6 +15,11 @@
 #include <vector>
 
 namespace sharplines::synth_detail {
+
+// An undirected mesh edge as one key (the smaller vertex index in the high half).
+inline std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
+  return (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
+}
 
 // The repaired mesh sample_mesh and scan_mesh draw from (kept in `repaired`), with its counts
 // in `out`; InputError when no triangle is left.

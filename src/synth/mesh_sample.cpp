@@ -10,8 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <limits>
+#include <numbers>
 #include <numeric>
 #include <string>
 #include <unordered_set>
@@ -78,11 +78,8 @@ struct VertexCloud {  // nanoflann's view of the border vertices
   bool kdtree_get_bbox(BBox&) const { return false; }
 };
 
-std::uint64_t edge_key(std::uint32_t u, std::uint32_t v) {
-  return (std::uint64_t(std::min(u, v)) << 32) | std::max(u, v);
-}
-
 TriangleMesh split_t_junctions(const TriangleMesh& mesh, std::size_t& t_junctions) {
+  using synth_detail::edge_key;
   t_junctions = 0;
   const std::vector<Edge> edges = sorted_edges(mesh);
   std::unordered_set<std::uint64_t> border;  // edges of one triangle, and the pieces they are cut into

@@ -203,7 +203,7 @@ struct Restrictor {
     for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f)
       for (int k = 0; k < 3; ++k) {
         const std::uint32_t a = mesh.triangles[f][static_cast<std::size_t>(k)], b = mesh.triangles[f][static_cast<std::size_t>((k + 1) % 3)];
-        edge_triangles[edge_key(a, b)].push_back(f);
+        edge_triangles[synth_detail::edge_key(a, b)].push_back(f);
       }
     for (std::uint32_t i = 0; i < mesh.positions.size(); ++i)
       vertex_at[{mesh.positions[i].x(), mesh.positions[i].y(), mesh.positions[i].z()}] = i;
@@ -211,9 +211,6 @@ struct Restrictor {
     adaptor.pts = hit_points;
     tree = std::make_unique<PointTree>(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
     if (!hit_points.empty()) tree->buildIndex();
-  }
-  static std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
-    return (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
   }
   std::uint32_t vertex(const Vec3& p) const {
     const auto it = vertex_at.find({p.x(), p.y(), p.z()});
@@ -269,7 +266,7 @@ struct Restrictor {
       for (std::size_t k = 0; k + 1 < vs.size(); ++k) {
         const Vec3 &a = gt.positions[vs[k]], &b = gt.positions[vs[k + 1]];
         const std::uint32_t va = vertex(a), vb = vertex(b);
-        const auto found = va == kMiss || vb == kMiss ? edge_triangles.end() : edge_triangles.find(edge_key(va, vb));
+        const auto found = va == kMiss || vb == kMiss ? edge_triangles.end() : edge_triangles.find(synth_detail::edge_key(va, vb));
         const std::vector<std::uint32_t>* sides = found == edge_triangles.end() ? nullptr : &found->second;
         const int m = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
         if (!started) piece.vertices = {add(a)};
