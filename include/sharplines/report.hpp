@@ -73,6 +73,7 @@ struct Report {
 
   struct Localise {            // localise.hpp, run inside the G_smooth stage after the smoothing
     std::size_t moved = 0, junctions = 0, quadrics = 0, unfitted = 0;
+    std::size_t pulled = 0, rerouted = 0, unrouted = 0;  // on_data.hpp, after the localisation
     double seconds = 0;        // with the curves' description (curve_geometry.hpp) it feeds
   } localise;
 

@@ -15,6 +15,7 @@
 #include "sharplines/measure.hpp"
 #include "sharplines/mst.hpp"
 #include "sharplines/noise.hpp"
+#include "sharplines/on_data.hpp"
 #include "sharplines/outliers.hpp"
 #include "sharplines/prune.hpp"
 #include "sharplines/segmentation.hpp"
@@ -419,15 +420,19 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
     if (!params.localise.enabled) return smoothed();
     const LineGraph s = smoothed();
     LocaliseStats ls;
+    OnDataStats od;
     double seconds = 0.0;
     LineGraph out = timed(seconds, [&] {
       LineGraph moved = localise_lines(s, all, points, step1.clustering, edge, params.localise,
                                        report.measure.filtered, &ls, &sides);
+      // Where no fit held, nothing is left off the data (on_data.hpp).
+      moved = keep_lines_on_data(moved, points, step1.adjacency, step1.clustering, edge, report.measure.noise, {},
+                                 &od, &sides);
       orient_sides(sides, moved, points, step1.adjacency, step1.normals, step1.clustering,
                    report.measure.filtered ? 0.0 : edge);
       return moved;
     });
-    report.localise = {ls.moved, ls.junctions, ls.quadrics, ls.unfitted, seconds};
+    report.localise = {ls.moved, ls.junctions, ls.quadrics, ls.unfitted, od.pulled, od.rerouted, od.unrouted, seconds};
     return out;
   });
   report.timings.graph = graph_seconds;

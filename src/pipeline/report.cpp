@@ -55,6 +55,9 @@ std::string Report::to_json(int indent) const {
                    {"junctions", localise.junctions},
                    {"quadrics", localise.quadrics},
                    {"unfitted", localise.unfitted},
+                   {"pulled", localise.pulled},
+                   {"rerouted", localise.rerouted},
+                   {"unrouted", localise.unrouted},
                    {"seconds", localise.seconds}};
   j["lines"] = {{"curves", lines.curves},
                 {"closed_loops", lines.closed_loops},

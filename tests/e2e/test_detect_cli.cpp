@@ -83,7 +83,7 @@ TEST(DetectCli, ReportHasEveryKeyStatsPrintsTheStagesAndStagesWritesTheSixGraphs
   for (const char* key : {"curves", "closed_loops", "endpoints", "junctions", "cycles", "length"})
     EXPECT_TRUE(j["lines"].contains(key)) << key;
   EXPECT_EQ(j["lines"]["cycles"], 5);
-  for (const char* key : {"moved", "junctions", "quadrics", "unfitted", "seconds"})
+  for (const char* key : {"moved", "junctions", "quadrics", "unfitted", "pulled", "rerouted", "unrouted", "seconds"})
     EXPECT_TRUE(j["localise"].contains(key)) << key;
   EXPECT_GT(j["localise"]["moved"].get<int>(), 0);  // the line vertices placed on the edges
   EXPECT_GE(j["localise"]["junctions"].get<int>(), 6);  // of the cube's 8 corners (7 measured: one is left)

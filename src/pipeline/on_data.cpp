@@ -1,0 +1,206 @@
+#include "sharplines/on_data.hpp"
+
+#include "pipeline/points_within.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <queue>
+#include <stdexcept>
+#include <utility>
+
+namespace sharplines {
+
+namespace {
+
+// The point nearest x (ties by index; UINT32_MAX when none lies within the search radius),
+// the next nearest after it, and whether x is off the data (see on_data.hpp). `found` and
+// `d2` are scratch.
+struct Nearest {
+  static constexpr std::size_t kCandidates = 4;
+  std::uint32_t point = UINT32_MAX;
+  std::array<std::uint32_t, kCandidates> nearest{};  // nearest first; `count` of them
+  std::size_t count = 0;
+  bool off = true;
+};
+
+Nearest nearest_on_data(const Vec3& x, const WorkingPoints& points, const detail::PointsWithin& near,
+                        const detail::PointsWithin& far, double spacing, double max_off, double noise,
+                        std::vector<std::pair<std::uint32_t, float>>& found, std::vector<float>& d2) {
+  Nearest r;
+  near.find(x.cast<float>(), found);
+  if (found.empty()) far.find(x.cast<float>(), found);  // off the data for certain: where to
+  std::array<std::pair<double, std::uint32_t>, Nearest::kCandidates> best;
+  for (const auto& hit : found) {
+    const std::pair<double, std::uint32_t> item((points.p[hit.first].cast<double>() - x).squaredNorm(), hit.first);
+    if (r.count < best.size()) {
+      best[r.count++] = item;
+      std::push_heap(best.begin(), best.begin() + static_cast<std::ptrdiff_t>(r.count));
+    } else if (item < best.front()) {
+      std::pop_heap(best.begin(), best.end());
+      best.back() = item;
+      std::push_heap(best.begin(), best.end());
+    }
+  }
+  if (r.count == 0) return r;
+  std::sort_heap(best.begin(), best.begin() + static_cast<std::ptrdiff_t>(r.count));
+  for (std::size_t k = 0; k < r.count; ++k) r.nearest[k] = best[k].second;
+  r.point = best[0].second;
+  const double best2 = best[0].first;
+  // Nearer than 0.4 of the limit at the mean edge: on the data wherever the density is up to
+  // about 6 times the mean (scanner stripes vary 3x), without the local edge's search.
+  if (best2 <= 0.16 * max_off * max_off * spacing * spacing) {
+    r.off = false;
+    return r;
+  }
+  near.find(points.p[r.point], found);
+  double local_edge = spacing;
+  if (found.size() >= 9) {  // the point itself and 8 others
+    d2.clear();
+    for (const auto& hit : found) d2.push_back(hit.second);
+    std::nth_element(d2.begin(), d2.begin() + 8, d2.end());
+    local_edge = 1.1 * std::sqrt(std::numbers::pi / 8.0) * std::sqrt(static_cast<double>(d2[8]));
+  }
+  const double limit = max_off * std::min(local_edge, spacing) + 2.0 * noise;
+  r.off = best2 > limit * limit;
+  return r;
+}
+
+}  // namespace
+
+LineGraph keep_lines_on_data(const LineGraph& lines, const WorkingPoints& points, const Adjacency& adjacency,
+                             const Clustering& clustering, double spacing, double noise, const OnDataLimits& limits,
+                             OnDataStats* stats, std::vector<VertexSides>* sides) {
+  OnDataStats local;
+  OnDataStats& st = stats ? *stats : local;
+  st = OnDataStats{};
+  LineGraph g = lines;
+  const std::size_t nv = g.vertex_count();
+  if (!(spacing > 0.0) || !(limits.vertex_off > 0.0) || !(limits.edge_off > 0.0) || points.size() == 0 || nv == 0)
+    return g;
+  if (adjacency.size() != points.size() || clustering.label.size() != points.size())
+    throw std::invalid_argument("keep_lines_on_data: points, adjacency and clustering do not match");
+  // A radius that holds the limit at the sparsest density scanners give (local edge up to
+  // about twice the mean) and the 9 points of a local edge.
+  const detail::PointsWithin near(points, std::max(4.0, 2.5 * std::max(limits.vertex_off, limits.edge_off)) * spacing);
+  const detail::PointsWithin far(points, 16.0 * spacing);  // a vertex far off: its nearest point
+
+  // Vertices: each from the input alone; then, in vertex order, each to the nearest of its
+  // candidates that no other vertex took (two vertices at one place are one to whoever reads
+  // the lines by position: a junction or an end that is not there).
+  std::vector<Nearest> to(nv);
+#pragma omp parallel
+  {
+    std::vector<std::pair<std::uint32_t, float>> found;
+    std::vector<float> d2;
+#pragma omp for schedule(dynamic, 64)
+    for (std::int64_t vi = 0; vi < static_cast<std::int64_t>(nv); ++vi) {
+      const auto v = static_cast<std::uint32_t>(vi);
+      if (g.degree(v) == 0) continue;
+      to[v] = nearest_on_data(g.position[v], points, near, far, spacing, limits.vertex_off, noise, found, d2);
+    }
+  }
+  std::vector<std::uint8_t> taken(points.size(), 0);  // points a vertex was put on
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    if (!to[v].off || to[v].count == 0) continue;
+    std::size_t k = 0;
+    while (k < to[v].count && taken[to[v].nearest[k]]) ++k;
+    if (k == to[v].count) continue;  // all taken: it stays
+    taken[to[v].nearest[k]] = 1;
+    g.position[v] = points.p[to[v].nearest[k]].cast<double>();
+    if (sides && v < sides->size()) (*sides)[v] = VertexSides{};
+    ++st.pulled;
+  }
+
+  // Edges through the air: sampled every quarter of a mean edge between their ends.
+  const std::vector<std::pair<std::uint32_t, std::uint32_t>> edges = g.edges();
+  std::vector<std::uint8_t> air(edges.size(), 0);
+  std::vector<std::array<std::uint32_t, 2>> ends(edges.size(), {UINT32_MAX, UINT32_MAX});
+#pragma omp parallel
+  {
+    std::vector<std::pair<std::uint32_t, float>> found;
+    std::vector<float> d2;
+#pragma omp for schedule(dynamic, 64)
+    for (std::int64_t ei = 0; ei < static_cast<std::int64_t>(edges.size()); ++ei) {
+      const auto [a, b] = edges[static_cast<std::size_t>(ei)];
+      const Vec3 pa = g.position[a], pb = g.position[b];
+      const double length = (pb - pa).norm();
+      const auto samples = static_cast<int>(std::ceil(length / (0.25 * spacing)));
+      bool off = false;
+      for (int k = 1; k < samples && !off; ++k)
+        off = nearest_on_data(pa + (static_cast<double>(k) / samples) * (pb - pa), points, near, far, spacing,
+                              limits.edge_off, noise, found, d2)
+                  .off;
+      if (!off) continue;
+      const Nearest na = nearest_on_data(pa, points, near, far, spacing, limits.vertex_off, noise, found, d2);
+      const Nearest nb = nearest_on_data(pb, points, near, far, spacing, limits.vertex_off, noise, found, d2);
+      if (na.point == UINT32_MAX || nb.point == UINT32_MAX || na.point == nb.point) continue;
+      air[static_cast<std::size_t>(ei)] = 1;
+      ends[static_cast<std::size_t>(ei)] = {na.point, nb.point};
+    }
+  }
+
+  // Each edge through the air rerouted over the points, in edge order (deterministic).
+  std::vector<double> dist;
+  std::vector<std::uint32_t> prev, stamp, path;
+  std::uint32_t mark = 0;
+  using Item = std::pair<double, std::uint32_t>;
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    if (!air[e]) continue;
+    const auto [a, b] = edges[e];
+    const auto [from, goal] = ends[e];
+    if (dist.empty()) dist.assign(points.size(), 0.0), prev.assign(points.size(), 0), stamp.assign(points.size(), 0);
+    ++mark;
+    const double bound = limits.max_detour * (g.position[b] - g.position[a]).norm() + spacing;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    stamp[from] = mark, dist[from] = 0.0, prev[from] = from;
+    queue.emplace(0.0, from);
+    bool reached = false;
+    while (!queue.empty()) {
+      const auto [d, u] = queue.top();
+      queue.pop();
+      if (d > dist[u]) continue;  // a stale entry
+      if (u == goal) {
+        reached = true;
+        break;
+      }
+      if (d > bound) break;
+      for (std::uint32_t w : adjacency[u]) {
+        const double nd = d + (points.p[w] - points.p[u]).cast<double>().norm();
+        if (stamp[w] == mark && nd >= dist[w]) continue;
+        stamp[w] = mark, dist[w] = nd, prev[w] = u;
+        queue.emplace(nd, w);
+      }
+    }
+    if (!reached || dist[goal] > bound) {
+      ++st.unrouted;
+      continue;
+    }
+    path.clear();
+    for (std::uint32_t u = goal;; u = prev[u]) {
+      path.push_back(u);
+      if (u == from) break;
+    }
+    std::reverse(path.begin(), path.end());
+    const CurveKind kind = g.kind[a] == g.kind[b] ? g.kind[a] : CurveKind::sharp;
+    g.remove_edge(a, b);
+    std::uint32_t last = a;
+    for (std::uint32_t p : path) {
+      const Vec3 x = points.p[p].cast<double>();
+      if (taken[p] || (x - g.position[last]).norm() <= 1e-9 * spacing || (x - g.position[b]).norm() <= 1e-9 * spacing)
+        continue;
+      taken[p] = 1;
+      const std::uint32_t v = g.add_vertex(x, 0, false, clustering.label[p], kind);
+      g.add_edge(last, v);
+      last = v;
+    }
+    g.add_edge(last, b);
+    ++st.rerouted;
+  }
+  if (sides) sides->resize(g.vertex_count());
+  return g;
+}
+
+}  // namespace sharplines
