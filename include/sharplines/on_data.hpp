@@ -32,7 +32,12 @@ struct OnDataStats {
 struct OnDataLimits {
   double vertex_off = 1.5;
   double edge_off = 2.0;
-  double max_detour = 6.0;  // a rerouting path at most this times the edge's length
+  // A rerouting path at most this times the edge's length: a border round a notch 1.5 times
+  // deeper than wide is 4 times its mouth; a sharp line's path is held closer, since a line
+  // through the air is as often a false one across a smooth face (Pump_TopCover at 0.1 s:
+  // 6 rerouted 5 of its false lines and made them longer, F1 0.926 -> 0.861; 3 or less: none).
+  double border_detour = 6.0;
+  double sharp_detour = 2.0;
 };
 
 // - A vertex off the data moves to its nearest point not taken by another vertex (of its 4
@@ -40,9 +45,9 @@ struct OnDataLimits {
 //   position, a junction or an end that is not there. Its sides (when given) are cleared,
 //   since the faces they describe were fitted elsewhere.
 // - An edge with a sample off the data (edge_off) is replaced by the shortest path over the
-//   adjacency between the points nearest its ends, when that path is at most max_detour
-//   times the edge's length (else left: a path that long is not the line the edge stood
-//   for). The path's points not taken by a vertex become vertices of the edge's kind (sharp
+//   adjacency between the points nearest its ends, when that path is at most border_detour
+//   (a border edge: both ends border) or sharp_detour times the edge's length (else left: a
+//   path that long is not the line the edge stood for). The path's points not taken by a vertex become vertices of the edge's kind (sharp
 //   when its ends differ), their cluster their points' label. New vertices are appended;
 //   `sides` (when given) grows with empty entries.
 // Inputs:  lines      G_smooth after the localisation

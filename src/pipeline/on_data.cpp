@@ -27,11 +27,11 @@ struct Nearest {
 };
 
 Nearest nearest_on_data(const Vec3& x, const WorkingPoints& points, const detail::PointsWithin& near,
-                        const detail::PointsWithin& far, double spacing, double max_off, double noise,
+                        const detail::PointsWithin* far, double spacing, double max_off, double noise,
                         std::vector<std::pair<std::uint32_t, float>>& found, std::vector<float>& d2) {
   Nearest r;
   near.find(x.cast<float>(), found);
-  if (found.empty()) far.find(x.cast<float>(), found);  // off the data for certain: where to
+  if (found.empty() && far) far->find(x.cast<float>(), found);  // off the data for certain: where to
   std::array<std::pair<double, std::uint32_t>, Nearest::kCandidates> best;
   for (const auto& hit : found) {
     const std::pair<double, std::uint32_t> item((points.p[hit.first].cast<double>() - x).squaredNorm(), hit.first);
@@ -85,7 +85,6 @@ LineGraph keep_lines_on_data(const LineGraph& lines, const WorkingPoints& points
   // A radius that holds the limit at the sparsest density scanners give (local edge up to
   // about twice the mean) and the 9 points of a local edge.
   const detail::PointsWithin near(points, std::max(4.0, 2.5 * std::max(limits.vertex_off, limits.edge_off)) * spacing);
-  const detail::PointsWithin far(points, 16.0 * spacing);  // a vertex far off: its nearest point
 
   // Vertices: each from the input alone; then, in vertex order, each to the nearest of its
   // candidates that no other vertex took (two vertices at one place are one to whoever reads
@@ -99,8 +98,20 @@ LineGraph keep_lines_on_data(const LineGraph& lines, const WorkingPoints& points
     for (std::int64_t vi = 0; vi < static_cast<std::int64_t>(nv); ++vi) {
       const auto v = static_cast<std::uint32_t>(vi);
       if (g.degree(v) == 0) continue;
-      to[v] = nearest_on_data(g.position[v], points, near, far, spacing, limits.vertex_off, noise, found, d2);
+      to[v] = nearest_on_data(g.position[v], points, near, nullptr, spacing, limits.vertex_off, noise, found, d2);
     }
+  }
+  // The few with no point within the first radius: their nearest point within a larger one
+  // (built only then: on the 1M cube the search structure's setup alone is about 1% of detect).
+  bool any_far = false;
+  for (std::uint32_t v = 0; v < nv && !any_far; ++v) any_far = g.degree(v) > 0 && to[v].count == 0;
+  if (any_far) {
+    const detail::PointsWithin far(points, 16.0 * spacing);
+    std::vector<std::pair<std::uint32_t, float>> found;
+    std::vector<float> d2;
+    for (std::uint32_t v = 0; v < nv; ++v)
+      if (g.degree(v) > 0 && to[v].count == 0)
+        to[v] = nearest_on_data(g.position[v], points, near, &far, spacing, limits.vertex_off, noise, found, d2);
   }
   std::vector<std::uint8_t> taken(points.size(), 0);  // points a vertex was put on
   for (std::uint32_t v = 0; v < nv; ++v) {
@@ -130,12 +141,12 @@ LineGraph keep_lines_on_data(const LineGraph& lines, const WorkingPoints& points
       const auto samples = static_cast<int>(std::ceil(length / (0.25 * spacing)));
       bool off = false;
       for (int k = 1; k < samples && !off; ++k)
-        off = nearest_on_data(pa + (static_cast<double>(k) / samples) * (pb - pa), points, near, far, spacing,
+        off = nearest_on_data(pa + (static_cast<double>(k) / samples) * (pb - pa), points, near, nullptr, spacing,
                               limits.edge_off, noise, found, d2)
                   .off;
       if (!off) continue;
-      const Nearest na = nearest_on_data(pa, points, near, far, spacing, limits.vertex_off, noise, found, d2);
-      const Nearest nb = nearest_on_data(pb, points, near, far, spacing, limits.vertex_off, noise, found, d2);
+      const Nearest na = nearest_on_data(pa, points, near, nullptr, spacing, limits.vertex_off, noise, found, d2);
+      const Nearest nb = nearest_on_data(pb, points, near, nullptr, spacing, limits.vertex_off, noise, found, d2);
       if (na.point == UINT32_MAX || nb.point == UINT32_MAX || na.point == nb.point) continue;
       air[static_cast<std::size_t>(ei)] = 1;
       ends[static_cast<std::size_t>(ei)] = {na.point, nb.point};
@@ -153,7 +164,9 @@ LineGraph keep_lines_on_data(const LineGraph& lines, const WorkingPoints& points
     const auto [from, goal] = ends[e];
     if (dist.empty()) dist.assign(points.size(), 0.0), prev.assign(points.size(), 0), stamp.assign(points.size(), 0);
     ++mark;
-    const double bound = limits.max_detour * (g.position[b] - g.position[a]).norm() + spacing;
+    const bool border_edge = g.kind[a] == CurveKind::border && g.kind[b] == CurveKind::border;
+    const double detour = border_edge ? limits.border_detour : limits.sharp_detour;
+    const double bound = detour * (g.position[b] - g.position[a]).norm() + spacing;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
     stamp[from] = mark, dist[from] = 0.0, prev[from] = from;
     queue.emplace(0.0, from);

@@ -140,14 +140,24 @@ TEST(KeepLinesOnData, ABorderAcrossANotchFollowsItsRim) {
 
 TEST(KeepLinesOnData, AnEdgeWhosePathOverThePointsIsFarLongerStays) {
   const Notched s;
-  const LineGraph line = polyline({s.at(20, 40), s.at(40, 40)}, CurveKind::sharp);
-  OnDataStats st;
-  // The path round the notch is 4 times the edge: more than a detour of 2 allows.
-  const LineGraph out = keep_lines_on_data(line, s.points, s.adjacency, s.clustering, s.spacing(), 0.0, {.max_detour = 2.0}, &st);
-  EXPECT_EQ(st.rerouted, 0u);
-  EXPECT_EQ(st.unrouted, 1u);
+  // The path round the notch is 4 times the edge across its mouth: more than a sharp line's
+  // detour allows (2), within a border's (6) unless that is 2.
+  const auto run = [&](CurveKind kind, const OnDataLimits& limits, OnDataStats& st) {
+    const LineGraph line = polyline({s.at(20, 40), s.at(40, 40)}, kind);
+    const LineGraph out = keep_lines_on_data(line, s.points, s.adjacency, s.clustering, s.spacing(), 0.0, limits, &st);
+    return std::pair(line, out);
+  };
+  OnDataStats sharp, border, strict;
+  const auto [line, out] = run(CurveKind::sharp, {}, sharp);
+  EXPECT_EQ(sharp.rerouted, 0u);
+  EXPECT_EQ(sharp.unrouted, 1u);
   EXPECT_EQ(out.position, line.position);
   EXPECT_TRUE(out.has_edge(0, 1));
+  run(CurveKind::border, {}, border);
+  EXPECT_EQ(border.rerouted, 1u);
+  run(CurveKind::border, {.border_detour = 2.0}, strict);
+  EXPECT_EQ(strict.rerouted, 0u);
+  EXPECT_EQ(strict.unrouted, 1u);
 }
 
 TEST(KeepLinesOnData, TheSameWhateverTheThreadCount) {
