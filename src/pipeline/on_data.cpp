@@ -9,6 +9,8 @@
 #include <numbers>
 #include <queue>
 #include <stdexcept>
+#include <unordered_map>
+#include <unordered_set>
 #include <utility>
 
 namespace sharplines {
@@ -16,7 +18,7 @@ namespace sharplines {
 namespace {
 
 // The point nearest x (ties by index; UINT32_MAX when none lies within the search radius),
-// the next nearest after it, and whether x is off the data (see on_data.hpp). `found` and
+// its next nearest, and whether x is off the data (see on_data.hpp). `found` and
 // `d2` are scratch.
 struct Nearest {
   static constexpr std::size_t kCandidates = 4;
@@ -31,7 +33,8 @@ Nearest nearest_on_data(const Vec3& x, const WorkingPoints& points, const detail
                         std::vector<std::pair<std::uint32_t, float>>& found, std::vector<float>& d2) {
   Nearest r;
   near.find(x.cast<float>(), found);
-  if (found.empty() && far) far->find(x.cast<float>(), found);  // off the data for certain: where to
+  // Nothing within the first radius: off the data for certain; the larger says where to go.
+  if (found.empty() && far) far->find(x.cast<float>(), found);
   std::array<std::pair<double, std::uint32_t>, Nearest::kCandidates> best;
   for (const auto& hit : found) {
     const std::pair<double, std::uint32_t> item((points.p[hit.first].cast<double>() - x).squaredNorm(), hit.first);
@@ -113,13 +116,15 @@ LineGraph keep_lines_on_data(const LineGraph& lines, const WorkingPoints& points
       if (g.degree(v) > 0 && to[v].count == 0)
         to[v] = nearest_on_data(g.position[v], points, near, &far, spacing, limits.vertex_off, noise, found, d2);
   }
-  std::vector<std::uint8_t> taken(points.size(), 0);  // points a vertex was put on
+  // Points a vertex was put on (few: a set, not a flag a point, which at 10M points would be
+  // 1 byte a point more at this stage).
+  std::unordered_set<std::uint32_t> taken;
   for (std::uint32_t v = 0; v < nv; ++v) {
     if (!to[v].off || to[v].count == 0) continue;
     std::size_t k = 0;
-    while (k < to[v].count && taken[to[v].nearest[k]]) ++k;
+    while (k < to[v].count && taken.count(to[v].nearest[k])) ++k;
     if (k == to[v].count) continue;  // all taken: it stays
-    taken[to[v].nearest[k]] = 1;
+    taken.insert(to[v].nearest[k]);
     g.position[v] = points.p[to[v].nearest[k]].cast<double>();
     if (sides && v < sides->size()) (*sides)[v] = VertexSides{};
     ++st.pulled;
@@ -153,28 +158,31 @@ LineGraph keep_lines_on_data(const LineGraph& lines, const WorkingPoints& points
     }
   }
 
-  // Each edge through the air rerouted over the points, in edge order (deterministic).
-  std::vector<double> dist;
-  std::vector<std::uint32_t> prev, stamp, path;
-  std::uint32_t mark = 0;
+  // Each edge through the air rerouted over the points, in edge order (deterministic). The
+  // search is local (bounded by the detour): its distances in a map, not arrays over all points.
+  struct Reached {
+    double dist;
+    std::uint32_t prev;
+  };
+  std::unordered_map<std::uint32_t, Reached> reached_at;
+  std::vector<std::uint32_t> path;
   using Item = std::pair<double, std::uint32_t>;
   for (std::size_t e = 0; e < edges.size(); ++e) {
     if (!air[e]) continue;
     const auto [a, b] = edges[e];
     const auto [from, goal] = ends[e];
-    if (dist.empty()) dist.assign(points.size(), 0.0), prev.assign(points.size(), 0), stamp.assign(points.size(), 0);
-    ++mark;
+    reached_at.clear();
     const bool border_edge = g.kind[a] == CurveKind::border && g.kind[b] == CurveKind::border;
     const double detour = border_edge ? limits.border_detour : limits.sharp_detour;
     const double bound = detour * (g.position[b] - g.position[a]).norm() + spacing;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-    stamp[from] = mark, dist[from] = 0.0, prev[from] = from;
+    reached_at[from] = {0.0, from};
     queue.emplace(0.0, from);
     bool reached = false;
     while (!queue.empty()) {
       const auto [d, u] = queue.top();
       queue.pop();
-      if (d > dist[u]) continue;  // a stale entry
+      if (d > reached_at.at(u).dist) continue;  // a stale entry
       if (u == goal) {
         reached = true;
         break;
@@ -182,17 +190,20 @@ LineGraph keep_lines_on_data(const LineGraph& lines, const WorkingPoints& points
       if (d > bound) break;
       for (std::uint32_t w : adjacency[u]) {
         const double nd = d + (points.p[w] - points.p[u]).cast<double>().norm();
-        if (stamp[w] == mark && nd >= dist[w]) continue;
-        stamp[w] = mark, dist[w] = nd, prev[w] = u;
+        const auto [it, fresh] = reached_at.try_emplace(w, Reached{nd, u});
+        if (!fresh) {
+          if (nd >= it->second.dist) continue;
+          it->second = {nd, u};
+        }
         queue.emplace(nd, w);
       }
     }
-    if (!reached || dist[goal] > bound) {
+    if (!reached || reached_at.at(goal).dist > bound) {
       ++st.unrouted;
       continue;
     }
     path.clear();
-    for (std::uint32_t u = goal;; u = prev[u]) {
+    for (std::uint32_t u = goal;; u = reached_at.at(u).prev) {
       path.push_back(u);
       if (u == from) break;
     }
@@ -202,9 +213,10 @@ LineGraph keep_lines_on_data(const LineGraph& lines, const WorkingPoints& points
     std::uint32_t last = a;
     for (std::uint32_t p : path) {
       const Vec3 x = points.p[p].cast<double>();
-      if (taken[p] || (x - g.position[last]).norm() <= 1e-9 * spacing || (x - g.position[b]).norm() <= 1e-9 * spacing)
+      if (taken.count(p) || (x - g.position[last]).norm() <= 1e-9 * spacing ||
+          (x - g.position[b]).norm() <= 1e-9 * spacing)
         continue;
-      taken[p] = 1;
+      taken.insert(p);
       const std::uint32_t v = g.add_vertex(x, 0, false, clustering.label[p], kind);
       g.add_edge(last, v);
       last = v;
