@@ -42,14 +42,15 @@ struct OnDataLimits {
 
 // - A vertex off the data moves to its nearest point not taken by another vertex (of its 4
 //   nearest; else it stays): two vertices at one place are one to whoever reads the lines by
-//   position, a junction or an end that is not there. Its sides (when given) are cleared,
-//   since the faces they describe were fitted elsewhere.
+//   position, a junction or an end that is not there. Its sides (when given) are kept: the
+//   faces fitted where it was still describe the line there (cleared, they broke the
+//   orientation's chains along the curves: convexity right at 0.3 s 0.929 -> 0.914).
 // - An edge with a sample off the data (edge_off) is replaced by the shortest path over the
 //   adjacency between the points nearest its ends, when that path is at most border_detour
 //   (a border edge: both ends border) or sharp_detour times the edge's length (else left: a
 //   path that long is not the line the edge stood for). The path's points not taken by a vertex become vertices of the edge's kind (sharp
-//   when its ends differ), their cluster their points' label. New vertices are appended;
-//   `sides` (when given) grows with empty entries.
+//   when its ends differ), their cluster their points' label, their sides (when given) those
+//   of the nearer end along the path. New vertices are appended.
 // Inputs:  lines      G_smooth after the localisation
 //          points, adjacency, clustering  the working points, their adjacency and labels
 //          spacing    the mean edge; 0 or less: `lines` unchanged

@@ -126,7 +126,6 @@ LineGraph keep_lines_on_data(const LineGraph& lines, const WorkingPoints& points
     if (k == to[v].count) continue;  // all taken: it stays
     taken.insert(to[v].nearest[k]);
     g.position[v] = points.p[to[v].nearest[k]].cast<double>();
-    if (sides && v < sides->size()) (*sides)[v] = VertexSides{};
     ++st.pulled;
   }
 
@@ -211,13 +210,20 @@ LineGraph keep_lines_on_data(const LineGraph& lines, const WorkingPoints& points
     const CurveKind kind = g.kind[a] == g.kind[b] ? g.kind[a] : CurveKind::sharp;
     g.remove_edge(a, b);
     std::uint32_t last = a;
-    for (std::uint32_t p : path) {
+    for (std::size_t k = 0; k < path.size(); ++k) {
+      const std::uint32_t p = path[k];
       const Vec3 x = points.p[p].cast<double>();
       if (taken.count(p) || (x - g.position[last]).norm() <= 1e-9 * spacing ||
           (x - g.position[b]).norm() <= 1e-9 * spacing)
         continue;
       taken.insert(p);
       const std::uint32_t v = g.add_vertex(x, 0, false, clustering.label[p], kind);
+      if (sides) {  // the faces of the nearer end along the path
+        const std::uint32_t end = 2 * k < path.size() ? a : b;
+        const VertexSides copy = end < sides->size() ? (*sides)[end] : VertexSides{};
+        sides->resize(v);  // a caller's shorter vector: empty sides up to v
+        sides->push_back(copy);
+      }
       g.add_edge(last, v);
       last = v;
     }

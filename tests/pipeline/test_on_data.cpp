@@ -98,7 +98,7 @@ TEST(KeepLinesOnData, AVertexOffTheDataMovesToItsNearestPoint) {
   EXPECT_EQ(st.pulled, 1u);
   EXPECT_EQ(st.rerouted, 0u);
   EXPECT_TRUE(out.position[10].isApprox(s.at(10, 4), 1e-6)) << out.position[10].transpose();
-  EXPECT_EQ(sides[10].count, 0u);  // its faces were fitted where it was
+  EXPECT_EQ(sides[10].count, 2u);  // the faces fitted where it was still describe it
   for (std::uint32_t v = 0; v < line.vertex_count(); ++v)
     if (v != 10) {
       EXPECT_EQ(out.position[v], line.position[v]);
