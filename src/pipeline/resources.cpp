@@ -20,36 +20,50 @@ struct StageCost {
 
 // The peak of a run is that of its largest stage. Each stage's figures come from its
 // measured peaks (scripts/memory_check.sh: /usr/bin/time -v, generated cube and cylinders,
-// binary PLY, 1M and 10M points, k = 10, 20, 40; docs/MEMORY.md): the line through the 1M
-// and 10M peaks, each part rounded up, so that the estimate stays above the peak and within
-// about 10% of it from 1M points on (the 100M cube checks the slope). The fixed parts are the
-// process's own (code, libraries, thread stacks: 8 MiB on a 10k-point cloud) and what
-// glibc keeps of freed arrays below its mmap threshold (32 MiB an array at most, so that
-// share stops growing after a few million points).
+// binary PLY, 1M and 10M points, noise 0 and 0.3, k = 10, 20, 40; docs/MEMORY.md): the line
+// through the largest peaks at 1M and 10M, raised to stay 3-5% above them, so that the
+// estimate stays above every peak and within about 10% of most from 1M points on (the 100M
+// cube checks the slope: 94 bytes a point from 10M to 100M, as from 1M to 10M). Measured
+// 2026-12-24 at 6cf7feb (after issue 26 lowered the peaks: 1M cube 148 -> 101 B/pt). The
+// fixed parts are the process's own (code, libraries, thread stacks: 9 MB on a 10k-point
+// cloud) and what glibc keeps of freed arrays below its mmap threshold (fixed at 1 MiB by the
+// CLI, app/huge_pages.cpp).
 //
 // k does not enter: the k neighbours of a point live only in per-thread buffers (step1.cpp),
 // and the Delaunay 1-ring has about 6 members whatever k (the peaks at k = 10, 20, 40 are
-// within 3% of each other at 1M and 10M).
+// within 4% of each other at 1M and 10M).
 constexpr std::uint64_t kMiB = 1024 * 1024;
-// Reading: the file is mapped whole while it is parsed into the double cloud.
+// Reading: the file is mapped whole while it is parsed into the double cloud. Measured 10M
+// cube: 374 MB before the points are ordered (file 120 MB), estimate 385 MB.
 constexpr StageCost kReading{24 * kMiB, 24};
-// The paper's step 1 and steps 2-7: the cloud (24 bytes), the float points in Morton order
-// and the order (16), step 1's rings and adjacency (about 6 and 7 neighbours a point, 32-bit
-// indices), normals, variation and clusters (20), and the copy of one array at a time into
-// input order at the end. Measured 1M: 141 MiB, 10M: 1200 MiB (cube, k = 20), 123 bytes a point.
-constexpr StageCost kClean{24 * kMiB, 128};
+// The paper's step 1 and steps 2-7, whose peak is step 1's: the float points in Morton order
+// and the order, step 1's rings (as bits) and adjacency (about 6 and 7 neighbours a point,
+// 32-bit indices), normals, variation and clusters; the double cloud is freed once ordered
+// (kept for --labels, --render).
+// Measured (MB, 10^6 bytes; cube and cylinders, k = 10-40): 1M 98-102, 10M 909-940, 100M
+// cube 9416 (k = 20); 93 bytes a point from 1M to 10M, 94 from 10M to 100M. Estimate: 106,
+// 988, 9808 MB (1.04-1.09 x).
+constexpr StageCost kClean{8 * kMiB, 98};
 // Noisy clouds (noise.hpp): the wide fit keeps the fitted normals, variations and plane
-// centres beside step 1's arrays, then the bilateral filter's second normal array.
-// Measured 1M: 171 MiB, 10M: 1441 MiB (cube, noise 0.3), 148 bytes a point.
-constexpr StageCost kNoisy{32 * kMiB, 152};
+// centres beside step 1's arrays, then the bilateral filter's second normal array; it peaks a
+// little above step 1. Measured (noise 0.3, cube and cylinders, k = 10-40): 1M 103-105, 10M
+// 941-988 (the cube at k = 10 the highest), 98 bytes a point. Estimate: 110, 1028 MB
+// (1.04-1.09 x).
+constexpr StageCost kNoisy{8 * kMiB, 102};
 // --labels (and segment's file): after the run, the attributes, the orientation of the normals
 // (app/labels.cpp: an 8-nearest-neighbour graph, its spanning tree, double normals) and the
-// whole binary PLY. Measured with the orientation (2026-12-21; detect --labels and segment,
-// cube): 1M 237-248 MB, 4M 831-866 MB, 206 bytes a point between them (before it, 121).
-constexpr StageCost kLabels{48 * kMiB, 212};
+// whole binary PLY. The orientation peaks, while its graph is built or in Prim's heap of
+// (weight, point, parent), whose size depends on the shape: on the cube's flat faces it stays
+// small, on the cylinders it passes 1.7 entries a point (10M: 2^24 entries of 12 bytes, 384 MiB
+// while its vector doubles). Measured (detect --labels and segment, cube and cylinders, noise
+// 0 and 0.3, k = 20): 1M 217-249 MB, 10M 2088-2260 (the clean cylinders the highest), 223
+// bytes a point between the highest. Estimate: 260, 2357 MB (1.04 x the cylinders, up to 1.20
+// x segment's cube).
+constexpr StageCost kLabels{26 * kMiB, 233};
 // --render: the attributes, the scenes' copies of points and normals, and one panel's
-// projected points. Measured 1M: 233 MiB, 10M: 1966 MiB (cube), 202 bytes a point.
-constexpr StageCost kRender{40 * kMiB, 208};
+// projected points. Measured (cube and cylinders, noise 0 and 0.3): 1M 229-233 MB, 10M
+// 2067-2097, 207 bytes a point. Estimate: 241, 2185 MB (1.03-1.06 x).
+constexpr StageCost kRender{24 * kMiB, 216};
 
 std::uint64_t cost(std::uint64_t points, StageCost c) {
   return points > (UINT64_MAX - c.fixed) / c.per_point ? UINT64_MAX : c.fixed + points * c.per_point;

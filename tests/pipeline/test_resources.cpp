@@ -85,7 +85,7 @@ TEST(Resources, RefusalSaysByHowMuchAndWhatWouldFit) {
   const std::uint64_t room = estimate_run_memory(points, clean_params, {}).bytes;
   const std::string why = refusal(points, params, shape, room);
   EXPECT_NE(why.find("100,000,000 points need about"), std::string::npos) << why;
-  EXPECT_NE(why.find("(writing the labelled points)"), std::string::npos) << why;  // the stage of the peak (212 B/pt, --render 208)
+  EXPECT_NE(why.find("(writing the labelled points)"), std::string::npos) << why;  // the stage of the peak (233 B/pt, --render 216)
   EXPECT_NE(why.find(" more than the "), std::string::npos) << why;
   EXPECT_NE(why.find("--force"), std::string::npos) << why;
   EXPECT_EQ(why.find("without --labels ("), std::string::npos) << why;  // does not fit either
