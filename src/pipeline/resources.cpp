@@ -34,7 +34,7 @@ struct StageCost {
 // within 4% of each other at 1M and 10M).
 constexpr std::uint64_t kMiB = 1024 * 1024;
 // Reading: the file is mapped whole while it is parsed into the double cloud. Measured 10M
-// cube: 374 MB before the points are ordered (file 120 MB), estimate 385 MB.
+// cube: 366 MB before the points are ordered (file 120 MB), estimate 385 MB.
 constexpr StageCost kReading{24 * kMiB, 24};
 // The paper's step 1 and steps 2-7, whose peak is step 1's: the float points in Morton order
 // and the order, step 1's rings (as bits) and adjacency (about 6 and 7 neighbours a point,
