@@ -41,13 +41,13 @@ constexpr StageCost kReading{24 * kMiB, 24};
 // 32-bit indices), normals, variation and clusters; the double cloud is freed once ordered
 // (kept for --labels, --render).
 // Measured (MB, 10^6 bytes; cube and cylinders, k = 10-40): 1M 98-102, 10M 909-940, 100M
-// cube 9416 (k = 20); 93 bytes a point from 1M to 10M, 94 from 10M to 100M. Estimate: 106,
-// 988, 9808 MB (1.04-1.09 x).
+// cube 9338-9416 (k = 20, two runs); 93 bytes a point from 1M to 10M, 94 from 10M to 100M.
+// Estimate: 106, 988, 9808 MB (1.04-1.09 x).
 constexpr StageCost kClean{8 * kMiB, 98};
 // Noisy clouds (noise.hpp): the wide fit keeps the fitted normals, variations and plane
 // centres beside step 1's arrays, then the bilateral filter's second normal array; it peaks a
-// little above step 1. Measured (noise 0.3, cube and cylinders, k = 10-40): 1M 103-105, 10M
-// 941-988 (the cube at k = 10 the highest), 98 bytes a point. Estimate: 110, 1028 MB
+// little above step 1. Measured (noise 0.3, cube and cylinders, k = 10-40): 1M 102-105, 10M
+// 940-988 (the cube at k = 10 the highest, once), 98 bytes a point. Estimate: 110, 1028 MB
 // (1.04-1.09 x).
 constexpr StageCost kNoisy{8 * kMiB, 102};
 // --labels (and segment's file): after the run, the attributes, the orientation of the normals
@@ -56,13 +56,13 @@ constexpr StageCost kNoisy{8 * kMiB, 102};
 // (weight, point, parent), whose size depends on the shape: on the cube's flat faces it stays
 // small, on the cylinders it passes 1.7 entries a point (10M: 2^24 entries of 12 bytes, 384 MiB
 // while its vector doubles). Measured (detect --labels and segment, cube and cylinders, noise
-// 0 and 0.3, k = 20): 1M 217-249 MB, 10M 2088-2260 (the clean cylinders the highest), 223
+// 0 and 0.3, k = 20): 1M 216-249 MB, 10M 2088-2263 (the clean cylinders the highest), 224
 // bytes a point between the highest. Estimate: 260, 2357 MB (1.04 x the cylinders, up to 1.20
 // x segment's cube).
 constexpr StageCost kLabels{26 * kMiB, 233};
 // --render: the attributes, the scenes' copies of points and normals, and one panel's
 // projected points. Measured (cube and cylinders, noise 0 and 0.3): 1M 229-233 MB, 10M
-// 2067-2097, 207 bytes a point. Estimate: 241, 2185 MB (1.03-1.06 x).
+// 2067-2099, 207 bytes a point. Estimate: 241, 2185 MB (1.03-1.06 x).
 constexpr StageCost kRender{24 * kMiB, 216};
 
 std::uint64_t cost(std::uint64_t points, StageCost c) {
