@@ -48,9 +48,10 @@ struct OnDataLimits {
 // - An edge with a sample off the data (edge_off) is replaced by the shortest path over the
 //   adjacency between the points nearest its ends, when that path is at most border_detour
 //   (a border edge: both ends border) or sharp_detour times the edge's length (else left: a
-//   path that long is not the line the edge stood for). The path's points not taken by a vertex become vertices of the edge's kind (sharp
-//   when its ends differ), their cluster their points' label, their sides (when given) those
-//   of the nearer end along the path. New vertices are appended.
+//   path that long is not the line the edge stood for). The path's points not taken by a
+//   vertex become vertices of the edge's kind (sharp when its ends differ), their cluster
+//   their points' label, their sides (when given) those of the nearer end along the path.
+//   New vertices are appended.
 // Inputs:  lines      G_smooth after the localisation
 //          points, adjacency, clustering  the working points, their adjacency and labels
 //          spacing    the mean edge; 0 or less: `lines` unchanged

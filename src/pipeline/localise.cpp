@@ -404,13 +404,9 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
           // In the spacing where the vertex was (density varies: scanners), from its 8th
           // nearest point: for points spread evenly over a surface, about sqrt(8 / pi) over
           // the root of the density, and the mean edge about 1.1 over it.
-          double local_edge = spacing;
-          if (found.size() >= 8) {
-            distances2.clear();
-            for (const auto& hit : found) distances2.push_back(hit.second);
-            std::nth_element(distances2.begin(), distances2.begin() + 7, distances2.end());
-            local_edge = 1.1 * std::sqrt(std::numbers::pi / 8.0) * std::sqrt(static_cast<double>(distances2[7]));
-          }
+          distances2.clear();
+          for (const auto& hit : found) distances2.push_back(hit.second);
+          const double local_edge = detail::local_mean_edge(distances2, 0, spacing);
           const double limit = max_off * local_edge;
           double off2 = INFINITY;
           for (const auto& hit : found) off2 = std::min(off2, (points.p[hit.first].cast<double>() - pv - *best).squaredNorm());

@@ -17,12 +17,10 @@ namespace sharplines {
 
 namespace {
 
-// The point nearest x (ties by index; UINT32_MAX when none lies within the search radius),
-// its next nearest, and whether x is off the data (see on_data.hpp). `found` and
-// `d2` are scratch.
+// The points nearest x (ties by index; none when none lies within the search radius) and
+// whether x is off the data (see on_data.hpp). `found` and `d2` are scratch.
 struct Nearest {
   static constexpr std::size_t kCandidates = 4;
-  std::uint32_t point = UINT32_MAX;
   std::array<std::uint32_t, kCandidates> nearest{};  // nearest first; `count` of them
   std::size_t count = 0;
   bool off = true;
@@ -50,7 +48,6 @@ Nearest nearest_on_data(const Vec3& x, const WorkingPoints& points, const detail
   if (r.count == 0) return r;
   std::sort_heap(best.begin(), best.begin() + static_cast<std::ptrdiff_t>(r.count));
   for (std::size_t k = 0; k < r.count; ++k) r.nearest[k] = best[k].second;
-  r.point = best[0].second;
   const double best2 = best[0].first;
   // Nearer than 0.4 of the limit at the mean edge: on the data wherever the density is up to
   // about 6 times the mean (scanner stripes vary 3x), without the local edge's search.
@@ -58,14 +55,10 @@ Nearest nearest_on_data(const Vec3& x, const WorkingPoints& points, const detail
     r.off = false;
     return r;
   }
-  near.find(points.p[r.point], found);
-  double local_edge = spacing;
-  if (found.size() >= 9) {  // the point itself and 8 others
-    d2.clear();
-    for (const auto& hit : found) d2.push_back(hit.second);
-    std::nth_element(d2.begin(), d2.begin() + 8, d2.end());
-    local_edge = 1.1 * std::sqrt(std::numbers::pi / 8.0) * std::sqrt(static_cast<double>(d2[8]));
-  }
+  near.find(points.p[r.nearest[0]], found);
+  d2.clear();
+  for (const auto& hit : found) d2.push_back(hit.second);
+  const double local_edge = detail::local_mean_edge(d2, 1, spacing);  // past the point itself
   const double limit = max_off * std::min(local_edge, spacing) + 2.0 * noise;
   r.off = best2 > limit * limit;
   return r;
@@ -151,9 +144,9 @@ LineGraph keep_lines_on_data(const LineGraph& lines, const WorkingPoints& points
       if (!off) continue;
       const Nearest na = nearest_on_data(pa, points, near, nullptr, spacing, limits.vertex_off, noise, found, d2);
       const Nearest nb = nearest_on_data(pb, points, near, nullptr, spacing, limits.vertex_off, noise, found, d2);
-      if (na.point == UINT32_MAX || nb.point == UINT32_MAX || na.point == nb.point) continue;
+      if (na.count == 0 || nb.count == 0 || na.nearest[0] == nb.nearest[0]) continue;
       air[static_cast<std::size_t>(ei)] = 1;
-      ends[static_cast<std::size_t>(ei)] = {na.point, nb.point};
+      ends[static_cast<std::size_t>(ei)] = {na.nearest[0], nb.nearest[0]};
     }
   }
 

@@ -6,8 +6,11 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <memory>
+#include <numbers>
 #include <utility>
 #include <vector>
 
@@ -37,5 +40,17 @@ class PointsWithin {
   MortonRanges ranges_;
   std::unique_ptr<Tree> tree_;
 };
+
+// The local mean edge from the squared distances `d2` of the points found around a place:
+// for points spread evenly over a surface the k-th nearest lies about sqrt(k / pi) over the
+// root of the density away, and the mean Delaunay edge is about 1.1 over it; so 1.1
+// sqrt(pi / 8) times the 8th nearest's distance. `skip` nearest are passed over first (1
+// when the place is itself a point). Fewer than 8 + skip distances: `otherwise`. Reorders d2.
+inline double local_mean_edge(std::vector<float>& d2, std::size_t skip, double otherwise) {
+  const std::size_t k = 7 + skip;
+  if (d2.size() <= k) return otherwise;
+  std::nth_element(d2.begin(), d2.begin() + static_cast<std::ptrdiff_t>(k), d2.end());
+  return 1.1 * std::sqrt(std::numbers::pi / 8.0) * std::sqrt(static_cast<double>(d2[k]));
+}
 
 }  // namespace sharplines::detail
