@@ -89,6 +89,9 @@ report_fields() {
     /"timings": *\{/ { t = 1; next }
     t && /\}/ { t = 0 }
     t { line = $0; gsub(/[",]/, "", line); split(line, kv, ":"); gsub(/ /, "", kv[1]); v[kv[1]] = kv[2] + 0 }
+    /"localise": *\{/ { l = 1; next }
+    l && /\}/ { l = 0 }
+    l { line = $0; gsub(/[",]/, "", line); split(line, kv, ":"); gsub(/ /, "", kv[1]); lo[kv[1]] = kv[2] + 0 }
     /"name":/ { name = $0; sub(/.*"name": *"/, "", name); sub(/".*/, "", name) }
     /"seconds":/ && name != "" { s = $0; sub(/.*"seconds": */, "", s); sub(/,.*/, "", s); st[name] = s + 0; name = "" }
     END {
@@ -98,7 +101,9 @@ report_fields() {
       for (i = 1; i <= n; i++) printf "%s ", (keys[i] in st) ? st[keys[i]] : "nan"
       printf "%s ", ("noise" in v) ? v["noise"] : "nan"  # last: added after the columns above
       printf "%s ", ("order" in v) ? v["order"] : "nan"
-      printf "%s", ("border" in v) ? v["border"] : "nan"
+      printf "%s ", ("border" in v) ? v["border"] : "nan"
+      n = split("fit_seconds on_data_seconds geometry_seconds seconds", keys, " ")
+      for (i = 1; i <= n; i++) printf "%s ", (keys[i] in lo) ? lo[keys[i]] : "nan"
       printf "\n"
     }' "$1"
 }
@@ -251,6 +256,24 @@ cmdline="bash scripts/performance.sh"
       sum=$(awk -v a="${f[16]}" -v b="${f[17]}" -v c="${f[18]}" -v d="${f[19]}" -v e="${f[20]}" -v g="${f[21]}" 'BEGIN { print a + b + c + d + e + g }')
       other=$(awk -v g="${f[13]}" -v s="$sum" 'BEGIN { print g - s }')
       echo "| $shape | $(pretty_n "$n") | $(fmt "${f[16]}") | $(fmt "${f[17]}") | $(fmt "${f[18]}") | $(fmt "${f[19]}") | $(fmt "${f[20]}") | $(fmt "${f[21]}") | $(fmt "$sum") | $(fmt "$other") | $(fmt "${f[13]}") | $(fmt "${f[24]:-nan}") |"
+    done
+  done
+  echo
+  echo "## The localisation (issue 20: under 10% of the whole detect at 1M points)"
+  echo
+  echo "The report's \`localise\` seconds, inside G_smooth: *fit*, the localisation itself"
+  echo "(\`localise_lines\`: each vertex onto its fitted faces' intersection); *on data*, the step after"
+  echo "it that keeps the lines on the points (on_data.hpp); *geometry*, the curves' faces,"
+  echo "dihedral angles and convexity it feeds (curve_geometry.hpp: the cloud's orientation);"
+  echo "*all*, those and the sharpness check's second part. Percentages of the report's total."
+  echo
+  echo "| shape | points | fit | on data | geometry | all | total | fit % | all % |"
+  echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+  pct() { awk -v a="$1" -v t="$2" 'BEGIN { if (t > 0 && a == a + 0) printf "%.1f", 100 * a / t; else print "nan" }'; }
+  for shape in "${shapes[@]}"; do
+    for n in "${sizes[@]}"; do
+      read -r -a f <<< "$(median_ours "$shape" "$n")"
+      echo "| $shape | $(pretty_n "$n") | $(fmt "${f[25]:-nan}") | $(fmt "${f[26]:-nan}") | $(fmt "${f[27]:-nan}") | $(fmt "${f[28]:-nan}") | $(fmt "${f[15]}") | $(pct "${f[25]:-nan}" "${f[15]}") | $(pct "${f[28]:-nan}" "${f[15]}") |"
     done
   done
   echo

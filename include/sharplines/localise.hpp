@@ -39,6 +39,19 @@ struct VertexSide {
   std::int8_t along = 0;
 };
 
+// What the localisation found at a vertex, in the order it tests: whether two faces beside it
+// meet there (drop_unmet_lines, sharp_filter.hpp, reads it: a line whose faces meet nowhere
+// along it runs across a fillet or a smooth face, not along a crease).
+enum class FacesMeet : std::uint8_t {
+  too_few_faces,  // fewer faces fitted than it needs (two; three for a junction; one for a border)
+  one_face,       // one face around a sharp or junction vertex: the line runs across that face,
+                  // or along a crease whose other side is too small to fit
+  no_meeting,     // parallel within min_angle_deg, or meeting beyond max_gap of their points
+  too_far,        // they meet farther than max_move from the vertex (a misplaced vertex)
+  off_the_data,   // they meet beyond max_off of every point: the corner of faces through a fillet
+  placed,         // the vertex moved there
+};
+
 // The faces a vertex was placed on: two for a vertex of degree 1 or 2 (the pair it moved to
 // the intersection of), three or four for a junction, one for a border vertex; none for an
 // unfitted vertex.
@@ -59,7 +72,7 @@ struct VertexSides {
 // height field over that plane when an F-test (curved_f) says the face is curved (circles,
 // cylinders). Then:
 // - a vertex of degree 1 or 2 moves to the closest point of the intersection of two faces:
-//   of the three most populated faces, the pair whose intersection is closest to v;
+//   of all the faces fitted, the pair whose intersection is closest to v;
 // - a junction (degree >= 3) moves to the least-squares common point of its three or four
 //   most populated faces (Gauss-Newton on their tangent planes);
 // - a border vertex (kind border) moves onto the surface of the face passing nearest to it
@@ -81,10 +94,12 @@ struct VertexSides {
 //          params      params.localise
 //          noisy       the cloud is noisy (Report::Measure::filtered): noisy_radius, noisy_max_gap
 // Output:  the same graph with moved positions; *stats filled when given; *sides (when given)
-//          one per vertex, the faces of each moved vertex at its new place
+//          one per vertex, the faces of each moved vertex at its new place; *meets (when
+//          given) one per vertex, what the fits found there
 // Throws std::invalid_argument when `all`, `points` and `clustering` do not match.
 LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
                          const Clustering& clustering, double spacing, const LocaliseParams& params,
-                         bool noisy, LocaliseStats* stats = nullptr, std::vector<VertexSides>* sides = nullptr);
+                         bool noisy, LocaliseStats* stats = nullptr, std::vector<VertexSides>* sides = nullptr,
+                         std::vector<FacesMeet>* meets = nullptr);
 
 }  // namespace sharplines

@@ -126,6 +126,9 @@ void for_each_param(P& p, F&& f) {
   f(ParamSpec{"sharp.angle_deg", "--sharp-angle", detect, 0, 90, false, true, "between 0 and 90 degrees (0: no check)",
               "Lines whose two fitted sides meet below this angle (degrees) are dropped (0: keep all)"},
     p.sharp.angle_deg);
+  f(ParamSpec{"sharp.min_met_share", "--sharp-met-share", detect, 0, 1, false, false, "between 0 and 1 (0: no check)",
+              "Lines along which fewer than this share of vertices sit where two fitted faces meet are dropped"},
+    p.sharp.min_met_share);
   f(ParamSpec{"smooth.method", "--smooth", detect, 0, 0, false, false, "none, taubin or snap",
               "Line smoothing: none, taubin, or snap (onto the fitted faces' intersection)"},
     p.smooth.method);

@@ -119,6 +119,10 @@ struct SmoothParams {
 // meet below angle_deg (unoriented normals, degrees; 0: no check) is not a sharp line.
 struct SharpParams {
   double angle_deg = 30.0;
+  // Its second part, after the localisation (sharp_filter.hpp, drop_unmet_lines): a piece of
+  // sharp line goes when fewer than this share of its own vertices sit where two fitted faces
+  // meet on the data (0: no second part; off with angle_deg 0 too).
+  double min_met_share = 0.5;
 };
 
 // After step 7 (localise.hpp): line vertices moved onto the fitted faces' intersection.

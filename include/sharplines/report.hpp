@@ -74,7 +74,10 @@ struct Report {
   struct Localise {            // localise.hpp, run inside the G_smooth stage after the smoothing
     std::size_t moved = 0, junctions = 0, quadrics = 0, unfitted = 0;
     std::size_t pulled = 0, rerouted = 0, unrouted = 0;  // on_data.hpp, after the localisation
-    double seconds = 0;        // with the curves' description (curve_geometry.hpp) it feeds
+    double seconds = 0;        // all of it: the next three and the sharpness check's second part
+    double fit_seconds = 0;      // the localisation itself (localise_lines)
+    double on_data_seconds = 0;  // keep_lines_on_data
+    double geometry_seconds = 0; // the curves' description it feeds (curve_geometry.hpp)
   } localise;
 
   struct Lines {
@@ -88,6 +91,10 @@ struct Report {
     // meeting below params.sharp.angle_deg, and their length (input units).
     std::size_t dropped_not_sharp = 0;
     double dropped_not_sharp_length = 0.0;
+    // Its second part (drop_unmet_lines), after the localisation: pieces along which the
+    // fitted faces meet at fewer than params.sharp.min_met_share of the vertices.
+    std::size_t dropped_unmet = 0;
+    double dropped_unmet_length = 0.0;
     std::vector<std::array<double, 3>> endpoint_positions;
   } lines;
 

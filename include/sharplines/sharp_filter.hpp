@@ -18,9 +18,12 @@
 // What a dropped piece leaves dangling goes as step 6 would have it (params.close: every
 // dangling chain with closed_only, else those shorter than min_open_length); vertices left
 // with no edge go too.
+// Its second part (drop_unmet_lines, below) runs inside G_smooth after the localisation, on
+// what the localisation found at each vertex: whether the sides meet at all.
 #pragma once
 
 #include "sharplines/graph.hpp"
+#include "sharplines/localise.hpp"
 #include "sharplines/params.hpp"
 #include "sharplines/types.hpp"
 
@@ -51,5 +54,30 @@ std::vector<double> side_angles_deg(const LineGraph& lines, const ClusterGraph& 
 LineGraph drop_shallow_lines(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
                              const Clustering& clustering, double spacing, const Params& params,
                              SharpFilterStats* stats = nullptr);
+
+// The check's second part, after the localisation (localise.hpp): the angle of the sides
+// says nothing of whether they meet. Two faces joined by a fillet meet at its full angle, yet
+// their fitted surfaces intersect off the part (or only where neither has points), and a line
+// across a smooth face has one face around it. Each vertex says yes, no or nothing (`meets`,
+// from the localisation; `sides`, its faces there):
+// - yes: placed where two faces meet at angle_deg or more (or three or four, a junction), or
+//   the faces meet farther than the localisation moves a vertex (the crease is there);
+// - no: placed where two faces meet below angle_deg; their meeting point off the data;
+// - one face around it (a line across that face, or a crease fading out, its two sides grown
+//   into one cluster): as the first part's side angle (side_angles_deg) says;
+// - nothing: no two faces fitted, or only parallel ones (a thin wall's two sheets around its
+//   edge).
+// A piece of sharp line (as above; a piece with a border vertex is left alone) at least 3 in 10
+// of whose own vertices say something goes when fewer than params.sharp.min_met_share of
+// those say yes; what it leaves dangling goes as above. Off when min_met_share or angle_deg
+// is 0, or when `meets` (or `sides`, when given) is not one per vertex.
+// Output: lines without those pieces, renumbered; kept (when given) one per vertex of `lines`,
+// 1 for those that remain, in the order of the result.
+// Inputs:  lines       G_smooth as the localisation left it; meets, sides its outputs for it
+//          all, points, clustering, spacing   as for drop_shallow_lines (the side angles)
+LineGraph drop_unmet_lines(const LineGraph& lines, const std::vector<FacesMeet>& meets,
+                           const std::vector<VertexSides>* sides, const ClusterGraph& all, const WorkingPoints& points,
+                           const Clustering& clustering, double spacing, const Params& params,
+                           SharpFilterStats* stats = nullptr, std::vector<std::uint8_t>* kept = nullptr);
 
 }  // namespace sharplines

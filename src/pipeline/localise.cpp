@@ -208,7 +208,8 @@ VertexSides describe_sides(const std::vector<Face>& faces, const std::vector<std
 
 LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
                          const Clustering& clustering, double spacing, const LocaliseParams& params,
-                         bool noisy, LocaliseStats* stats, std::vector<VertexSides>* sides) {
+                         bool noisy, LocaliseStats* stats, std::vector<VertexSides>* sides,
+                         std::vector<FacesMeet>* meets) {
   if (clustering.label.size() != points.size() || all.vertex_count() != clustering.count())
     throw std::invalid_argument("localise_lines: G_all, points and clustering do not match");
   LocaliseStats local;
@@ -217,6 +218,9 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
   LineGraph g = lines;
   const std::size_t nv = g.vertex_count();
   if (sides) sides->assign(nv, VertexSides{});
+  std::vector<FacesMeet> local_meets;
+  std::vector<FacesMeet>& meet_at = meets ? *meets : local_meets;
+  meet_at.assign(nv, FacesMeet::too_few_faces);
   if (!(spacing > 0.0) || points.size() == 0 || nv == 0) {
     st.unfitted = nv;
     return g;
@@ -312,7 +316,8 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
             std::stable_sort(by_size.begin(), by_size.end(), [&](std::size_t x, std::size_t y) {
               return faces[x].distance(Vec3::Zero()) < faces[y].distance(Vec3::Zero());
             });
-          const std::size_t want = border ? 1 : junction ? std::min<std::size_t>(g.degree(v), 4) : 3;
+          // A vertex of degree 1 or 2 keeps every face: its pair is sought among all (below).
+          const std::size_t want = border ? 1 : junction ? std::min<std::size_t>(g.degree(v), 4) : faces.size();
           if (by_size.size() > want) by_size.resize(want);
           std::vector<std::vector<Vec3>> sp;
           std::vector<Face> fs;
@@ -323,9 +328,15 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
           faces.swap(fs);
           face_cluster.swap(fc);
         }
-        if (faces.size() < (border ? 1u : junction ? 3u : 2u)) return;
+        if (faces.size() < (border ? 1u : junction ? 3u : 2u)) {
+          if (faces.size() == 1 && !border) meet_at[v] = FacesMeet::one_face;
+          return;
+        }
+        meet_at[v] = FacesMeet::no_meeting;
         std::vector<std::uint8_t> ok(faces.size(), 1);
-        const std::size_t nf = faces.size();
+        // The faces the crease exclusion refits: the three most populated for a vertex of
+        // degree 1 or 2 (over all of them, the refits cost sh2 at 0.3 s 0.03 of F1).
+        const std::size_t nf = border || junction ? faces.size() : std::min<std::size_t>(faces.size(), 3);
         // The crease's own points left out: those whose projection onto their face lies
         // within `exclude` of its intersection with another face. Measured along the face,
         // not off it: a cut by the distance to the other face would keep the points the
@@ -385,7 +396,26 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
           if (use.size() >= 3) best = meet(use, origin, min_sin, 1e-6 * spacing);
           for (std::size_t k = 0; k < faces.size() && best; ++k)
             if (ok[k] && nearest(side_points[k], *best) > max_gap) best.reset();
-        } else {
+        }
+        // Whether x lies farther than max_off local mean edges from every point: in the
+        // spacing where the vertex was (density varies: scanners), from its 8th nearest
+        // point: for points spread evenly over a surface, about sqrt(8 / pi) over the root of
+        // the density, and the mean edge about 1.1 over it.
+        const auto off_the_part = [&](const Vec3& x) {
+          distances2.clear();
+          for (const auto& hit : found) distances2.push_back(hit.second);
+          const double limit = max_off * detail::local_mean_edge(distances2, 0, spacing);
+          double off2 = INFINITY;
+          for (const auto& hit : found)
+            off2 = std::min(off2, (points.p[hit.first].cast<double>() - pv - x).squaredNorm());
+          return off2 > limit * limit;
+        };
+        // The pair of faces whose intersection is nearest, of all those fitted: of the three
+        // most populated only, the second face of a crease beside larger ones (a strip, a bulb
+        // beside a cylinder split into facets) was often missing (docs/REAL_PARTS.md, "Faces
+        // that meet": corpus mean F1 +0.001 to +0.010; the three first, the rest only where
+        // those do not meet: 0.003 less on 20 clouds).
+        if (!border && !junction)
           for (std::size_t a = 0; a < faces.size(); ++a)
             for (std::size_t b = a + 1; b < faces.size(); ++b) {
               if (!ok[a] || !ok[b]) continue;
@@ -398,20 +428,14 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
                 used_count = 2;
               }
             }
-        }
-        if (!best || best->norm() > max_move) return;
-        if (!border) {  // on the data, not at the corner of two planes off the part
-          // In the spacing where the vertex was (density varies: scanners), from its 8th
-          // nearest point: for points spread evenly over a surface, about sqrt(8 / pi) over
-          // the root of the density, and the mean edge about 1.1 over it.
-          distances2.clear();
-          for (const auto& hit : found) distances2.push_back(hit.second);
-          const double local_edge = detail::local_mean_edge(distances2, 0, spacing);
-          const double limit = max_off * local_edge;
-          double off2 = INFINITY;
-          for (const auto& hit : found) off2 = std::min(off2, (points.p[hit.first].cast<double>() - pv - *best).squaredNorm());
-          if (off2 > limit * limit) return;
-        }
+        // No pair met within max_gap of their points: a fillet wider than that, or a narrow
+        // face or a blade's curved edge (counting the first when the meeting point is off the
+        // part cost the propeller at 0.1 s 0.04 of F1: its blades' faces meet off it too).
+        if (!best) return;
+        meet_at[v] = FacesMeet::too_far;
+        if (best->norm() > max_move) return;
+        meet_at[v] = FacesMeet::off_the_data;
+        if (!border && off_the_part(*best)) return;  // on the data, not at the corner of two faces off the part
         if (sides) {
           VertexSides& vs = (*sides)[v];
           vs = describe_sides(faces, side_points, face_cluster, used, used_count, *best, !border && !junction, found,
@@ -420,6 +444,7 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
             if (vs.side[i].point < points.size())
               vs.side[i].reach = (points.p[vs.side[i].point].cast<double>() - (pv + *best)).norm() / spacing;
         }
+        meet_at[v] = FacesMeet::placed;
         target[v] = pv + *best;
         outcome[v] = junction ? moved_junction : moved;
         quadrics[v] = quads;

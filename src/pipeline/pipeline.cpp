@@ -415,24 +415,43 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
   // The localisation (localise.hpp) finishes step 7's graph, timed and counted apart; the
   // faces it fitted describe the curves (curve_geometry.hpp).
   std::vector<VertexSides> sides;
+  SharpFilterStats unmet_stats;
   stage("G_smooth", [&] {
     report.localise = {};
     if (!params.localise.enabled) return smoothed();
     const LineGraph s = smoothed();
     LocaliseStats ls;
     OnDataStats od;
-    double seconds = 0.0;
+    double seconds = 0.0, fit = 0.0, on_data = 0.0, geometry = 0.0;
     LineGraph out = timed(seconds, [&] {
-      LineGraph moved = localise_lines(s, all, points, step1.clustering, edge, params.localise,
-                                       report.measure.filtered, &ls, &sides);
+      std::vector<FacesMeet> meets;
+      LineGraph moved = timed(fit, [&] {
+        return localise_lines(s, all, points, step1.clustering, edge, params.localise, report.measure.filtered, &ls,
+                              &sides, &meets);
+      });
+      // A line whose faces meet nowhere along it runs over a fillet or a smooth face
+      // (sharp_filter.hpp: the sharpness check's second part).
+      std::vector<std::uint8_t> kept;
+      moved = drop_unmet_lines(moved, meets, &sides, all, points, step1.clustering, edge, params, &unmet_stats, &kept);
+      if (unmet_stats.dropped_pieces > 0) {
+        std::size_t k = 0;
+        for (std::size_t v = 0; v < kept.size(); ++v)
+          if (kept[v]) sides[k++] = sides[v];
+        sides.resize(k);
+      }
       // Where no fit held, nothing is left off the data (on_data.hpp).
-      moved = keep_lines_on_data(moved, points, step1.adjacency, step1.clustering, edge, report.measure.noise, {},
-                                 &od, &sides);
+      moved = timed(on_data, [&] {
+        return keep_lines_on_data(moved, points, step1.adjacency, step1.clustering, edge, report.measure.noise, {},
+                                  &od, &sides);
+      });
+      const auto t = Clock::now();
       orient_sides(sides, moved, points, step1.adjacency, step1.normals, step1.clustering,
                    report.measure.filtered ? 0.0 : edge);
+      geometry += seconds_since(t);
       return moved;
     });
-    report.localise = {ls.moved, ls.junctions, ls.quadrics, ls.unfitted, od.pulled, od.rerouted, od.unrouted, seconds};
+    report.localise = {ls.moved, ls.junctions, ls.quadrics, ls.unfitted, od.pulled, od.rerouted, od.unrouted,
+                       seconds, fit, on_data, geometry};
     return out;
   });
   report.timings.graph = graph_seconds;
@@ -443,13 +462,17 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
   if (params.localise.enabled) {
     const auto t = Clock::now();
     describe_curves(result.curves, stages.back().graph(), sides);
-    report.localise.seconds += seconds_since(t);
+    const double described = seconds_since(t);
+    report.localise.seconds += described;
+    report.localise.geometry_seconds += described;
   }
   report.lines = count_lines(stages.back().graph(), result.curves, result.origin);
   report.curves = curve_entries(result.curves);
   report.lines.kept_open_pieces = close_stats.kept_open_pieces;
   report.lines.dropped_not_sharp = sharp_stats.dropped_pieces;
   report.lines.dropped_not_sharp_length = sharp_stats.dropped_length;
+  report.lines.dropped_unmet = unmet_stats.dropped_pieces;
+  report.lines.dropped_unmet_length = unmet_stats.dropped_length;
   report.timings.total = seconds_since(t_total);  // the command line adds reading and writing
   return result;
 }

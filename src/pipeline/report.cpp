@@ -58,7 +58,10 @@ std::string Report::to_json(int indent) const {
                    {"pulled", localise.pulled},
                    {"rerouted", localise.rerouted},
                    {"unrouted", localise.unrouted},
-                   {"seconds", localise.seconds}};
+                   {"seconds", localise.seconds},
+                   {"fit_seconds", localise.fit_seconds},
+                   {"on_data_seconds", localise.on_data_seconds},
+                   {"geometry_seconds", localise.geometry_seconds}};
   j["lines"] = {{"curves", lines.curves},
                 {"closed_loops", lines.closed_loops},
                 {"endpoints", lines.endpoints},
@@ -69,6 +72,8 @@ std::string Report::to_json(int indent) const {
                 {"kept_open_pieces", lines.kept_open_pieces},
                 {"dropped_not_sharp", lines.dropped_not_sharp},
                 {"dropped_not_sharp_length", lines.dropped_not_sharp_length},
+                {"dropped_unmet", lines.dropped_unmet},
+                {"dropped_unmet_length", lines.dropped_unmet_length},
                 {"endpoint_positions", lines.endpoint_positions}};
   ordered_json curve_list = ordered_json::array();
   for (const CurveEntry& c : curves) {

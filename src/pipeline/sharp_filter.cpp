@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <numbers>
 
 namespace sharplines {
 
@@ -101,20 +103,21 @@ std::vector<double> side_angles_deg(const LineGraph& lines, const ClusterGraph& 
 constexpr double kMinSided = 0.1;
 constexpr double kFlatShare = 1.0 / 3.0;
 
-LineGraph drop_shallow_lines(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
-                             const Clustering& clustering, double spacing, const Params& params,
-                             SharpFilterStats* stats) {
-  SharpFilterStats local;
-  SharpFilterStats& st = stats ? *stats : local;
-  st = SharpFilterStats{};
-  const double threshold = params.sharp.angle_deg;
-  const std::size_t n = lines.vertex_count();
-  if (!(threshold > 0.0) || n == 0) return lines;
-  const std::vector<double> angle =
-      side_angles_deg(lines, all, points, clustering, params.smooth.radius * spacing, params.smooth.min_points);
+namespace {
 
-  // Pieces: walk from every vertex of degree other than 2 along each edge until the next
-  // such vertex; then the loops left (every vertex of degree 2).
+// Whether a piece of line goes: `path` its vertices in order (a loop repeats its first at the
+// end), `loop`, and `open` (an end of degree 1: kept open by step 6).
+using PieceJudge = std::function<bool(const std::vector<std::uint32_t>& path, bool loop, bool open)>;
+
+// The walk shared by both checks: every piece of `lines` (a chain between vertices of degree
+// other than 2, or a closed loop) judged once; the dropped pieces' edges and interior vertices
+// removed; what they leave dangling goes as step 6 would have it (every dangling chain with
+// params.close.closed_only or without keep_open_lines, else those shorter than
+// min_open_length mean edges); vertices left with no edge go too. keep[v] (when given) says
+// which vertices of `lines` remain, in the order of the returned graph.
+LineGraph drop_pieces(const LineGraph& lines, double spacing, const Params& params, const PieceJudge& drop,
+                      SharpFilterStats& st, std::vector<std::uint8_t>* kept) {
+  const std::size_t n = lines.vertex_count();
   std::vector<std::uint8_t> keep(n, 1), interior_seen(n, 0);
   std::vector<std::vector<std::uint8_t>> edge_dropped(n);
   for (std::uint32_t v = 0; v < n; ++v) edge_dropped[v].assign(lines.degree(v), 0);
@@ -123,29 +126,9 @@ LineGraph drop_shallow_lines(const LineGraph& lines, const ClusterGraph& all, co
     return static_cast<std::size_t>(std::lower_bound(nb.begin(), nb.end(), b) - nb.begin());
   };
   std::vector<std::uint32_t> path;
-  std::vector<double> known;
   const auto judge = [&](bool loop) {
-    // The piece's own vertices: its interior (ends of degree 3 or more sit between several
-    // faces), or its two ends when it is a single edge.
-    known.clear();
-    for (std::size_t k = loop ? 0 : 1; k + 1 < path.size(); ++k)
-      if (angle[path[k]] >= 0.0) known.push_back(angle[path[k]]);
-    if (path.size() == 2)
-      for (std::uint32_t v : {path.front(), path.back()})
-        if (angle[v] >= 0.0) known.push_back(angle[v]);
-    // An open piece (an end of degree 1: kept open by step 6) stays only when clearly sharp:
-    // sides found and meeting at the angle or more. Others stay unless shown shallow: by the
-    // median of their vertices with two sides when these are at least kMinSided of the
-    // piece's own vertices, else (thin evidence) only when that median is below kFlatShare
-    // of the angle.
     const bool open = !loop && (lines.degree(path.front()) == 1 || lines.degree(path.back()) == 1);
-    if (known.empty() && !open) return;
-    ++st.checked_pieces;
-    auto mid = known.begin() + static_cast<std::ptrdiff_t>(known.size() / 2);
-    if (!known.empty()) std::nth_element(known.begin(), mid, known.end());
-    const std::size_t own = path.size() == 2 ? 2 : path.size() - (loop ? 1 : 2);
-    const bool thin = !open && static_cast<double>(known.size()) < kMinSided * static_cast<double>(own);
-    if (!known.empty() && *mid >= (thin ? kFlatShare * threshold : threshold)) return;
+    if (!drop(path, loop, open)) return;
     ++st.dropped_pieces;
     for (std::size_t k = 0; k + 1 < path.size(); ++k) {
       const std::uint32_t a = path[k], b = path[k + 1];
@@ -186,7 +169,10 @@ LineGraph drop_shallow_lines(const LineGraph& lines, const ClusterGraph& all, co
     path.push_back(s);
     judge(true);
   }
-  if (st.dropped_pieces == 0) return lines;
+  if (st.dropped_pieces == 0) {
+    if (kept) kept->assign(n, 1);
+    return lines;
+  }
   LineGraph g = lines;
   for (std::uint32_t v = 0; v < n; ++v)
     for (std::size_t k = 0; k < edge_dropped[v].size(); ++k)
@@ -226,7 +212,109 @@ LineGraph drop_shallow_lines(const LineGraph& lines, const ClusterGraph& all, co
     if (g.degree(v) == 0 && lines.degree(v) > 0) keep[v] = 0;
     st.dropped_vertices += keep[v] == 0 && lines.degree(v) > 0;
   }
+  if (kept) *kept = keep;
   return g.induced(keep);
+}
+
+// The piece's own vertices: its interior (ends of degree 3 or more sit between several
+// faces), or its two ends when it is a single edge.
+template <class Visit>
+void own_vertices(const std::vector<std::uint32_t>& path, bool loop, Visit&& visit) {
+  for (std::size_t k = loop ? 0 : 1; k + 1 < path.size(); ++k) visit(path[k]);
+  if (path.size() == 2) visit(path.front()), visit(path.back());
+}
+
+}  // namespace
+
+LineGraph drop_shallow_lines(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
+                             const Clustering& clustering, double spacing, const Params& params,
+                             SharpFilterStats* stats) {
+  SharpFilterStats local;
+  SharpFilterStats& st = stats ? *stats : local;
+  st = SharpFilterStats{};
+  const double threshold = params.sharp.angle_deg;
+  if (!(threshold > 0.0) || lines.vertex_count() == 0) return lines;
+  const std::vector<double> angle =
+      side_angles_deg(lines, all, points, clustering, params.smooth.radius * spacing, params.smooth.min_points);
+  std::vector<double> known;
+  const auto drop = [&](const std::vector<std::uint32_t>& path, bool loop, bool open) {
+    known.clear();
+    own_vertices(path, loop, [&](std::uint32_t v) {
+      if (angle[v] >= 0.0) known.push_back(angle[v]);
+    });
+    // An open piece stays only when clearly sharp: sides found and meeting at the angle or
+    // more. Others stay unless shown shallow: by the median of their vertices with two sides
+    // when these are at least kMinSided of the piece's own vertices, else (thin evidence)
+    // only when that median is below kFlatShare of the angle.
+    if (known.empty() && !open) return false;
+    ++st.checked_pieces;
+    auto mid = known.begin() + static_cast<std::ptrdiff_t>(known.size() / 2);
+    if (!known.empty()) std::nth_element(known.begin(), mid, known.end());
+    const std::size_t own = path.size() == 2 ? 2 : path.size() - (loop ? 1 : 2);
+    const bool thin = !open && static_cast<double>(known.size()) < kMinSided * static_cast<double>(own);
+    return known.empty() || *mid < (thin ? kFlatShare * threshold : threshold);
+  };
+  return drop_pieces(lines, spacing, params, drop, st, nullptr);
+}
+
+// The second part judges a piece when at least kMinKnown of its own vertices say whether
+// their faces meet (docs/REAL_PARTS.md, "Faces that meet").
+constexpr double kMinKnown = 0.3;
+
+LineGraph drop_unmet_lines(const LineGraph& lines, const std::vector<FacesMeet>& meets,
+                           const std::vector<VertexSides>* sides, const ClusterGraph& all, const WorkingPoints& points,
+                           const Clustering& clustering, double spacing, const Params& params, SharpFilterStats* stats,
+                           std::vector<std::uint8_t>* kept) {
+  SharpFilterStats local;
+  SharpFilterStats& st = stats ? *stats : local;
+  st = SharpFilterStats{};
+  const double share = params.sharp.min_met_share, threshold = params.sharp.angle_deg;
+  if (!(share > 0.0) || !(threshold > 0.0) || lines.vertex_count() == 0 || meets.size() != lines.vertex_count() ||
+      (sides && sides->size() != lines.vertex_count())) {
+    if (kept) kept->assign(lines.vertex_count(), 1);
+    return lines;
+  }
+  const double cos_threshold = std::cos(threshold * std::numbers::pi / 180.0);
+  // One face around a vertex: a line across it, or a crease fading out, whose two sides grew
+  // into one cluster (step 6 keeps such open lines): the first part's angle tells them apart,
+  // the face's points split along the line.
+  std::vector<double> split;
+  if (std::find(meets.begin(), meets.end(), FacesMeet::one_face) != meets.end())
+    split = side_angles_deg(lines, all, points, clustering, params.smooth.radius * spacing, params.smooth.min_points);
+  // Whether a vertex's faces meet there: 1 yes, 0 no, -1 nothing known.
+  const auto evidence = [&](std::uint32_t v) {
+    switch (meets[v]) {
+      case FacesMeet::placed: {
+        if (!sides || (*sides)[v].count != 2) return 1;  // a junction placed on 3 or 4 faces
+        const VertexSides& s = (*sides)[v];
+        return std::abs(s.side[0].normal.dot(s.side[1].normal)) > cos_threshold ? 0 : 1;  // below the angle: no
+      }
+      case FacesMeet::too_far: return 1;  // the crease is there, the vertex beside it
+      case FacesMeet::off_the_data: return 0;
+      case FacesMeet::one_face: return split[v] < 0.0 ? -1 : split[v] >= threshold ? 1 : 0;
+      // A thin wall's two sheets are parallel faces around its edge; no faces at all where
+      // the clusters are all small (thin features, strong noise).
+      case FacesMeet::no_meeting:
+      case FacesMeet::too_few_faces: return -1;
+    }
+    return -1;
+  };
+  const auto drop = [&](const std::vector<std::uint32_t>& path, bool loop, bool) {
+    std::size_t own = 0, known = 0, met = 0;
+    bool border = false;
+    own_vertices(path, loop, [&](std::uint32_t v) {
+      border = border || lines.kind[v] == CurveKind::border;
+      ++own;
+      const int e = evidence(v);
+      known += e >= 0;
+      met += e == 1;
+    });
+    // A border lies on one face: nothing to meet.
+    if (border || static_cast<double>(known) < kMinKnown * static_cast<double>(own)) return false;
+    ++st.checked_pieces;
+    return static_cast<double>(met) < share * static_cast<double>(known);
+  };
+  return drop_pieces(lines, spacing, params, drop, st, kept);
 }
 
 }  // namespace sharplines

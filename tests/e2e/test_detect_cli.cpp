@@ -80,10 +80,12 @@ TEST(DetectCli, ReportHasEveryKeyStatsPrintsTheStagesAndStagesWritesTheSixGraphs
   EXPECT_NEAR(j["measure"]["edge_spacing"].get<double>() / s, 2.2, 0.1);
   for (const char* key : {"read", "order", "neighbours", "rings", "normals", "region_growing", "border", "graph", "write", "total"})
     EXPECT_TRUE(j["timings"].contains(key)) << key;
-  for (const char* key : {"curves", "closed_loops", "endpoints", "junctions", "cycles", "length"})
+  for (const char* key : {"curves", "closed_loops", "endpoints", "junctions", "cycles", "length", "dropped_not_sharp",
+                          "dropped_not_sharp_length", "dropped_unmet", "dropped_unmet_length"})
     EXPECT_TRUE(j["lines"].contains(key)) << key;
   EXPECT_EQ(j["lines"]["cycles"], 5);
-  for (const char* key : {"moved", "junctions", "quadrics", "unfitted", "pulled", "rerouted", "unrouted", "seconds"})
+  for (const char* key : {"moved", "junctions", "quadrics", "unfitted", "pulled", "rerouted", "unrouted", "seconds",
+                          "fit_seconds", "on_data_seconds", "geometry_seconds"})
     EXPECT_TRUE(j["localise"].contains(key)) << key;
   EXPECT_GT(j["localise"]["moved"].get<int>(), 0);  // the line vertices placed on the edges
   EXPECT_GE(j["localise"]["junctions"].get<int>(), 6);  // of the cube's 8 corners (7 measured: one is left)

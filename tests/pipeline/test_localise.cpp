@@ -1,4 +1,5 @@
 #include "sharplines/localise.hpp"
+#include "sharplines/sharp_filter.hpp"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <utility>
 
 using namespace sharplines;
 
@@ -104,9 +106,18 @@ TEST(LocaliseLines, TwoPlanesAt45DegreesWithNoise) {
   const double h = 0.1;
   const Scene s = wedge(pi / 4, h, 0.15 * h, 4);
   LocaliseStats st;
-  const LineGraph out = localise_lines(s.line, s.all, s.points, s.clustering, h, LocaliseParams{}, true, &st);
+  std::vector<VertexSides> sides;
+  std::vector<FacesMeet> meets;
+  const LineGraph out =
+      localise_lines(s.line, s.all, s.points, s.clustering, h, LocaliseParams{}, true, &st, &sides, &meets);
   EXPECT_EQ(st.moved, 21u);
   EXPECT_LT(max_axis_distance(out), 0.15 * h);
+  ASSERT_EQ(meets.size(), out.vertex_count());
+  for (std::uint32_t v = 0; v < out.vertex_count(); ++v) {  // placed, on the two faces at 45 degrees
+    EXPECT_EQ(meets[v], FacesMeet::placed) << v;
+    ASSERT_EQ(sides[v].count, 2u) << v;
+    EXPECT_NEAR(std::abs(sides[v].side[0].normal.dot(sides[v].side[1].normal)), std::cos(pi / 4), 0.02) << v;
+  }
 }
 
 // A closed cylinder side x^2 + y^2 = 1, z in (0, 0.4), meeting its bottom disc z = 0: the
@@ -211,10 +222,13 @@ TEST(LocaliseLines, AVertexWithOneFaceStaysAndIsCounted) {
   // Another vertex far from the edge, over face A only.
   const std::uint32_t v = s.line.add_vertex(Vec3(10 * h, 8 * h, 0.5 * h), 1, false, 2);
   LocaliseStats st;
-  const LineGraph out = localise_lines(s.line, s.all, s.points, s.clustering, h, LocaliseParams{}, false, &st);
+  std::vector<FacesMeet> meets;
+  const LineGraph out =
+      localise_lines(s.line, s.all, s.points, s.clustering, h, LocaliseParams{}, false, &st, nullptr, &meets);
   EXPECT_EQ(st.unfitted, edge_only.unfitted + 1);
   EXPECT_EQ(st.moved, edge_only.moved);
   EXPECT_EQ(out.position[v], s.line.position[v]);
+  EXPECT_EQ(meets[v], FacesMeet::one_face);
 }
 
 // An occlusion shadow: the seen floor z = 0 (y >= 0) ends at the x axis, a wall y = -2h
@@ -244,14 +258,12 @@ TEST(LocaliseLines, ABorderVertexStaysOnTheFaceItLiesOn) {
   }
 }
 
-// Two faces at 60 degrees (a rounded knife edge) meeting through a fillet of radius 1.6h:
-// their planes' corner lies 1.6h off the fillet, with no point near it. The line along the
-// fillet stays on it (max_off; max_gap is widened so that it does not decide); without
-// the limit it went to the corner.
-TEST(LocaliseLines, AVertexDoesNotMoveToTheCornerOfTwoPlanesOffThePart) {
-  const double h = 0.1, r = 1.6 * h;
+// Two faces at 60 degrees (a rounded knife edge) meeting through a fillet of radius r, points
+// h apart: faces 0 and 1 beyond the fillet, the fillet's points small clusters. The line: 21
+// vertices along the fillet's middle.
+Scene knife_fillet(double h, double r, std::uint32_t seed) {
   Scene s = start(2);
-  std::mt19937 rng(11);
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> ux(-12 * h, 32 * h), u01(0, 1);
   const double half = pi / 6;  // half the 60 degrees between the faces
   const Vec3 da(0, 1, 0), db(0, std::cos(2 * half), std::sin(2 * half));
@@ -272,15 +284,52 @@ TEST(LocaliseLines, AVertexDoesNotMoveToTheCornerOfTwoPlanesOffThePart) {
     const std::uint32_t v = s.vertex(Vec3(k * h, 0, 0) + middle);
     if (k > 0) s.line.add_edge(v - 1, v);
   }
+  return s;
+}
+
+// The fillet of radius 1.6h: the planes' corner lies 1.6h off it, with no point near it. The
+// line along the fillet stays on it (max_off; max_gap is widened so that it does not decide);
+// without the limit it went to the corner.
+TEST(LocaliseLines, AVertexDoesNotMoveToTheCornerOfTwoPlanesOffThePart) {
+  const double h = 0.1, r = 1.6 * h;
+  const Scene s = knife_fillet(h, r, 11);
   LocaliseParams params;
   params.max_gap = 5.0;
   LocaliseStats st;
-  const LineGraph out = localise_lines(s.line, s.all, s.points, s.clustering, h, params, false, &st);
+  std::vector<FacesMeet> meets;
+  const LineGraph out = localise_lines(s.line, s.all, s.points, s.clustering, h, params, false, &st, nullptr, &meets);
   EXPECT_EQ(st.moved, 0u);
   for (std::uint32_t v = 0; v < out.vertex_count(); ++v) EXPECT_NEAR(axis_distance(out.position[v]), r, 0.2 * h) << v;
+  // The faces meet, but off the data: what the second sharpness check reads as a fillet.
+  for (std::uint32_t v = 0; v < out.vertex_count(); ++v) EXPECT_EQ(meets[v], FacesMeet::off_the_data) << v;
   params.max_off = 100;
   const LineGraph unlimited = localise_lines(s.line, s.all, s.points, s.clustering, h, params, false, &st);
   EXPECT_LT(max_axis_distance(unlimited), 0.3 * h);
+}
+
+// The two stages together, default parameters (sharp_filter.hpp): the line along a narrow
+// fillet goes, the one along the same faces meeting at a crease stays.
+TEST(LocaliseLines, TheSharpnessChecksSecondPartDropsAFilletsLineNotACreases) {
+  const double h = 0.1;
+  const Params params;
+  // Vertices left, and pieces judged.
+  const auto after = [&](const Scene& s) {
+    std::vector<VertexSides> sides;
+    std::vector<FacesMeet> meets;
+    const LineGraph moved =
+        localise_lines(s.line, s.all, s.points, s.clustering, h, params.localise, false, nullptr, &sides, &meets);
+    SharpFilterStats st;
+    const LineGraph out = drop_unmet_lines(moved, meets, &sides, s.all, s.points, s.clustering, h, params, &st);
+    return std::pair{out.vertex_count(), st.checked_pieces};
+  };
+  // Radius 1 h: the faces meet 1 h off the fillet, within max_gap of their points: off the
+  // data, dropped. Radius 3 h: they meet beyond max_gap, which says nothing (the blades of a
+  // propeller give that on true creases): not judged, left to the first part.
+  EXPECT_EQ(after(knife_fillet(h, 1.0 * h, 11)), std::pair(std::size_t{0}, std::size_t{1}));
+  const Scene wide = knife_fillet(h, 3.0 * h, 11);
+  EXPECT_EQ(after(wide), std::pair(wide.line.vertex_count(), std::size_t{0}));
+  const Scene crease = wedge(pi / 3, h, 0.0, 11);
+  EXPECT_EQ(after(crease), std::pair(crease.line.vertex_count(), std::size_t{1}));
 }
 
 TEST(LocaliseLines, OneAndTwoThreadsGiveTheSameBits) {

@@ -101,8 +101,8 @@ TEST(Params, EveryParameterIsInTheReportAndAReportFedBackGivesTheSameParameters)
     });
   });
   // 35 + outliers.sparse_factor, sparse_region, close.closed_only, sharp.angle_deg + 13 of
-  // localise + noise.light_below
-  EXPECT_EQ(compared, std::size_t{53});
+  // localise + noise.light_below + sharp.min_met_share
+  EXPECT_EQ(compared, std::size_t{54});
 }
 
 TEST(Params, AnObjectOfSomeParametersKeepsTheRestAtTheirDefaults) {

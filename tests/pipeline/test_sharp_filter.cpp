@@ -156,3 +156,165 @@ TEST(SharpFilter, ThinEvidenceDropsOnlyClearlyFlatLoops) {
     }
   }
 }
+
+namespace {
+
+// A closed square loop of 4 n vertices, side n (1 apart), in the plane z = 0.
+LineGraph square_loop(int n) {
+  LineGraph g;
+  for (int k = 0; k < 4 * n; ++k) {
+    const int side = k / n, t = k % n;
+    const Vec3 p = side == 0   ? Vec3(t, 0, 0)
+                   : side == 1 ? Vec3(n, t, 0)
+                   : side == 2 ? Vec3(n - t, n, 0)
+                               : Vec3(0, n - t, 0);
+    const std::uint32_t v = g.add_vertex(p);
+    if (k > 0) g.add_edge(v - 1, v);
+  }
+  g.add_edge(0, static_cast<std::uint32_t>(4 * n - 1));
+  return g;
+}
+
+// Two sides whose normals are `angle_deg` apart.
+VertexSides sides_at(double angle_deg) {
+  const double a = angle_deg * std::numbers::pi / 180.0;
+  VertexSides s;
+  s.count = 2;
+  s.side[0].normal = Vec3(0, 0, 1);
+  s.side[1].normal = Vec3(0, std::sin(a), std::cos(a));
+  return s;
+}
+
+// No points: the side angles are unknown (only a vertex with one face around it needs them).
+const ClusterGraph kNone;
+const WorkingPoints kNoPoints;
+const Clustering kNoClusters;
+
+struct Evidence {
+  std::vector<FacesMeet> meets;
+  std::vector<VertexSides> sides;
+};
+
+// drop_unmet_lines without points (the side angles unknown).
+LineGraph drop_without_points(const LineGraph& g, const Evidence& e, const Params& p = Params{},
+                              SharpFilterStats* st = nullptr, std::vector<std::uint8_t>* kept = nullptr) {
+  return drop_unmet_lines(g, e.meets, &e.sides, kNone, kNoPoints, kNoClusters, 1.0, p, st, kept);
+}
+
+// The first `placed` vertices placed on sides meeting at `angle_deg`, the rest `other`.
+Evidence evidence(std::size_t n, std::size_t placed, double angle_deg, FacesMeet other) {
+  Evidence e;
+  for (std::size_t v = 0; v < n; ++v) {
+    e.meets.push_back(v < placed ? FacesMeet::placed : other);
+    e.sides.push_back(v < placed ? sides_at(angle_deg) : VertexSides{});
+  }
+  return e;
+}
+
+}  // namespace
+
+// The second part: a loop goes when fewer than half of its vertices that say anything sit
+// where two faces meet at the angle; vertices whose faces meet off the data (a fillet's
+// corner) or below the angle say it does not, those with no faces or parallel ones nothing.
+TEST(SharpFilter, DropsLinesWhoseFacesMeetNowhereAlongThem) {
+  const Params p;  // min_met_share 0.5, angle 30
+  const LineGraph loop = square_loop(10);  // 40 vertices
+  const std::size_t n = loop.vertex_count();
+  struct Case {
+    std::size_t placed;
+    double angle;
+    FacesMeet other;
+    bool dropped;
+  };
+  for (const Case& c : {Case{40, 90, FacesMeet::placed, false}, Case{0, 90, FacesMeet::off_the_data, true},
+                        Case{16, 90, FacesMeet::off_the_data, true}, Case{24, 90, FacesMeet::off_the_data, false},
+                        Case{40, 20, FacesMeet::placed, true}, Case{40, 40, FacesMeet::placed, false},
+                        Case{0, 90, FacesMeet::no_meeting, false}, Case{4, 90, FacesMeet::no_meeting, false},
+                        Case{0, 90, FacesMeet::too_far, false}}) {
+    SCOPED_TRACE(testing::Message() << c.placed << " placed at " << c.angle << ", rest " << static_cast<int>(c.other));
+    const Evidence e = evidence(n, c.placed, c.angle, c.other);
+    SharpFilterStats st;
+    std::vector<std::uint8_t> kept;
+    const LineGraph out = drop_without_points(loop, e, p, &st, &kept);
+    ASSERT_EQ(kept.size(), n);
+    EXPECT_EQ(st.dropped_pieces, c.dropped ? 1u : 0u);
+    EXPECT_EQ(out.vertex_count(), c.dropped ? 0u : n);
+    EXPECT_EQ(static_cast<std::size_t>(std::count(kept.begin(), kept.end(), 1)), out.vertex_count());
+    if (c.dropped) {
+      EXPECT_NEAR(st.dropped_length, 40.0, 1e-9);
+    }
+  }
+}
+
+// Too little evidence (under 3 in 10 of the vertices say anything): kept whatever it says.
+TEST(SharpFilter, TooLittleEvidenceKeepsTheLine) {
+  const LineGraph loop = square_loop(10);
+  Evidence e = evidence(loop.vertex_count(), 0, 90, FacesMeet::no_meeting);
+  for (std::size_t v = 0; v < 12; ++v) e.meets[v] = FacesMeet::off_the_data;  // 12 of 40
+  EXPECT_EQ(drop_without_points(loop, e).vertex_count(), 0u);
+  e.meets[11] = FacesMeet::no_meeting;  // 11 of 40
+  EXPECT_EQ(drop_without_points(loop, e).vertex_count(), loop.vertex_count());
+}
+
+// A border lies on one face: never judged. Off with min_met_share 0 or angle 0.
+TEST(SharpFilter, BordersAndTheSwitchesLeaveLinesAlone) {
+  LineGraph loop = square_loop(5);
+  const Evidence e = evidence(loop.vertex_count(), 0, 90, FacesMeet::off_the_data);
+  Params p;
+  p.sharp.min_met_share = 0;
+  EXPECT_EQ(drop_without_points(loop, e, p).vertex_count(), loop.vertex_count());
+  p = Params{};
+  p.sharp.angle_deg = 0;
+  EXPECT_EQ(drop_without_points(loop, e, p).vertex_count(), loop.vertex_count());
+  for (std::uint32_t v = 0; v < loop.vertex_count(); ++v) loop.kind[v] = CurveKind::border;
+  EXPECT_EQ(drop_without_points(loop, e).vertex_count(), loop.vertex_count());
+}
+
+// Two loops sharing a side (two faces of a box seen as a theta): the outer arcs and the shared
+// side are three pieces between the two junctions. The arc whose faces meet off the data goes;
+// the other two stay, and the kept mask says which vertices they are.
+TEST(SharpFilter, APieceBetweenJunctionsGoesAlone) {
+  LineGraph g;
+  const auto chain = [&](std::uint32_t from, std::uint32_t to, const Vec3& bulge, int n) {
+    std::uint32_t prev = from;
+    for (int k = 1; k < n; ++k) {
+      const double t = static_cast<double>(k) / n;
+      const std::uint32_t v = g.add_vertex((1 - t) * g.position[from] + t * g.position[to] + 4 * t * (1 - t) * bulge);
+      g.add_edge(prev, v);
+      prev = v;
+    }
+    g.add_edge(prev, to);
+  };
+  const std::uint32_t a = g.add_vertex(Vec3(0, 0, 0)), b = g.add_vertex(Vec3(10, 0, 0));
+  chain(a, b, Vec3(0, 5, 0), 10);   // vertices 2-10
+  chain(a, b, Vec3(0, 0, 0), 10);   // 11-19: the shared side
+  chain(a, b, Vec3(0, -5, 0), 10);  // 20-28
+  Evidence e = evidence(g.vertex_count(), g.vertex_count(), 90, FacesMeet::placed);
+  for (std::uint32_t v = 20; v <= 28; ++v) e.meets[v] = FacesMeet::off_the_data;
+  SharpFilterStats st;
+  std::vector<std::uint8_t> kept;
+  const LineGraph out = drop_without_points(g, e, Params{}, &st, &kept);
+  EXPECT_EQ(st.checked_pieces, 3u);
+  EXPECT_EQ(st.dropped_pieces, 1u);
+  EXPECT_EQ(out.vertex_count(), 20u);
+  for (std::uint32_t v = 0; v < g.vertex_count(); ++v) EXPECT_EQ(kept[v], v < 20 ? 1 : 0) << v;
+  EXPECT_EQ(out.degree(0), 2u);  // the junctions are corners of the loop left
+  EXPECT_EQ(out.degree(1), 2u);
+}
+
+// One face around the line: a line across that face, or a crease fading out whose two sides
+// grew into one cluster. The face's points split along the line tell them apart.
+TEST(SharpFilter, OneFaceAroundTheLineIsJudgedByItsSplitAngle) {
+  for (double angle : {10.0, 60.0}) {
+    SCOPED_TRACE(angle);
+    const Crease c = crease(angle, 40, true);
+    const Evidence e = evidence(c.line.vertex_count(), 0, 90, FacesMeet::one_face);
+    const LineGraph out =
+        drop_unmet_lines(c.line, e.meets, &e.sides, c.all, c.points, c.clustering, 1.0, Params{});
+    EXPECT_EQ(out.vertex_count(), angle < 30 ? 0u : c.line.vertex_count());
+  }
+  // Without the points the angle is unknown: nothing said, the line stays.
+  const LineGraph loop = square_loop(10);
+  const Evidence e = evidence(loop.vertex_count(), 0, 90, FacesMeet::one_face);
+  EXPECT_EQ(drop_without_points(loop, e).vertex_count(), loop.vertex_count());
+}
