@@ -28,6 +28,7 @@
 #include "sharplines/types.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace sharplines {
@@ -41,9 +42,12 @@ struct SharpFilterStats {
 
 // The angle in degrees (unoriented normals, [0, 90]) between the two sides of each vertex of
 // `lines`, or a negative value where fewer than two sides have `min_points` points within
-// `radius` (graph units). Shared by the filter and its tests.
+// `radius` (graph units); with `only` (one per vertex), at the vertices it flags alone (the
+// others negative).
+// Shared by both parts of the check and their tests.
 std::vector<double> side_angles_deg(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
-                                    const Clustering& clustering, double radius, int min_points);
+                                    const Clustering& clustering, double radius, int min_points,
+                                    const std::vector<std::uint8_t>* only = nullptr);
 
 // Inputs:  lines       G_closed; all: G_all (its vertices are the clustering's clusters)
 //          points, clustering  the points steps 2-7 saw and their clusters

@@ -14,10 +14,11 @@
 namespace sharplines {
 
 std::vector<double> side_angles_deg(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
-                                    const Clustering& clustering, double radius, int min_points) {
+                                    const Clustering& clustering, double radius, int min_points,
+                                    const std::vector<std::uint8_t>* only) {
   std::vector<double> angle(lines.vertex_count(), -1.0);
   if (!(radius > 0.0) || points.size() == 0 || clustering.label.size() != points.size() ||
-      all.vertex_count() != clustering.count())
+      all.vertex_count() != clustering.count() || (only && only->size() != lines.vertex_count()))
     return angle;
   // Points within the radius (points_within.hpp; this was a scan of all points for every
   // vertex when they were not in Morton order: 1M cube with one stray point left out,
@@ -38,7 +39,7 @@ std::vector<double> side_angles_deg(const LineGraph& lines, const ClusterGraph& 
   const std::size_t need = static_cast<std::size_t>(std::max(min_points, 3));
   for (std::uint32_t v = 0; v < lines.vertex_count(); ++v) {
     const std::int32_t c = lines.cluster[v];
-    if (c < 0 || static_cast<std::size_t>(c) >= all.vertex_count()) continue;
+    if (c < 0 || static_cast<std::size_t>(c) >= all.vertex_count() || (only && !(*only)[v])) continue;
     // The large clusters beside c, or beside its small neighbours (as smooth_snap).
     candidates.clear();
     const auto add = [&](std::uint32_t w) {
@@ -279,8 +280,11 @@ LineGraph drop_unmet_lines(const LineGraph& lines, const std::vector<FacesMeet>&
   // into one cluster (step 6 keeps such open lines): the first part's angle tells them apart,
   // the face's points split along the line.
   std::vector<double> split;
-  if (std::find(meets.begin(), meets.end(), FacesMeet::one_face) != meets.end())
-    split = side_angles_deg(lines, all, points, clustering, params.smooth.radius * spacing, params.smooth.min_points);
+  std::vector<std::uint8_t> one_face(meets.size());
+  for (std::size_t v = 0; v < meets.size(); ++v) one_face[v] = meets[v] == FacesMeet::one_face;
+  if (std::find(one_face.begin(), one_face.end(), std::uint8_t{1}) != one_face.end())
+    split = side_angles_deg(lines, all, points, clustering, params.smooth.radius * spacing, params.smooth.min_points,
+                            &one_face);
   // Whether a vertex's faces meet there: 1 yes, 0 no, -1 nothing known.
   const auto evidence = [&](std::uint32_t v) {
     switch (meets[v]) {

@@ -63,6 +63,16 @@ TEST(SharpFilter, SideAnglesAreTheFacesAngle) {
   }
 }
 
+// With a mask, the flagged vertices alone, each as without it.
+TEST(SharpFilter, SideAnglesAtTheFlaggedVerticesOnly) {
+  const Crease c = crease(45.0);
+  const std::vector<double> all = side_angles_deg(c.line, c.all, c.points, c.clustering, 3.0, 6);
+  std::vector<std::uint8_t> only(c.line.vertex_count(), 0);
+  only[1] = only[4] = 1;
+  const std::vector<double> some = side_angles_deg(c.line, c.all, c.points, c.clustering, 3.0, 6, &only);
+  for (std::size_t v = 0; v < only.size(); ++v) EXPECT_EQ(some[v], only[v] ? all[v] : -1.0) << v;
+}
+
 // One face on both sides: split by the plane through the line's tangent.
 TEST(SharpFilter, OneFaceOnBothSidesIsSplitAlongTheLine) {
   for (double angle : {15.0, 60.0}) {
