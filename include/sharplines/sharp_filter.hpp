@@ -43,21 +43,26 @@ struct SharpFilterStats {
 // The angle in degrees (unoriented normals, [0, 90]) between the two sides of each vertex of
 // `lines`, or a negative value where fewer than two sides have `min_points` points within
 // `radius` (graph units); with `only` (one per vertex), at the vertices it flags alone (the
-// others negative).
+// others negative). With `surface` (step 1's adjacency) and `spacing` (the mean edge), of the
+// points within the radius only the sheet of the one nearest the vertex: those reached over
+// edges of at most 1.5 mean edges, or local mean edges where sparser (a thin wall's other side
+// lies within the radius, and a cluster rounding its rim holds both sides).
 // Shared by both parts of the check and their tests.
 std::vector<double> side_angles_deg(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
                                     const Clustering& clustering, double radius, int min_points,
-                                    const std::vector<std::uint8_t>* only = nullptr);
+                                    const std::vector<std::uint8_t>* only = nullptr, const Adjacency* surface = nullptr,
+                                    double spacing = 0.0);
 
 // Inputs:  lines       G_closed; all: G_all (its vertices are the clustering's clusters)
 //          points, clustering  the points steps 2-7 saw and their clusters
 //          spacing     the mean edge (the unit of smooth.radius)
 //          params      params.sharp (angle_deg; 0 turns the check off), smooth.radius and
 //                      smooth.min_points for the side fits
+//          surface     step 1's adjacency: the side fits on the vertex's sheet (side_angles_deg)
 // Output:  lines without the pieces whose sides meet below the angle, renumbered
 LineGraph drop_shallow_lines(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
                              const Clustering& clustering, double spacing, const Params& params,
-                             SharpFilterStats* stats = nullptr);
+                             SharpFilterStats* stats = nullptr, const Adjacency* surface = nullptr);
 
 // The check's second part, after the localisation (localise.hpp): the angle of the sides
 // says nothing of whether they meet. Two faces joined by a fillet meet at its full angle, yet
@@ -66,7 +71,8 @@ LineGraph drop_shallow_lines(const LineGraph& lines, const ClusterGraph& all, co
 // from the localisation; `sides`, its faces there):
 // - yes: placed where two faces meet at angle_deg or more (or three or four, a junction), or
 //   the faces meet farther than the localisation moves a vertex (the crease is there);
-// - no: placed where two faces meet below angle_deg; their meeting point off the data;
+// - no: placed where two faces meet below angle_deg; their meeting point off the data, or on
+//   a noisy cloud placed loosely (farther from the data than a clean cloud's limit);
 // - one face around it (a line across that face, or a crease fading out, its two sides grown
 //   into one cluster): as the first part's side angle (side_angles_deg) says;
 // - nothing: no two faces fitted, or only parallel ones (a thin wall's two sheets around its
@@ -78,10 +84,11 @@ LineGraph drop_shallow_lines(const LineGraph& lines, const ClusterGraph& all, co
 // Output: lines without those pieces, renumbered; kept (when given) one per vertex of `lines`,
 // 1 for those that remain, in the order of the result.
 // Inputs:  lines       G_smooth as the localisation left it; meets, sides its outputs for it
-//          all, points, clustering, spacing   as for drop_shallow_lines (the side angles)
+//          all, points, clustering, spacing, surface   as for drop_shallow_lines (the side angles)
 LineGraph drop_unmet_lines(const LineGraph& lines, const std::vector<FacesMeet>& meets,
                            const std::vector<VertexSides>* sides, const ClusterGraph& all, const WorkingPoints& points,
                            const Clustering& clustering, double spacing, const Params& params,
-                           SharpFilterStats* stats = nullptr, std::vector<std::uint8_t>* kept = nullptr);
+                           SharpFilterStats* stats = nullptr, std::vector<std::uint8_t>* kept = nullptr,
+                           const Adjacency* surface = nullptr);
 
 }  // namespace sharplines

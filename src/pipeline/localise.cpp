@@ -397,18 +397,18 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
           for (std::size_t k = 0; k < faces.size() && best; ++k)
             if (ok[k] && nearest(side_points[k], *best) > max_gap) best.reset();
         }
-        // Whether x lies farther than max_off local mean edges from every point: in the
-        // spacing where the vertex was (density varies: scanners), from its 8th nearest
-        // point: for points spread evenly over a surface, about sqrt(8 / pi) over the root of
-        // the density, and the mean edge about 1.1 over it.
-        const auto off_the_part = [&](const Vec3& x) {
+        // How far x lies from every point, in local mean edges: in the spacing where the vertex
+        // was (density varies: scanners), from its 8th nearest point: for points spread evenly
+        // over a surface, about sqrt(8 / pi) over the root of the density, and the mean edge
+        // about 1.1 over it.
+        const auto local_edges_off_the_data = [&](const Vec3& x) {
           distances2.clear();
           for (const auto& hit : found) distances2.push_back(hit.second);
-          const double limit = max_off * detail::local_mean_edge(distances2, 0, spacing);
+          const double edge = detail::local_mean_edge(distances2, 0, spacing);
           double off2 = INFINITY;
           for (const auto& hit : found)
             off2 = std::min(off2, (points.p[hit.first].cast<double>() - pv - x).squaredNorm());
-          return off2 > limit * limit;
+          return std::sqrt(off2) / edge;
         };
         // The pair of faces whose intersection is nearest, of all those fitted: of the three
         // most populated only, the second face of a crease beside larger ones (a strip, a bulb
@@ -435,7 +435,8 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
         meet_at[v] = FacesMeet::too_far;
         if (best->norm() > max_move) return;
         meet_at[v] = FacesMeet::off_the_data;
-        if (!border && off_the_part(*best)) return;  // on the data, not at the corner of two faces off the part
+        const double off = border ? 0.0 : local_edges_off_the_data(*best);
+        if (off > max_off) return;  // on the data, not at the corner of two faces off the part
         if (sides) {
           VertexSides& vs = (*sides)[v];
           vs = describe_sides(faces, side_points, face_cluster, used, used_count, *best, !border && !junction, found,
@@ -444,7 +445,7 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
             if (vs.side[i].point < points.size())
               vs.side[i].reach = (points.p[vs.side[i].point].cast<double>() - (pv + *best)).norm() / spacing;
         }
-        meet_at[v] = FacesMeet::placed;
+        meet_at[v] = off > params.max_off ? FacesMeet::placed_loosely : FacesMeet::placed;
         target[v] = pv + *best;
         outcome[v] = junction ? moved_junction : moved;
         quadrics[v] = quads;

@@ -400,7 +400,7 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
   SharpFilterStats sharp_stats;  // the sharpness check runs within step 6 (sharp_filter.hpp)
   const LineGraph& closed = stage("G_closed", [&] {
     return drop_shallow_lines(close_lines(*to_close, close, edge, &close_stats), all, points, step1.clustering, edge,
-                              params, &sharp_stats);
+                              params, &sharp_stats, &step1.adjacency);
   });
 
   const SmoothParams& smooth = params.smooth;
@@ -432,7 +432,8 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
       // A line whose faces meet nowhere along it runs over a fillet or a smooth face
       // (sharp_filter.hpp: the sharpness check's second part).
       std::vector<std::uint8_t> kept;
-      moved = drop_unmet_lines(moved, meets, &sides, all, points, step1.clustering, edge, params, &unmet_stats, &kept);
+      moved = drop_unmet_lines(moved, meets, &sides, all, points, step1.clustering, edge, params, &unmet_stats, &kept,
+                               &step1.adjacency);
       if (unmet_stats.dropped_pieces > 0) {
         std::size_t k = 0;
         for (std::size_t v = 0; v < kept.size(); ++v)

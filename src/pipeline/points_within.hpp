@@ -53,4 +53,26 @@ inline double local_mean_edge(std::vector<float>& d2, std::size_t skip, double o
   return 1.1 * std::sqrt(std::numbers::pi / 8.0) * std::sqrt(static_cast<double>(d2[k]));
 }
 
+// The points of `found` (a ball's, from PointsWithin::find) on the sheet of the one nearest
+// its centre: those reachable from it over `adjacency` (step 1's Delaunay edges) through points
+// of the ball, by edges no longer than kSheetMaxEdge times the mean edge (`spacing`, or the
+// local mean edge at the centre where the cloud is sparser, as on a scanner's grazing faces).
+// A thin wall puts its other side within a few mean edges of a line vertex, and one cluster
+// can hold both sides (joined round a rounded rim); points whose 20 nearest reached across
+// the wall have rings that join its two sides by edges about the wall's thickness long
+// (t13_data at 0.1 s, a wall of 2 units: 2.0-2.3, against a mean edge of 1.07). Returns found
+// sorted by index; unchanged but sorted when spacing is 0 or the adjacency is not the points'.
+// Measured on 20 corpus clouds (docs/REAL_PARTS.md, "One sheet"): 1.5 and 1.3 mean edges
+// alike (mean F1 0.676 -> 0.687 / 0.689), 2 too long; the global mean edge alone cost the
+// scanner-sampled clean clouds up to 0.012 (sh1), each point's own median edge gained half as
+// much (the points whose rings reach across the wall have long edges of their own).
+constexpr double kSheetMaxEdge = 1.5;
+struct SheetScratch {
+  std::vector<std::uint8_t> reached;
+  std::vector<std::uint32_t> queue;
+  std::vector<float> distances2;
+};
+void keep_one_sheet(std::vector<std::pair<std::uint32_t, float>>& found, const WorkingPoints& points,
+                    const Adjacency& adjacency, double spacing, SheetScratch& scratch);
+
 }  // namespace sharplines::detail

@@ -2,6 +2,7 @@
 
 #include "sharplines/normals.hpp"
 
+#include "pipeline/parallel_error.hpp"
 #include "pipeline/points_within.hpp"
 
 #include <Eigen/Geometry>
@@ -15,7 +16,7 @@ namespace sharplines {
 
 std::vector<double> side_angles_deg(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
                                     const Clustering& clustering, double radius, int min_points,
-                                    const std::vector<std::uint8_t>* only) {
+                                    const std::vector<std::uint8_t>* only, const Adjacency* surface, double spacing) {
   std::vector<double> angle(lines.vertex_count(), -1.0);
   if (!(radius > 0.0) || points.size() == 0 || clustering.label.size() != points.size() ||
       all.vertex_count() != clustering.count() || (only && only->size() != lines.vertex_count()))
@@ -24,71 +25,85 @@ std::vector<double> side_angles_deg(const LineGraph& lines, const ClusterGraph& 
   // vertex when they were not in Morton order: 1M cube with one stray point left out,
   // G_closed 0.02 -> 5.3 s), by index.
   const detail::PointsWithin near(points, radius);
-  std::vector<std::pair<std::uint32_t, float>> hits;
-  std::vector<std::uint32_t> found;
-  const auto within_radius = [&](const Eigen::Vector3f& q) {
-    near.find(q, hits);
-    found.clear();
-    for (const auto& hit : hits) found.push_back(hit.first);
-    std::sort(found.begin(), found.end());
-  };
-  std::vector<std::int32_t> slot(all.vertex_count(), -1);
-  std::vector<std::uint32_t> candidates;
-  std::vector<std::vector<std::uint32_t>> members;
-  std::vector<std::uint32_t> order;
   const std::size_t need = static_cast<std::size_t>(std::max(min_points, 3));
-  for (std::uint32_t v = 0; v < lines.vertex_count(); ++v) {
-    const std::int32_t c = lines.cluster[v];
-    if (c < 0 || static_cast<std::size_t>(c) >= all.vertex_count() || (only && !(*only)[v])) continue;
-    // The large clusters beside c, or beside its small neighbours (as smooth_snap).
-    candidates.clear();
-    const auto add = [&](std::uint32_t w) {
-      if (all.large[w] && slot[w] < 0) slot[w] = 0, candidates.push_back(w);
+  detail::ParallelError error;
+  // Each vertex from the input alone, on every thread with its own scratch: the angles do
+  // not depend on the thread count.
+#pragma omp parallel
+  {
+    std::vector<std::pair<std::uint32_t, float>> hits;
+    std::vector<std::uint32_t> found;
+    detail::SheetScratch sheet;
+    std::vector<std::int32_t> slot(all.vertex_count(), -1);
+    std::vector<std::uint32_t> candidates;
+    std::vector<std::vector<std::uint32_t>> members;
+    std::vector<std::uint32_t> order;
+    const auto within_radius = [&](const Eigen::Vector3f& q) {  // by index
+      near.find(q, hits);
+      if (surface)
+        detail::keep_one_sheet(hits, points, *surface, spacing, sheet);  // a thin wall's other side: no side
+      else
+        std::sort(hits.begin(), hits.end());
+      found.clear();
+      for (const auto& hit : hits) found.push_back(hit.first);
     };
-    if (all.large[static_cast<std::size_t>(c)]) add(static_cast<std::uint32_t>(c));
-    for (std::uint32_t w : all.neighbours[static_cast<std::size_t>(c)]) {
-      add(w);
-      if (!all.large[w])
-        for (std::uint32_t x : all.neighbours[w]) add(x);
-    }
-    std::sort(candidates.begin(), candidates.end());
-    for (std::uint32_t k = 0; k < candidates.size(); ++k) slot[candidates[k]] = static_cast<std::int32_t>(k);
-    members.assign(candidates.size(), {});
-    within_radius(lines.position[v].cast<float>());
-    for (std::uint32_t i : found) {
-      const std::int32_t s = slot[static_cast<std::size_t>(clustering.label[i])];
-      if (s >= 0) members[static_cast<std::size_t>(s)].push_back(i);
-    }
-    for (std::uint32_t w : candidates) slot[w] = -1;
-    order.clear();
-    for (std::uint32_t k = 0; k < candidates.size(); ++k)
-      if (members[k].size() >= need) order.push_back(k);
-    const auto normal_of = [&](const std::vector<std::uint32_t>& ids) {
-      const std::vector<std::uint32_t> rest(ids.begin() + 1, ids.end());
-      return fit_local_plane(points.p[ids.front()], points.p, rest).normal.cast<float>().eval();
+    const auto angle_at = [&](std::uint32_t v) -> double {
+      const std::int32_t c = lines.cluster[v];
+      if (c < 0 || static_cast<std::size_t>(c) >= all.vertex_count() || (only && !(*only)[v])) return -1.0;
+      // The large clusters beside c, or beside its small neighbours (as smooth_snap).
+      candidates.clear();
+      const auto add = [&](std::uint32_t w) {
+        if (all.large[w] && slot[w] < 0) slot[w] = 0, candidates.push_back(w);
+      };
+      if (all.large[static_cast<std::size_t>(c)]) add(static_cast<std::uint32_t>(c));
+      for (std::uint32_t w : all.neighbours[static_cast<std::size_t>(c)]) {
+        add(w);
+        if (!all.large[w])
+          for (std::uint32_t x : all.neighbours[w]) add(x);
+      }
+      std::sort(candidates.begin(), candidates.end());
+      for (std::uint32_t k = 0; k < candidates.size(); ++k) slot[candidates[k]] = static_cast<std::int32_t>(k);
+      members.assign(candidates.size(), {});
+      within_radius(lines.position[v].cast<float>());
+      for (std::uint32_t i : found) {
+        const std::int32_t s = slot[static_cast<std::size_t>(clustering.label[i])];
+        if (s >= 0) members[static_cast<std::size_t>(s)].push_back(i);
+      }
+      for (std::uint32_t w : candidates) slot[w] = -1;
+      order.clear();
+      for (std::uint32_t k = 0; k < candidates.size(); ++k)
+        if (members[k].size() >= need) order.push_back(k);
+      const auto normal_of = [&](const std::vector<std::uint32_t>& ids) {
+        const std::vector<std::uint32_t> rest(ids.begin() + 1, ids.end());
+        return fit_local_plane(points.p[ids.front()], points.p, rest).normal.cast<float>().eval();
+      };
+      if (order.size() >= 2) {
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::uint32_t a, std::uint32_t b) { return members[a].size() > members[b].size(); });
+        return normal_angle_deg(normal_of(members[order[0]]), normal_of(members[order[1]]));
+      }
+      // One face beside the line (a crease fading out grows both sides into one cluster, and
+      // so does a smooth face a line wanders across): its points within the radius, split by
+      // the plane through the line's tangent and their mean normal, one side each.
+      if (order.empty() || lines.degree(v) == 0) return -1.0;
+      const std::vector<std::uint32_t>& face = members[order[0]];
+      const auto& nb = lines.neighbours[v];
+      const Vec3 tangent = nb.size() >= 2 ? Vec3(lines.position[nb[1]] - lines.position[nb[0]])
+                                          : Vec3(lines.position[nb[0]] - lines.position[v]);
+      const Vec3 normal = normal_of(face).cast<double>();
+      const Vec3 across = tangent.cross(normal);
+      if (!(across.norm() > 0.0)) return -1.0;
+      std::vector<std::uint32_t> side[2];
+      for (std::uint32_t i : face)
+        side[(points.p[i].cast<double>() - lines.position[v]).dot(across) > 0.0].push_back(i);
+      if (side[0].size() < need || side[1].size() < need) return -1.0;
+      return normal_angle_deg(normal_of(side[0]), normal_of(side[1]));
     };
-    if (order.size() >= 2) {
-      std::stable_sort(order.begin(), order.end(),
-                       [&](std::uint32_t a, std::uint32_t b) { return members[a].size() > members[b].size(); });
-      angle[v] = normal_angle_deg(normal_of(members[order[0]]), normal_of(members[order[1]]));
-      continue;
-    }
-    // One face beside the line (a crease fading out grows both sides into one cluster, and
-    // so does a smooth face a line wanders across): its points within the radius, split by
-    // the plane through the line's tangent and their mean normal, one side each.
-    if (order.empty() || lines.degree(v) == 0) continue;
-    const std::vector<std::uint32_t>& face = members[order[0]];
-    const auto& nb = lines.neighbours[v];
-    const Vec3 tangent = nb.size() >= 2 ? Vec3(lines.position[nb[1]] - lines.position[nb[0]])
-                                        : Vec3(lines.position[nb[0]] - lines.position[v]);
-    const Vec3 normal = normal_of(face).cast<double>();
-    const Vec3 across = tangent.cross(normal);
-    if (!(across.norm() > 0.0)) continue;
-    std::vector<std::uint32_t> side[2];
-    for (std::uint32_t i : face) side[(points.p[i].cast<double>() - lines.position[v]).dot(across) > 0.0].push_back(i);
-    if (side[0].size() < need || side[1].size() < need) continue;
-    angle[v] = normal_angle_deg(normal_of(side[0]), normal_of(side[1]));
+#pragma omp for schedule(dynamic, 64)
+    for (std::int64_t v = 0; v < static_cast<std::int64_t>(lines.vertex_count()); ++v)
+      error.run([&] { angle[static_cast<std::size_t>(v)] = angle_at(static_cast<std::uint32_t>(v)); });
   }
+  error.rethrow();
   return angle;
 }
 
@@ -229,14 +244,15 @@ void own_vertices(const std::vector<std::uint32_t>& path, bool loop, Visit&& vis
 
 LineGraph drop_shallow_lines(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
                              const Clustering& clustering, double spacing, const Params& params,
-                             SharpFilterStats* stats) {
+                             SharpFilterStats* stats, const Adjacency* surface) {
   SharpFilterStats local;
   SharpFilterStats& st = stats ? *stats : local;
   st = SharpFilterStats{};
   const double threshold = params.sharp.angle_deg;
   if (!(threshold > 0.0) || lines.vertex_count() == 0) return lines;
   const std::vector<double> angle =
-      side_angles_deg(lines, all, points, clustering, params.smooth.radius * spacing, params.smooth.min_points);
+      side_angles_deg(lines, all, points, clustering, params.smooth.radius * spacing, params.smooth.min_points, nullptr,
+                      surface, spacing);
   std::vector<double> known;
   const auto drop = [&](const std::vector<std::uint32_t>& path, bool loop, bool open) {
     known.clear();
@@ -265,7 +281,7 @@ constexpr double kMinKnown = 0.3;
 LineGraph drop_unmet_lines(const LineGraph& lines, const std::vector<FacesMeet>& meets,
                            const std::vector<VertexSides>* sides, const ClusterGraph& all, const WorkingPoints& points,
                            const Clustering& clustering, double spacing, const Params& params, SharpFilterStats* stats,
-                           std::vector<std::uint8_t>* kept) {
+                           std::vector<std::uint8_t>* kept, const Adjacency* surface) {
   SharpFilterStats local;
   SharpFilterStats& st = stats ? *stats : local;
   st = SharpFilterStats{};
@@ -284,7 +300,7 @@ LineGraph drop_unmet_lines(const LineGraph& lines, const std::vector<FacesMeet>&
   for (std::size_t v = 0; v < meets.size(); ++v) one_face[v] = meets[v] == FacesMeet::one_face;
   if (std::find(one_face.begin(), one_face.end(), std::uint8_t{1}) != one_face.end())
     split = side_angles_deg(lines, all, points, clustering, params.smooth.radius * spacing, params.smooth.min_points,
-                            &one_face);
+                            &one_face, surface, spacing);
   // Whether a vertex's faces meet there: 1 yes, 0 no, -1 nothing known.
   const auto evidence = [&](std::uint32_t v) {
     switch (meets[v]) {
@@ -294,7 +310,11 @@ LineGraph drop_unmet_lines(const LineGraph& lines, const std::vector<FacesMeet>&
         return std::abs(s.side[0].normal.dot(s.side[1].normal)) > cos_threshold ? 0 : 1;  // below the angle: no
       }
       case FacesMeet::too_far: return 1;  // the crease is there, the vertex beside it
-      case FacesMeet::off_the_data: return 0;
+      // Off the data, or (a noisy cloud) farther from it than a clean cloud allows: moved, since
+      // noise scatters the points round a true corner, but no evidence that the faces meet
+      // there (docs/REAL_PARTS.md, "Loosely placed": Pump_TopCover at 0.3 s 0.833 -> 0.948).
+      case FacesMeet::off_the_data:
+      case FacesMeet::placed_loosely: return 0;
       case FacesMeet::one_face: return split[v] < 0.0 ? -1 : split[v] >= threshold ? 1 : 0;
       // A thin wall's two sheets are parallel faces around its edge; no faces at all where
       // the clusters are all small (thin features, strong noise).

@@ -261,7 +261,7 @@ TEST(LocaliseLines, ABorderVertexStaysOnTheFaceItLiesOn) {
 // Two faces at 60 degrees (a rounded knife edge) meeting through a fillet of radius r, points
 // h apart: faces 0 and 1 beyond the fillet, the fillet's points small clusters. The line: 21
 // vertices along the fillet's middle.
-Scene knife_fillet(double h, double r, std::uint32_t seed) {
+Scene knife_fillet(double h, double r, std::uint32_t seed, double fillet_density = 1.0) {
   Scene s = start(2);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> ux(-12 * h, 32 * h), u01(0, 1);
@@ -274,7 +274,7 @@ Scene knife_fillet(double h, double r, std::uint32_t seed) {
     s.add(Vec3(ux(rng), 0, 0) + (tangent + 12 * h * u01(rng)) * (face ? db : da), face, false);
   }
   const double arc = (pi - 2 * half) * r;  // 120 degrees of the circle, each point a small cluster
-  for (int i = 0; i < static_cast<int>(44 * arc / h / h); ++i) {
+  for (int i = 0; i < static_cast<int>(fillet_density * 44 * arc / h / h); ++i) {
     const double a = -pi / 2 - (pi - 2 * half) * u01(rng);
     s.add(Vec3(ux(rng), 0, 0) + centre + r * Vec3(0, std::cos(a), std::sin(a)), 0, true);
   }
@@ -330,6 +330,31 @@ TEST(LocaliseLines, TheSharpnessChecksSecondPartDropsAFilletsLineNotACreases) {
   EXPECT_EQ(after(wide), std::pair(wide.line.vertex_count(), std::size_t{0}));
   const Scene crease = wedge(pi / 3, h, 0.0, 11);
   EXPECT_EQ(after(crease), std::pair(crease.line.vertex_count(), std::size_t{1}));
+}
+
+// On a noisy cloud a vertex moves to a meeting point up to noisy_max_off (1.5 local mean
+// edges) from the data, but one farther than the clean limit (1.0) says no to the sharpness
+// check: placed loosely. The fillet of radius 1 h, sampled as its faces are: its planes'
+// corner lies 1 h off it, about 1.1 local mean edges from the nearest point.
+TEST(LocaliseLines, ANoisyCloudsLooseMeetingMovesTheVertexButSaysNo) {
+  const double h = 0.1;
+  const Scene s = knife_fillet(h, 1.0 * h, 11, 0.1);
+  const Params params;
+  std::vector<VertexSides> sides;
+  std::vector<FacesMeet> meets;
+  LocaliseStats st;
+  const LineGraph moved =
+      localise_lines(s.line, s.all, s.points, s.clustering, h, params.localise, true, &st, &sides, &meets);
+  std::size_t loose = 0, placed = 0;
+  for (FacesMeet m : meets) loose += m == FacesMeet::placed_loosely, placed += m == FacesMeet::placed;
+  EXPECT_GE(loose, s.line.vertex_count() / 2);
+  EXPECT_EQ(st.moved, loose + placed);
+  SharpFilterStats dropped;
+  const LineGraph left = drop_unmet_lines(moved, meets, &sides, s.all, s.points, s.clustering, h, params, &dropped);
+  EXPECT_EQ(left.vertex_count(), 0u);
+  // The clean limit: not moved at all.
+  localise_lines(s.line, s.all, s.points, s.clustering, h, params.localise, false, &st, nullptr, &meets);
+  EXPECT_EQ(std::count(meets.begin(), meets.end(), FacesMeet::placed_loosely), 0);
 }
 
 TEST(LocaliseLines, OneAndTwoThreadsGiveTheSameBits) {

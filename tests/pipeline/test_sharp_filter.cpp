@@ -83,6 +83,41 @@ TEST(SharpFilter, OneFaceOnBothSidesIsSplitAlongTheLine) {
   }
 }
 
+// A line across a flat face (one cluster on both sides) above a thin wall's other side: a
+// sheet 2 below, under one side only, in the same cluster (as round a rounded rim), joined to
+// the face by a few edges across the wall, as rings that reached over it join them. Fitted
+// over the ball, that side's plane stands up across the two sheets; on the face's sheet
+// alone, both sides are the face.
+TEST(SharpFilter, ThinWallsOtherSideIsNotASide) {
+  Crease c = crease(0.0, 40, true);
+  const std::size_t face_points = c.points.size();
+  for (int x = 0; x < 40; ++x)
+    for (int t = 1; t <= 10; ++t) {
+      c.points.p.emplace_back(static_cast<float>(x), static_cast<float>(-t), -2.0f);
+      c.clustering.label.push_back(0);
+      ++c.clustering.size[0];
+    }
+  Adjacency surface;
+  for (std::size_t i = 0; i < c.points.size(); ++i) {
+    for (std::size_t j = 0; j < c.points.size(); ++j) {
+      const float d = (c.points.p[i] - c.points.p[j]).norm();
+      const bool across = (i < face_points) != (j < face_points) && d < 2.01f && (i * 7 + j * 7) % 5 == 0;
+      if (j != i && (d < 1.01f || across)) surface.indices.push_back(static_cast<std::uint32_t>(j));
+    }
+    surface.offsets.push_back(static_cast<std::uint32_t>(surface.indices.size()));
+  }
+  const std::vector<double> ball = side_angles_deg(c.line, c.all, c.points, c.clustering, 3.0, 6);
+  const std::vector<double> sheet =
+      side_angles_deg(c.line, c.all, c.points, c.clustering, 3.0, 6, nullptr, &surface, 1.0);
+  for (std::size_t v = 1; v + 1 < c.line.vertex_count(); ++v) {
+    EXPECT_GT(ball[v], 30.0) << v;  // what the check saw before: a crease
+    EXPECT_LT(sheet[v], 1.0) << v;
+  }
+  Params p;
+  EXPECT_EQ(drop_shallow_lines(c.line, c.all, c.points, c.clustering, 1.0, p).vertex_count(), c.line.vertex_count());
+  EXPECT_EQ(drop_shallow_lines(c.line, c.all, c.points, c.clustering, 1.0, p, nullptr, &surface).vertex_count(), 0u);
+}
+
 TEST(SharpFilter, DropsLinesWhoseSidesMeetBelowTheAngle) {
   Params p;  // sharp.angle_deg 30 by default
   for (double angle : {10.0, 20.0, 40.0, 90.0}) {
@@ -225,7 +260,8 @@ Evidence evidence(std::size_t n, std::size_t placed, double angle_deg, FacesMeet
 
 // The second part: a loop goes when fewer than half of its vertices that say anything sit
 // where two faces meet at the angle; vertices whose faces meet off the data (a fillet's
-// corner) or below the angle say it does not, those with no faces or parallel ones nothing.
+// corner; on a noisy cloud, farther than the clean limit: placed loosely) or below the angle
+// say it does not, those with no faces or parallel ones nothing.
 TEST(SharpFilter, DropsLinesWhoseFacesMeetNowhereAlongThem) {
   const Params p;  // min_met_share 0.5, angle 30
   const LineGraph loop = square_loop(10);  // 40 vertices
@@ -240,7 +276,8 @@ TEST(SharpFilter, DropsLinesWhoseFacesMeetNowhereAlongThem) {
                         Case{16, 90, FacesMeet::off_the_data, true}, Case{24, 90, FacesMeet::off_the_data, false},
                         Case{40, 20, FacesMeet::placed, true}, Case{40, 40, FacesMeet::placed, false},
                         Case{0, 90, FacesMeet::no_meeting, false}, Case{4, 90, FacesMeet::no_meeting, false},
-                        Case{0, 90, FacesMeet::too_far, false}}) {
+                        Case{0, 90, FacesMeet::too_far, false}, Case{16, 90, FacesMeet::placed_loosely, true},
+                        Case{24, 90, FacesMeet::placed_loosely, false}}) {
     SCOPED_TRACE(testing::Message() << c.placed << " placed at " << c.angle << ", rest " << static_cast<int>(c.other));
     const Evidence e = evidence(n, c.placed, c.angle, c.other);
     SharpFilterStats st;

@@ -196,5 +196,98 @@ TEST(SpatialOrder, PerPointResultsGoBackToInputOrder) {
   EXPECT_EQ(r.clustering.size, sorted.clustering.size);
 }
 
+// A grid of unit spacing folded or stacked, its 4-neighbour (and, across a fold, the same)
+// edges as the adjacency: the sheet the ball's nearest point is on, through short edges only.
+struct Sheets {
+  WorkingPoints points;
+  Adjacency adjacency;
+  std::vector<std::pair<std::uint32_t, float>> ball(const Eigen::Vector3f& q, float radius) const {
+    std::vector<std::pair<std::uint32_t, float>> found;
+    PointsWithin(points, radius).find(q, found);
+    return found;
+  }
+};
+
+Sheets grid_sheets(bool second_sheet, bool fold, const std::vector<std::uint32_t>& bridged) {
+  Sheets s;
+  const int n = 11;  // x, y in -5 .. 5
+  const auto at = [&](int sheet, int x, int y) {
+    return static_cast<std::uint32_t>((sheet * n + (y + 5)) * n + (x + 5));
+  };
+  const int sheets = second_sheet ? 2 : 1;
+  for (int sheet = 0; sheet < sheets; ++sheet)
+    for (int y = -5; y <= 5; ++y)
+      for (int x = -5; x <= 5; ++x)  // the fold: z = x for x > 0, a crease of 45 degrees
+        s.points.p.emplace_back(static_cast<float>(x), static_cast<float>(y),
+                                2.0f * static_cast<float>(sheet) + (fold && x > 0 ? static_cast<float>(x) : 0.0f));
+  std::vector<std::vector<std::uint32_t>> nb(s.points.size());
+  const auto link = [&](std::uint32_t a, std::uint32_t b) { nb[a].push_back(b), nb[b].push_back(a); };
+  for (int sheet = 0; sheet < sheets; ++sheet)
+    for (int y = -5; y <= 5; ++y)
+      for (int x = -5; x <= 5; ++x) {
+        if (x < 5) link(at(sheet, x, y), at(sheet, x + 1, y));
+        if (y < 5) link(at(sheet, x, y), at(sheet, x, y + 1));
+      }
+  for (std::uint32_t i : bridged) link(i, i + static_cast<std::uint32_t>(n * n));  // 2 long, across the wall
+  for (auto& list : nb) {
+    std::sort(list.begin(), list.end());
+    s.adjacency.indices.insert(s.adjacency.indices.end(), list.begin(), list.end());
+    s.adjacency.offsets.push_back(static_cast<std::uint32_t>(s.adjacency.indices.size()));
+  }
+  return s;
+}
+
+std::set<float> heights(const Sheets& s, const std::vector<std::pair<std::uint32_t, float>>& found) {
+  std::set<float> z;
+  for (const auto& hit : found) z.insert(s.points.p[hit.first].z());
+  return z;
+}
+
+TEST(PointsWithin, KeepOneSheetLeavesAThinWallsOtherSideOut) {
+  // Two sheets 2 apart, joined by five edges across (points whose rings reached over).
+  const Sheets s = grid_sheets(true, false, {60, 61, 49, 72, 0});
+  SheetScratch scratch;
+  std::vector<std::pair<std::uint32_t, float>> found = s.ball({0.1f, 0.2f, 0.3f}, 3.5f);
+  const std::size_t ball = found.size();
+  keep_one_sheet(found, s.points, s.adjacency, 1.0, scratch);
+  EXPECT_EQ(heights(s, found), (std::set<float>{0.0f}));
+  EXPECT_LT(found.size(), ball);
+  EXPECT_TRUE(std::is_sorted(found.begin(), found.end()));
+  std::size_t lower = 0;
+  for (const auto& p : s.points.p)
+    lower += p.z() == 0.0f && (p - Eigen::Vector3f(0.1f, 0.2f, 0.3f)).squaredNorm() < 3.5f * 3.5f;
+  EXPECT_EQ(found.size(), lower);
+  // From nearer the upper sheet: that one.
+  found = s.ball({0.1f, 0.2f, 1.8f}, 3.5f);
+  keep_one_sheet(found, s.points, s.adjacency, 1.0, scratch);
+  EXPECT_EQ(heights(s, found), (std::set<float>{2.0f}));
+  // A mean edge of 1.5 allows edges as long as the wall is thick: both sheets; 0 cuts nothing.
+  for (double spacing : {1.5, 0.0}) {
+    found = s.ball({0.1f, 0.2f, 0.3f}, 3.5f);
+    keep_one_sheet(found, s.points, s.adjacency, spacing, scratch);
+    EXPECT_EQ(found.size(), ball) << spacing;
+  }
+}
+
+TEST(PointsWithin, KeepOneSheetKeepsBothFacesOfACrease) {
+  // A crease of 45 degrees: the edges over it are sqrt 2 long (under 1.5 mean edges of 1), the
+  // other face stays.
+  const Sheets s = grid_sheets(false, true, {});
+  SheetScratch scratch;
+  std::vector<std::pair<std::uint32_t, float>> found = s.ball({-0.4f, 0.1f, 0.0f}, 3.5f);
+  const std::size_t ball = found.size();
+  keep_one_sheet(found, s.points, s.adjacency, 1.0, scratch);
+  EXPECT_EQ(found.size(), ball);
+  EXPECT_TRUE(heights(s, found).count(2.0f));
+  // Sampled twice as coarsely as the mean edge says (a scanner's grazing face): the local mean
+  // edge at the centre sets the limit, and the sheet is whole.
+  Sheets sparse = s;
+  for (auto& p : sparse.points.p) p *= 2.0f;
+  found = sparse.ball({-5.2f, 0.2f, 0.0f}, 4.5f);  // its flat part: edges of 2 against 1.5
+  const std::size_t sparse_ball = found.size();
+  keep_one_sheet(found, sparse.points, sparse.adjacency, 1.0, scratch);
+  EXPECT_EQ(found.size(), sparse_ball);
+}
+
 }  // namespace
 }  // namespace sharplines::detail
