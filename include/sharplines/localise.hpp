@@ -50,8 +50,8 @@ enum class FacesMeet : std::uint8_t {
   too_far,        // they meet farther than max_move from the vertex (a misplaced vertex)
   off_the_data,   // they meet beyond max_off of every point: the corner of faces through a fillet
   placed,         // the vertex moved there
-  placed_loosely, // moved there, a noisy cloud's meeting point farther than max_off (the clean
-                  // limit) from every point, within noisy_max_off
+  placed_loosely, // moved there, a noisy cloud's meeting point farther than noisy_met_off from
+                  // every point, within noisy_max_off
 };
 
 // The faces a vertex was placed on: two for a vertex of degree 1 or 2 (the pair it moved to
@@ -84,9 +84,9 @@ struct VertexSides {
 // and a sharp or junction vertex whose new place lies farther than max_off (noisy_max_off)
 // local mean edges (from its 8th nearest point) from every point of the cloud (the corner of
 // two planes meeting through a fillet, off the part), stays where it is and is counted unfitted
-// (a noisy cloud's vertex moved to a place farther than max_off, within noisy_max_off, is
-// placed loosely: noise scatters the points round a true corner, and a fillet's corner lies
-// as far; the sharpness check's second part counts it as no meeting). Then
+// (a noisy cloud's vertex moved to a place farther than noisy_met_off, within noisy_max_off,
+// is placed loosely: noise scatters the points round a true corner, and a fillet's corner
+// lies farther; the sharpness check's second part counts it as no meeting). Then
 // `smooth_iterations` Taubin passes (lambda 0.5, mu -0.53) move the unfitted degree-2 vertices
 // only, the others fixed, so that they follow their neighbours. Each vertex is computed from
 // the input alone: the result does not depend on the thread count.

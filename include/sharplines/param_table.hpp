@@ -185,6 +185,9 @@ void for_each_param(P& p, F&& f) {
   f(ParamSpec{"localise.noisy_max_off", "--localise-noisy-max-off", detect, 0, inf, true, false, "positive",
               "The same on noisy clouds (mean edges)"},
     p.localise.noisy_max_off);
+  f(ParamSpec{"localise.noisy_met_off", "--localise-noisy-met-off", detect, 0, inf, true, false, "positive",
+              "On noisy clouds a vertex moved farther than this (mean edges) from the data counts as no meeting"},
+    p.localise.noisy_met_off);
   f(ParamSpec{"localise.min_angle_deg", "--localise-min-angle", detect, 0, 90, false, true, "between 0 and 90 degrees",
               "Faces closer to parallel than this (degrees) are not intersected"},
     p.localise.min_angle_deg);

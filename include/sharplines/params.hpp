@@ -154,6 +154,14 @@ struct LocaliseParams {
   // (docs/LOCALISATION.md, "Off the part").
   double max_off = 1.0;
   double noisy_max_off = 1.5;
+  // On a noisy cloud a vertex moved to a place farther than this (local mean edges) from every
+  // point is placed loosely: it moves, but the sharpness check's second part counts it as no
+  // meeting. Noise scatters the points round a true corner too, but less far: corpus at 1.0 s,
+  // true creases' vertices a median 0.57-0.62 from the data per part, tessellated fillets'
+  // 0.80-0.98 (0.3 s: 0.46 against 0.88). 1.0 (the clean limit, before) -> 0.85 / 0.8 / 0.75:
+  // corpus mean F1 at 1.0 s +0.006 / +0.009 / +0.013 (uniform), 0.6 a cliff (-0.116): the
+  // true creases' own median (docs/REAL_PARTS.md, "Firmly placed").
+  double noisy_met_off = 0.75;
   double min_angle_deg = 10.0;  // faces closer to parallel than this are not intersected
   int min_points = 10;          // points of a face within the radius needed for a fit
   double curved_f = 10.0;       // F statistic above which a face is fitted by a quadric

@@ -445,7 +445,7 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
             if (vs.side[i].point < points.size())
               vs.side[i].reach = (points.p[vs.side[i].point].cast<double>() - (pv + *best)).norm() / spacing;
         }
-        meet_at[v] = off > params.max_off ? FacesMeet::placed_loosely : FacesMeet::placed;
+        meet_at[v] = noisy && off > params.noisy_met_off ? FacesMeet::placed_loosely : FacesMeet::placed;
         target[v] = pv + *best;
         outcome[v] = junction ? moved_junction : moved;
         quadrics[v] = quads;

@@ -113,8 +113,10 @@ TEST(LocaliseLines, TwoPlanesAt45DegreesWithNoise) {
   EXPECT_EQ(st.moved, 21u);
   EXPECT_LT(max_axis_distance(out), 0.15 * h);
   ASSERT_EQ(meets.size(), out.vertex_count());
-  for (std::uint32_t v = 0; v < out.vertex_count(); ++v) {  // placed, on the two faces at 45 degrees
-    EXPECT_EQ(meets[v], FacesMeet::placed) << v;
+  // placed, on the two faces at 45 degrees (loosely, farther than noisy_met_off from the data,
+  // at 2 of 21: ANoisyCloudsTrueCreaseIsPlacedFirmly counts how often)
+  for (std::uint32_t v = 0; v < out.vertex_count(); ++v) {
+    EXPECT_TRUE(meets[v] == FacesMeet::placed || meets[v] == FacesMeet::placed_loosely) << v;
     ASSERT_EQ(sides[v].count, 2u) << v;
     EXPECT_NEAR(std::abs(sides[v].side[0].normal.dot(sides[v].side[1].normal)), std::cos(pi / 4), 0.02) << v;
   }
@@ -333,7 +335,7 @@ TEST(LocaliseLines, TheSharpnessChecksSecondPartDropsAFilletsLineNotACreases) {
 }
 
 // On a noisy cloud a vertex moves to a meeting point up to noisy_max_off (1.5 local mean
-// edges) from the data, but one farther than the clean limit (1.0) says no to the sharpness
+// edges) from the data, but one farther than noisy_met_off (0.75) says no to the sharpness
 // check: placed loosely. The fillet of radius 1 h, sampled as its faces are: its planes'
 // corner lies 1 h off it, about 1.1 local mean edges from the nearest point.
 TEST(LocaliseLines, ANoisyCloudsLooseMeetingMovesTheVertexButSaysNo) {
@@ -355,6 +357,32 @@ TEST(LocaliseLines, ANoisyCloudsLooseMeetingMovesTheVertexButSaysNo) {
   // The clean limit: not moved at all.
   localise_lines(s.line, s.all, s.points, s.clustering, h, params.localise, false, &st, nullptr, &meets);
   EXPECT_EQ(std::count(meets.begin(), meets.end(), FacesMeet::placed_loosely), 0);
+}
+
+// ... and a true crease under the same noise says yes: the noise scatters the points round its
+// corner too, but less far than a fillet's corner lies (noisy_met_off, 0.75 local mean edges:
+// on the corpus at 1.0 s the true creases' vertices lie a median 0.57-0.62 local edges from
+// the data, the tessellated fillets' 0.80-0.98). A right angle and a 45 degree crease, noise
+// 1.0 s (s, the mean nearest-neighbour distance, is h / 2 here), five clouds each.
+TEST(LocaliseLines, ANoisyCloudsTrueCreaseIsPlacedFirmly) {
+  const double h = 0.1;
+  const Params params;
+  std::size_t all_loose = 0, all_vertices = 0;
+  for (const double angle : {pi / 2, pi / 4})
+    for (std::uint32_t seed = 1; seed <= 5; ++seed) {
+      const Scene s = wedge(angle, h, 0.5 * h, seed);
+      std::vector<VertexSides> sides;
+      std::vector<FacesMeet> meets;
+      const LineGraph moved =
+          localise_lines(s.line, s.all, s.points, s.clustering, h, params.localise, true, nullptr, &sides, &meets);
+      const auto loose = std::count(meets.begin(), meets.end(), FacesMeet::placed_loosely);
+      const auto placed = std::count(meets.begin(), meets.end(), FacesMeet::placed);
+      EXPECT_GE(placed, 2 * loose) << angle << " " << seed;  // the piece needs half to say yes
+      all_loose += static_cast<std::size_t>(loose), all_vertices += meets.size();
+      const LineGraph left = drop_unmet_lines(moved, meets, &sides, s.all, s.points, s.clustering, h, params);
+      EXPECT_EQ(left.vertex_count(), s.line.vertex_count()) << angle << " " << seed;
+    }
+  EXPECT_LT(all_loose, all_vertices / 4);  // measured 38 of 210
 }
 
 TEST(LocaliseLines, OneAndTwoThreadsGiveTheSameBits) {

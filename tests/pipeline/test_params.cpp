@@ -100,9 +100,9 @@ TEST(Params, EveryParameterIsInTheReportAndAReportFedBackGivesTheSameParameters)
         }
     });
   });
-  // 35 + outliers.sparse_factor, sparse_region, close.closed_only, sharp.angle_deg + 13 of
+  // 35 + outliers.sparse_factor, sparse_region, close.closed_only, sharp.angle_deg + 14 of
   // localise + noise.light_below + sharp.min_met_share
-  EXPECT_EQ(compared, std::size_t{54});
+  EXPECT_EQ(compared, std::size_t{55});
 }
 
 TEST(Params, AnObjectOfSomeParametersKeepsTheRestAtTheirDefaults) {
