@@ -52,4 +52,25 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
                                         const Adjacency& adjacency, const std::vector<Eigen::Vector3f>& normals,
                                         const Clustering& clustering, const BorderParams& params = {});
 
+// The border vertices of `lines` whose neighbourhood folds back become sharp: along the line
+// (the median over the border vertices within 3 edges of it along the lines), more than
+// params.fold_share of the points within 3 mean edges of the vertex lie farther from the
+// plane of its 24 nearest points than 0.35 x their distance along it (19 degrees) and than
+// 2.5 x the noise: the measured one, or the spread of the 12 nearest about their plane where
+// that is more (a scan's range noise grows at grazing incidence), and at least a quarter of
+// the mean edge. A knife edge (a blade's rim, a thin wall's) whose two faces grew into one
+// large cluster has a one-sided ring, as a border has, and step 1 makes no sharp line there
+// (one cluster, no boundary): the border line is its only line, of the wrong kind. A scan's
+// border has nothing beyond its plane. Measured (docs/REAL_PARTS.md, "Knife edges"): true
+// borders fold at most 0.06 along the line (plane and opencube at 1.0 s, Pump_Nut's noisy
+// scan), the propeller's knife edges at 1.0 s a median 0.15; wedges of 30 degrees and more
+// are found clean, of 45 and more at 1.0 s (tests/pipeline/test_border.cpp).
+// Each vertex from the input alone: the result does not depend on the thread count.
+//
+// Inputs:  lines   a line graph over `points` (working coordinates), kinds changed in place
+//          edge    the mean edge (the ball's unit); noise  the measured noise (same unit)
+// Returns how many vertices became sharp.
+std::size_t sharpen_knife_edges(LineGraph& lines, const WorkingPoints& points, double edge, double noise,
+                                const BorderParams& params = {});
+
 }  // namespace sharplines

@@ -96,6 +96,9 @@ void for_each_param(P& p, F&& f) {
   f(ParamSpec{"border.min_points", "--border-min-points", detect, 1, inf, false, false, "at least 1",
               "Connected sets of fewer border points are dropped"},
     p.border.min_points);
+  f(ParamSpec{"border.fold_share", "--border-fold-share", detect, 0, 1, false, false, "between 0 and 1",
+              "A border vertex is sharp (a knife edge) when more than this share of its neighbourhood folds off its plane (0: off)"},
+    p.border.fold_share);
   f(ParamSpec{"border.group_radius", "--border-group-radius", detect, 0, inf, true, false, "positive",
               "Border points within this (mean edges) of a seed form one line vertex"},
     p.border.group_radius);

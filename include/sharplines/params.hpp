@@ -71,6 +71,10 @@ struct BorderParams {
   double angle_deg = 90.0; // angular gap in the ring above which a point is on the border
   int ring_depth = 3;      // the gap is measured over the ring's ring's ring (border.hpp)
   int min_points = 10;     // connected sets of fewer border points are dropped
+  // A border vertex of the lines is sharp when more than this share of the points within 3
+  // mean edges lie off the plane of its 24 nearest, folding back (sharpen_knife_edges,
+  // border.hpp): a knife edge's two faces; 0 keeps every border vertex.
+  double fold_share = 0.05;
   double group_radius = 1.5;  // border points within this (mean edges) of a seed form one vertex
   // Border line ends closer than this (mean edges) are joined: the spanning tree's cut of a
   // loop, widened by the spur ends pruning may trim (measured up to 4.4 spacings on the plane).

@@ -95,6 +95,9 @@ struct Report {
     // fitted faces meet at fewer than params.sharp.min_met_share of the vertices.
     std::size_t dropped_unmet = 0;
     double dropped_unmet_length = 0.0;
+    // Border vertices of G_smooth read as a knife edge and made sharp (sharpen_knife_edges,
+    // border.hpp: params.border.fold_share).
+    std::size_t knife_edge_vertices = 0;
     std::vector<std::array<double, 3>> endpoint_positions;
   } lines;
 

@@ -1,6 +1,10 @@
 #include "sharplines/border.hpp"
 
+#include "sharplines/normals.hpp"
+
+#include "pipeline/graph_search.hpp"
 #include "pipeline/parallel_error.hpp"
+#include "pipeline/points_within.hpp"
 #include "pipeline/ring_mask.hpp"
 #include "pipeline/ring_walk.hpp"
 
@@ -220,6 +224,29 @@ bool gap_sides_close(const WorkingPoints& points, const Rings& rings, std::uint3
   return false;
 }
 
+// Drops the connected sets (through the adjacency) of fewer than min_points border points:
+// what is left of the interior false positives is isolated.
+void drop_small_sets(const Adjacency& adjacency, std::vector<std::uint8_t>& border, int min_points) {
+  const std::size_t n = border.size();
+  std::vector<std::uint8_t> seen(n, 0);
+  std::vector<std::uint32_t> piece, stack;
+  for (std::uint32_t s = 0; s < n; ++s) {
+    if (!border[s] || seen[s]) continue;
+    piece.clear();
+    stack.assign(1, s);
+    seen[s] = 1;
+    while (!stack.empty()) {
+      const std::uint32_t v = stack.back();
+      stack.pop_back();
+      piece.push_back(v);
+      for (std::uint32_t w : adjacency[v])
+        if (border[w] && !seen[w]) seen[w] = 1, stack.push_back(w);
+    }
+    if (piece.size() < static_cast<std::size_t>(std::max(min_points, 0)))
+      for (std::uint32_t v : piece) border[v] = 0;
+  }
+}
+
 // detect_border of rings as lists (Adjacency) or as bits over the adjacency (MaskedRings).
 template <class Rings>
 std::vector<std::uint8_t> border_of(const WorkingPoints& points, const Rings& rings, const Adjacency& adjacency,
@@ -280,24 +307,7 @@ std::vector<std::uint8_t> border_of(const WorkingPoints& points, const Rings& ri
     });
   }
   error.rethrow();
-  // Drop the small connected sets.
-  std::vector<std::uint8_t> seen(n, 0);
-  std::vector<std::uint32_t> piece, stack;
-  for (std::uint32_t s = 0; s < n; ++s) {
-    if (!border[s] || seen[s]) continue;
-    piece.clear();
-    stack.assign(1, s);
-    seen[s] = 1;
-    while (!stack.empty()) {
-      const std::uint32_t v = stack.back();
-      stack.pop_back();
-      piece.push_back(v);
-      for (std::uint32_t w : adjacency[v])
-        if (border[w] && !seen[w]) seen[w] = 1, stack.push_back(w);
-    }
-    if (piece.size() < static_cast<std::size_t>(std::max(params.min_points, 0)))
-      for (std::uint32_t v : piece) border[v] = 0;
-  }
+  drop_small_sets(adjacency, border, params.min_points);
   return border;
 }
 
@@ -313,6 +323,84 @@ std::vector<std::uint8_t> detail::detect_border_masked(const WorkingPoints& poin
                                                        const RingMask& mask, const std::vector<Eigen::Vector3f>& normals,
                                                        const Clustering& clustering, const BorderParams& params) {
   return border_of(points, detail::MaskedRings(adjacency, mask), adjacency, normals, clustering, params);
+}
+
+std::size_t sharpen_knife_edges(LineGraph& lines, const WorkingPoints& points, double edge, double noise,
+                                const BorderParams& params) {
+  const std::size_t nv = lines.vertex_count();
+  if (!(params.fold_share > 0.0) || !(edge > 0.0) || points.size() == 0 ||
+      std::find(lines.kind.begin(), lines.kind.end(), CurveKind::border) == lines.kind.end())
+    return 0;
+  const detail::PointsWithin near(points, 3.0 * edge);
+  // Off the plane means farther than 2.5 x the noise: the cloud's (measured), or the local
+  // spread below where that is more (a scan's range noise grows at the grazing incidence its
+  // borders are seen at: TR12J_OCC's clean scan, 0.1 s of noise over all, about 1 s of spread
+  // along its borders, which folded 40% of them), and than a quarter of the mean edge.
+  constexpr double kNoiseFloor = 2.5;
+  const double floor = std::max(kNoiseFloor * std::max(noise, 0.0), 0.25 * edge);
+  constexpr double kSlope = 0.35;           // tan 19 degrees: off the plane, not its noise or curvature
+  // The plane of the vertex's own face: the 24 nearest (the 12 nearest tilted with the noise
+  // at 1.0 s enough to fold a flat border: the noisy opencube's top, a median share of 0.2).
+  constexpr std::size_t kPlanePoints = 24;
+  std::vector<double> share(nv, -1.0);  // of the ball that folds; -1 not measured
+  detail::ParallelError error;
+#pragma omp parallel
+  {
+    std::vector<std::pair<std::uint32_t, float>> found;
+    std::vector<Eigen::Vector3f> nearest;
+#pragma omp for schedule(dynamic, 64)
+    for (std::int64_t vi = 0; vi < static_cast<std::int64_t>(nv); ++vi) error.run([&] {
+      const auto v = static_cast<std::size_t>(vi);
+      if (lines.kind[v] != CurveKind::border || lines.degree(static_cast<std::uint32_t>(v)) == 0) return;
+      near.find(lines.position[v].cast<float>(), found);
+      if (found.size() <= kPlanePoints) return;
+      // The nearest by distance, ties by index: the same whatever order find returns them in.
+      const auto closer = [](const std::pair<std::uint32_t, float>& a, const std::pair<std::uint32_t, float>& b) {
+        return a.second < b.second || (a.second == b.second && a.first < b.first);
+      };
+      std::partial_sort(found.begin(), found.begin() + static_cast<std::ptrdiff_t>(kPlanePoints), found.end(), closer);
+      nearest.clear();
+      for (std::size_t k = 1; k < kPlanePoints; ++k) nearest.push_back(points.p[found[k].first]);
+      const LocalPlane plane = fit_local_plane(points.p[found[0].first], nearest);
+      // The spread of the 12 nearest about their plane: the noise here, where a fold's spread
+      // grows with the radius it is fitted over (at the 12 nearest, about one mean edge, it is
+      // still small) and the noise's does not.
+      const double spread =
+          std::sqrt(std::max(fit_local_plane(points.p[found[0].first], std::span(nearest.data(), 11)).lambda[0], 0.0));
+      const double off_floor = std::max(floor, kNoiseFloor * spread);
+      std::size_t off = 0;
+      for (const auto& hit : found) {
+        const Eigen::Vector3d d = points.p[hit.first].cast<double>() - plane.centre;
+        const double h = std::abs(d.dot(plane.normal)), r = (d - d.dot(plane.normal) * plane.normal).norm();
+        off += h > kSlope * r && h > off_floor;
+      }
+      share[v] = static_cast<double>(off) / static_cast<double>(found.size());
+    });
+  }
+  error.rethrow();
+  // Each vertex by the median over the border vertices within kAlong edges of it along the
+  // lines: noise folds a true border's neighbourhood here and there, a knife edge all along
+  // (medians along the line: plane and opencube at 1.0 s, Pump_Nut's noisy scan at most 0.04,
+  // 0.04, 0.06; the propeller's knife edges at 1.0 s 0.15 in the median, 99% above 0.05).
+  constexpr int kAlong = 3;
+  std::vector<std::uint8_t> folded(nv, 0);
+  std::vector<std::uint32_t> mark(nv, UINT32_MAX), frontier, next, reached;
+  std::vector<double> values;
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    if (share[v] < 0.0) continue;
+    reached.clear();
+    detail::mark_within(lines, v, kAlong, mark, v, frontier, next, &reached);
+    values.clear();
+    for (std::uint32_t w : reached)
+      if (share[w] >= 0.0) values.push_back(share[w]);
+    const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+    std::nth_element(values.begin(), mid, values.end());
+    folded[v] = *mid > params.fold_share;
+  }
+  std::size_t changed = 0;
+  for (std::size_t v = 0; v < nv; ++v)
+    if (folded[v]) lines.kind[v] = CurveKind::sharp, ++changed;
+  return changed;
 }
 
 }  // namespace sharplines

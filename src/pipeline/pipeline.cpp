@@ -416,9 +416,16 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
   // faces it fitted describe the curves (curve_geometry.hpp).
   std::vector<VertexSides> sides;
   SharpFilterStats unmet_stats;
+  // A border line along a knife edge (border.hpp: its two faces one cluster, its ring
+  // one-sided) is a sharp line.
+  const auto knife_edges_sharp = [&](LineGraph g) {
+    report.lines.knife_edge_vertices =
+        params.border.enabled ? sharpen_knife_edges(g, points, edge, report.measure.noise, params.border) : 0;
+    return g;
+  };
   stage("G_smooth", [&] {
     report.localise = {};
-    if (!params.localise.enabled) return smoothed();
+    if (!params.localise.enabled) return knife_edges_sharp(smoothed());
     const LineGraph s = smoothed();
     LocaliseStats ls;
     OnDataStats od;
@@ -453,7 +460,7 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
     });
     report.localise = {ls.moved, ls.junctions, ls.quadrics, ls.unfitted, od.pulled, od.rerouted, od.unrouted,
                        seconds, fit, on_data, geometry};
-    return out;
+    return knife_edges_sharp(std::move(out));
   });
   report.timings.graph = graph_seconds;
 

@@ -310,3 +310,51 @@ TEST(JoinBorder, SharpEndsJoinTheNearestBorderVertexAndDoublesAreCleared) {
   params.far = 0.4;
   EXPECT_EQ(join_border(sharp, border, border_points, params).vertex_count(), 12u + 40u);
 }
+
+// A knife edge: two faces at 60 degrees meeting along the x axis, both on the side y > 0 (a
+// blade's rim, a thin wall's), or face A alone (a scan's border). A line of border vertices
+// along the edge: sharp on the knife edge, border where face A ends, at noise 0 and 1 s; and
+// border too where face A's noise is 1 s but the cloud's measured noise only 0.1 s (a scan's
+// range noise grows at the grazing incidence its borders are seen at).
+TEST(SharpenKnifeEdges, AKnifeEdgeIsSharpAFacesEndIsBorder) {
+  const double h = 0.1, s = 0.5 * h;  // one point per h^2 on each face: s, the mean nearest-neighbour distance, about h / 2
+  struct Case {
+    bool knife;
+    double sigma, measured;  // the points' noise, and the noise sharpen_knife_edges is told
+  };
+  for (const Case c : {Case{true, 0.0, 0.0}, Case{true, s, s}, Case{false, 0.0, 0.0}, Case{false, s, s},
+                       Case{false, s, 0.1 * s}}) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> ux(-15 * h, 15 * h), uy(0, 12 * h);
+    std::normal_distribution<double> noise(0.0, c.sigma > 0 ? c.sigma : 1.0);
+    const double a = 60.0 * kPi / 180.0;
+    const Vec3 db(0, std::cos(a), std::sin(a)), nb(0, -std::sin(a), std::cos(a));
+    WorkingPoints points;
+    for (int i = 0; i < 2 * 30 * 12; ++i) {
+      const bool face_b = c.knife && i % 2 == 1;
+      if (!c.knife && i % 2 == 1) continue;
+      const double x = ux(rng), t = uy(rng), z = c.sigma > 0 ? noise(rng) : 0.0;
+      const Vec3 p = face_b ? Vec3(x, 0, 0) + t * db + z * nb : Vec3(x, t, z);
+      points.p.push_back(p.cast<float>());
+    }
+    LineGraph lines;
+    for (int k = 0; k <= 20; ++k) lines.add_vertex(Vec3((k - 10) * h, 0, 0), 0, false, -1, CurveKind::border);
+    for (std::uint32_t k = 0; k < 20; ++k) lines.add_edge(k, k + 1);
+    const std::size_t changed = sharpen_knife_edges(lines, points, 1.1 * h, c.measured, BorderParams{});
+    std::size_t sharp = 0;
+    for (CurveKind kind : lines.kind) sharp += kind == CurveKind::sharp;
+    EXPECT_EQ(changed, sharp);
+    const std::string what = std::string(c.knife ? "knife edge" : "face's end") + ", noise " +
+                             std::to_string(c.sigma / s) + " s, told " + std::to_string(c.measured / s) + " s";
+    if (c.knife)
+      EXPECT_GE(sharp, 19u) << what;  // the ends may see only half the fold
+    else
+      EXPECT_EQ(sharp, 0u) << what;
+  }
+  // Off, and nothing to do without border vertices.
+  LineGraph none;
+  none.add_vertex(Vec3::Zero());
+  WorkingPoints one;
+  one.p.push_back(Eigen::Vector3f::Zero());
+  EXPECT_EQ(sharpen_knife_edges(none, one, 0.1, 0.0), 0u);
+}

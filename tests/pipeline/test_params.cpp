@@ -101,8 +101,8 @@ TEST(Params, EveryParameterIsInTheReportAndAReportFedBackGivesTheSameParameters)
     });
   });
   // 35 + outliers.sparse_factor, sparse_region, close.closed_only, sharp.angle_deg + 14 of
-  // localise + noise.light_below + sharp.min_met_share
-  EXPECT_EQ(compared, std::size_t{55});
+  // localise + noise.light_below + sharp.min_met_share + border.fold_share
+  EXPECT_EQ(compared, std::size_t{56});
 }
 
 TEST(Params, AnObjectOfSomeParametersKeepsTheRestAtTheirDefaults) {
