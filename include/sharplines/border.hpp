@@ -61,10 +61,10 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
 // the mean edge. A knife edge (a blade's rim, a thin wall's) whose two faces grew into one
 // large cluster has a one-sided ring, as a border has, and step 1 makes no sharp line there
 // (one cluster, no boundary): the border line is its only line, of the wrong kind. A scan's
-// border has nothing beyond its plane. Measured (docs/REAL_PARTS.md, "Knife edges"): true
-// borders fold at most 0.06 along the line (plane and opencube at 1.0 s, Pump_Nut's noisy
-// scan), the propeller's knife edges at 1.0 s a median 0.15; wedges of 30 degrees and more
-// are found clean, of 45 and more at 1.0 s (tests/pipeline/test_border.cpp).
+// border has nothing beyond its plane. Measured (docs/REAL_PARTS.md, "Knife edges, landed"):
+// true borders fold at most 0.06 along the line (plane and opencube at 1.0 s, Pump_Nut's
+// noisy scan), the propeller's knife edges at 1.0 s a median 0.15; wedges of 30 degrees and
+// more are found clean, of 45 and more at 1.0 s (tests/pipeline/test_border.cpp).
 // Each vertex from the input alone: the result does not depend on the thread count.
 //
 // Inputs:  lines   a line graph over `points` (working coordinates), kinds changed in place

@@ -350,8 +350,14 @@ TEST(SharpenKnifeEdges, AKnifeEdgeIsSharpAFacesEndIsBorder) {
       EXPECT_GE(sharp, 19u) << what;  // the ends may see only half the fold
     else
       EXPECT_EQ(sharp, 0u) << what;
+    if (c.knife) {  // off: every border vertex stays border
+      BorderParams off;
+      off.fold_share = 0.0;
+      for (CurveKind& kind : lines.kind) kind = CurveKind::border;
+      EXPECT_EQ(sharpen_knife_edges(lines, points, 1.1 * h, c.measured, off), 0u);
+    }
   }
-  // Off, and nothing to do without border vertices.
+  // Nothing to do without border vertices.
   LineGraph none;
   none.add_vertex(Vec3::Zero());
   WorkingPoints one;
