@@ -226,7 +226,10 @@ void expect_same_curves(const Curves& a, const Curves& b) {
   ASSERT_EQ(a.positions.size(), b.positions.size());
   for (std::size_t i = 0; i < a.positions.size(); ++i) EXPECT_EQ(a.positions[i], b.positions[i]);
   ASSERT_EQ(a.curves.size(), b.curves.size());
-  for (std::size_t i = 0; i < a.curves.size(); ++i) EXPECT_EQ(a.curves[i].vertices, b.curves[i].vertices);
+  for (std::size_t i = 0; i < a.curves.size(); ++i) {
+    EXPECT_EQ(a.curves[i].vertices, b.curves[i].vertices);
+    EXPECT_EQ(a.curves[i].kind, b.curves[i].kind);  // the border test and the knife edges' relabelling
+  }
 }
 
 }  // namespace
@@ -243,6 +246,7 @@ TEST(Noise, OneThreadAndTwoGiveTheSameBits) {
   EXPECT_GT(ra.duplicates, 0u);
   EXPECT_EQ(a.labels.clustering.label, b.labels.clustering.label);
   EXPECT_EQ(a.labels.border, b.labels.border);
+  EXPECT_EQ(ra.lines.knife_edge_vertices, rb.lines.knife_edge_vertices);
   expect_same_curves(a.curves, b.curves);
 }
 
