@@ -14,9 +14,12 @@ Variants (views: 3 to 6, by part, seeded positions; about 65k points):
 P / R / F1 with the border: sharp and border curves scored together against the ground truth
 restricted to what the views saw (scan.hpp: a crease seen on one side only is border, unseen
 ones are not scored; where the seen surface ends inside a face, at an occlusion shadow or a
-grazing silhouette, is border too, since 2026-12-24); sharp: the sharp curves alone. off 1 s / off 2 s: the share of the
-predicted line length farther than 1 s (2 s) from the mesh's surface, measured to a dense
-clean sample of it (1M points, about 0.25 s apart: distances are over-estimated by at most
+grazing silhouette, is border too, since 2026-12-24); sharp: the sharp curves alone ("-"
+where a scan has no sharp truth, as Pump_TopCover's: F1 is undefined there, and the
+evaluator's 1 or 0, for no sharp line found or any, swung the mean by 0.07; left out of the
+means since 2026-12-25); border F1 likewise. off 1 s / off 2 s: the share of the predicted
+line length farther than 1 s (2 s) from the mesh's surface, measured to a dense clean sample
+of it (1M points, about 0.25 s apart: distances are over-estimated by at most
 about 0.15 s). max off: the largest such distance, in s.
 """
 import json
@@ -95,11 +98,14 @@ def main(argv):
                 est = report["measure"]["noise"] / s
                 off1, off2, worst = off_surface(lines, tree, s)
                 a = scores["all"]
+                # No truth of a kind: its F1 is undefined ("-", left out of the means).
+                sharp_f1, border_f1 = (scores[w]["f1"] if scores[w]["gt_length"] > 0 else float("nan")
+                                       for w in ("sharp", "border"))
                 print(f"| {p['name']} | {variant} | {views} | {points} | {fmt(est)} | {fmt(a['precision'])} | "
-                      f"{fmt(a['recall'])} | {fmt(a['f1'])} | {fmt(scores['sharp']['f1'])} | {fmt(scores['border']['f1'])} | "
+                      f"{fmt(a['recall'])} | {fmt(a['f1'])} | {fmt(sharp_f1)} | {fmt(border_f1)} | "
                       f"{a['predicted']['endpoints']} | {fmt(off1)} | {fmt(off2)} | {fmt(worst, 1)} |", flush=True)
-                means.setdefault(variant, []).append((a["precision"], a["recall"], a["f1"], scores["sharp"]["f1"],
-                                                      scores["border"]["f1"], off1, off2, worst))
+                means.setdefault(variant, []).append((a["precision"], a["recall"], a["f1"], sharp_f1, border_f1, off1,
+                                                      off2, worst))
     print()
     print("Mean over the parts:")
     print()

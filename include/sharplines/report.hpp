@@ -98,6 +98,9 @@ struct Report {
     // Border vertices of G_smooth read as a knife edge and made sharp (sharpen_knife_edges,
     // border.hpp: params.border.fold_share).
     std::size_t knife_edge_vertices = 0;
+    // Curves cut where a border line runs on into a sharp one, at a junction the second part
+    // left with two lines (sharp_filter.hpp: cuts_with_met_sharp_side).
+    std::size_t kind_cuts = 0;
     std::vector<std::array<double, 3>> endpoint_positions;
   } lines;
 

@@ -82,13 +82,28 @@ LineGraph drop_shallow_lines(const LineGraph& lines, const ClusterGraph& all, co
 // those say yes; what it leaves dangling goes as above. Off when min_met_share or angle_deg
 // is 0, or when `meets` (or `sides`, when given) is not one per vertex.
 // Output: lines without those pieces, renumbered; kept (when given) one per vertex of `lines`,
-// 1 for those that remain, in the order of the result.
+// 1 for those that remain, in the order of the result; said (when given) one per vertex of
+// the result: 1 its faces meet, 0 they do not, -1 nothing known (all -1 when the check is off).
 // Inputs:  lines       G_smooth as the localisation left it; meets, sides its outputs for it
 //          all, points, clustering, spacing, surface   as for drop_shallow_lines (the side angles)
 LineGraph drop_unmet_lines(const LineGraph& lines, const std::vector<FacesMeet>& meets,
                            const std::vector<VertexSides>* sides, const ClusterGraph& all, const WorkingPoints& points,
                            const Clustering& clustering, double spacing, const Params& params,
                            SharpFilterStats* stats = nullptr, std::vector<std::uint8_t>* kept = nullptr,
-                           const Adjacency* surface = nullptr);
+                           const Adjacency* surface = nullptr, std::vector<std::int8_t>* said = nullptr);
+
+// Where the check dropped a piece at a junction, two lines remain there, and a border line can
+// run on into a sharp one (a chain to_curves labels by its majority). Of `candidates` (such
+// vertices of `lines`, degree 2), those where the curve may be cut into its kinds
+// (to_curves' cut_at): where the runs on the two sides (to the next vertex of degree other
+// than 2, or the next candidate kept) differ in kind (the majority of their inner vertices),
+// the sharp run, an open line once cut, must stand as one: at least min_length long (step 6's
+// min_open_length) and, where at least 3 in 10 of its inner vertices say whether their faces
+// meet (`said`, one per vertex, as drop_unmet_lines gives it), min_met_share of those yes.
+// No cut leaves a curve without an inner vertex. Where the kinds agree a candidate stays;
+// kind_changes (when given) counts the others kept: the curves to_curves will cut.
+std::vector<std::uint32_t> cuts_with_met_sharp_side(const ClusterGraph& lines, const std::vector<std::int8_t>& said,
+                                                    const std::vector<std::uint32_t>& candidates, double min_met_share,
+                                                    double min_length, std::size_t* kind_changes = nullptr);
 
 }  // namespace sharplines

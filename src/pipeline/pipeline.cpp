@@ -416,10 +416,15 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
   // faces it fitted describe the curves (curve_geometry.hpp).
   std::vector<VertexSides> sides;
   SharpFilterStats unmet_stats;
+  // Where the sharpness check's second part left a junction with two lines, and what each
+  // vertex said of its faces (sharp_filter.hpp: cuts_with_met_sharp_side), for to_curves.
+  std::vector<std::uint32_t> former_junction;
+  std::vector<std::int8_t> said;
   // A border line along a knife edge (border.hpp: its two faces one cluster, its ring
   // one-sided) is a sharp line.
+  std::size_t knife_edge_vertices = 0;
   const auto knife_edges_sharp = [&](LineGraph g) {
-    report.lines.knife_edge_vertices =
+    knife_edge_vertices =
         params.border.enabled ? sharpen_knife_edges(g, points, edge, report.measure.noise, params.border) : 0;
     return g;
   };
@@ -439,19 +444,27 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
       // A line whose faces meet nowhere along it runs over a fillet or a smooth face
       // (sharp_filter.hpp: the sharpness check's second part).
       std::vector<std::uint8_t> kept;
+      std::vector<std::size_t> degree_before(moved.vertex_count());
+      for (std::uint32_t v = 0; v < moved.vertex_count(); ++v) degree_before[v] = moved.degree(v);
       moved = drop_unmet_lines(moved, meets, &sides, all, points, step1.clustering, edge, params, &unmet_stats, &kept,
-                               &step1.adjacency);
+                               &step1.adjacency, &said);
       if (unmet_stats.dropped_pieces > 0) {
-        std::size_t k = 0;
+        std::uint32_t k = 0;
         for (std::size_t v = 0; v < kept.size(); ++v)
-          if (kept[v]) sides[k++] = sides[v];
+          if (kept[v]) {
+            // A junction it left with two lines: where a curve may be cut into its kinds.
+            if (degree_before[v] >= 3 && moved.degree(k) == 2) former_junction.push_back(k);
+            sides[k++] = sides[v];
+          }
         sides.resize(k);
       }
-      // Where no fit held, nothing is left off the data (on_data.hpp).
+      // Where no fit held, nothing is left off the data (on_data.hpp; it appends the vertices
+      // it adds, and says nothing of them).
       moved = timed(on_data, [&] {
         return keep_lines_on_data(moved, points, step1.adjacency, step1.clustering, edge, report.measure.noise, {},
                                   &od, &sides);
       });
+      said.resize(moved.vertex_count(), -1);
       const auto t = Clock::now();
       orient_sides(sides, moved, points, step1.adjacency, step1.normals, step1.clustering,
                    report.measure.filtered ? 0.0 : edge);
@@ -466,7 +479,22 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
 
   result.origin = surface.points.origin;
   result.labels = to_input_order(labels_of(surface, std::move(border), params.border.enabled), order, report);
-  result.curves = to_curves(stages.back().graph(), result.origin);
+  std::size_t kind_cuts = 0;
+  {
+    // A border line that runs on into a sharp one where the check dropped a junction's third
+    // line is two curves, each of its kind (docs/REAL_PARTS.md, "The cut at former junctions"),
+    // where the sharp one stands as a line of its own; judged on the final kinds (the knife
+    // edges relabelled).
+    const ClusterGraph& final_graph = stages.back().graph();
+    std::vector<std::uint8_t> cut_at;
+    if (!former_junction.empty()) {
+      cut_at.assign(final_graph.vertex_count(), 0);
+      for (std::uint32_t v : cuts_with_met_sharp_side(final_graph, said, former_junction, params.sharp.min_met_share,
+                                                      params.close.min_open_length * edge, &kind_cuts))
+        cut_at[v] = 1;
+    }
+    result.curves = to_curves(final_graph, result.origin, cut_at);
+  }
   if (params.localise.enabled) {
     const auto t = Clock::now();
     describe_curves(result.curves, stages.back().graph(), sides);
@@ -481,6 +509,8 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
   report.lines.dropped_not_sharp_length = sharp_stats.dropped_length;
   report.lines.dropped_unmet = unmet_stats.dropped_pieces;
   report.lines.dropped_unmet_length = unmet_stats.dropped_length;
+  report.lines.knife_edge_vertices = knife_edge_vertices;
+  report.lines.kind_cuts = kind_cuts;
   report.timings.total = seconds_since(t_total);  // the command line adds reading and writing
   return result;
 }

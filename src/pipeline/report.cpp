@@ -75,6 +75,7 @@ std::string Report::to_json(int indent) const {
                 {"dropped_unmet", lines.dropped_unmet},
                 {"dropped_unmet_length", lines.dropped_unmet_length},
                 {"knife_edge_vertices", lines.knife_edge_vertices},
+                {"kind_cuts", lines.kind_cuts},
                 {"endpoint_positions", lines.endpoint_positions}};
   ordered_json curve_list = ordered_json::array();
   for (const CurveEntry& c : curves) {

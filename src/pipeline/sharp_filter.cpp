@@ -281,7 +281,7 @@ constexpr double kMinKnown = 0.3;
 LineGraph drop_unmet_lines(const LineGraph& lines, const std::vector<FacesMeet>& meets,
                            const std::vector<VertexSides>* sides, const ClusterGraph& all, const WorkingPoints& points,
                            const Clustering& clustering, double spacing, const Params& params, SharpFilterStats* stats,
-                           std::vector<std::uint8_t>* kept, const Adjacency* surface) {
+                           std::vector<std::uint8_t>* kept, const Adjacency* surface, std::vector<std::int8_t>* said) {
   SharpFilterStats local;
   SharpFilterStats& st = stats ? *stats : local;
   st = SharpFilterStats{};
@@ -289,6 +289,7 @@ LineGraph drop_unmet_lines(const LineGraph& lines, const std::vector<FacesMeet>&
   if (!(share > 0.0) || !(threshold > 0.0) || lines.vertex_count() == 0 || meets.size() != lines.vertex_count() ||
       (sides && sides->size() != lines.vertex_count())) {
     if (kept) kept->assign(lines.vertex_count(), 1);
+    if (said) said->assign(lines.vertex_count(), -1);
     return lines;
   }
   const double cos_threshold = std::cos(threshold * std::numbers::pi / 180.0);
@@ -338,7 +339,76 @@ LineGraph drop_unmet_lines(const LineGraph& lines, const std::vector<FacesMeet>&
     ++st.checked_pieces;
     return static_cast<double>(met) < share * static_cast<double>(known);
   };
-  return drop_pieces(lines, spacing, params, drop, st, kept);
+  std::vector<std::uint8_t> kept_here;
+  std::vector<std::uint8_t>& keep = kept ? *kept : kept_here;
+  LineGraph out = drop_pieces(lines, spacing, params, drop, st, &keep);
+  if (said) {
+    said->clear();
+    for (std::uint32_t v = 0; v < lines.vertex_count(); ++v)
+      if (keep[v]) said->push_back(static_cast<std::int8_t>(evidence(v)));
+  }
+  return out;
+}
+
+std::vector<std::uint32_t> cuts_with_met_sharp_side(const ClusterGraph& lines, const std::vector<std::int8_t>& said,
+                                                    const std::vector<std::uint32_t>& candidates, double min_met_share,
+                                                    double min_length, std::size_t* kind_changes) {
+  std::vector<std::uint8_t> candidate(lines.vertex_count(), 0);
+  for (std::uint32_t v : candidates)
+    if (v < candidate.size() && lines.degree(v) == 2) candidate[v] = 1;
+  struct Run {
+    std::size_t inner = 0, border = 0, known = 0, met = 0;
+    double length = 0.0;
+  };
+  // From v through its neighbour `first` to the next end: a vertex of degree other than 2, or
+  // a candidate.
+  const auto walk = [&](std::uint32_t v, std::uint32_t first) {
+    Run r;
+    std::uint32_t prev = v, at = first;
+    r.length = (lines.position[at] - lines.position[v]).norm();
+    while (at != v && lines.degree(at) == 2 && !candidate[at]) {
+      ++r.inner;
+      r.border += lines.kind[at] == CurveKind::border;
+      const int e = at < said.size() ? said[at] : -1;
+      r.known += e >= 0;
+      r.met += e == 1;
+      const std::uint32_t next = lines.neighbours[at][0] == prev ? lines.neighbours[at][1] : lines.neighbours[at][0];
+      r.length += (lines.position[next] - lines.position[at]).norm();
+      prev = at;
+      at = next;
+    }
+    return r;
+  };
+  const auto is_border = [](const Run& r) { return 2 * r.border > r.inner; };
+  // Whether the cut at v holds, the other candidates as they stand.
+  const auto holds = [&](std::uint32_t v) {
+    const Run a = walk(v, lines.neighbours[v][0]), b = walk(v, lines.neighbours[v][1]);
+    if (a.inner == 0 || b.inner == 0) return false;  // a cut beside a junction: a curve of one edge
+    if (is_border(a) == is_border(b)) return true;    // to_curves does not cut here
+    const Run& sharp = is_border(a) ? b : a;
+    // Cut off, the sharp run is an open line: as step 6 keeps one, long enough to stand alone
+    // (the noisy opencube's corner, a rim cut diagonally from the top of a vertical edge: 8
+    // vertices, 25 s), and as drop_unmet_lines judges a piece, met where enough is said.
+    return sharp.length >= min_length &&
+           (static_cast<double>(sharp.known) < kMinKnown * static_cast<double>(sharp.inner) ||
+            static_cast<double>(sharp.met) >= min_met_share * static_cast<double>(sharp.known));
+  };
+  // A cut that goes joins the runs on its sides, which may change the kinds beside the next
+  // candidates: again until none goes.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::uint32_t v : candidates)
+      if (v < candidate.size() && candidate[v] && !holds(v)) candidate[v] = 0, changed = true;
+  }
+  std::vector<std::uint32_t> out;
+  if (kind_changes) *kind_changes = 0;
+  for (std::uint32_t v : candidates)
+    if (v < candidate.size() && candidate[v]) {
+      out.push_back(v);
+      if (kind_changes)
+        *kind_changes += is_border(walk(v, lines.neighbours[v][0])) != is_border(walk(v, lines.neighbours[v][1]));
+    }
+  return out;
 }
 
 }  // namespace sharplines

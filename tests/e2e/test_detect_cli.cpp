@@ -81,7 +81,8 @@ TEST(DetectCli, ReportHasEveryKeyStatsPrintsTheStagesAndStagesWritesTheSixGraphs
   for (const char* key : {"read", "order", "neighbours", "rings", "normals", "region_growing", "border", "graph", "write", "total"})
     EXPECT_TRUE(j["timings"].contains(key)) << key;
   for (const char* key : {"curves", "closed_loops", "endpoints", "junctions", "cycles", "length", "dropped_not_sharp",
-                          "dropped_not_sharp_length", "dropped_unmet", "dropped_unmet_length", "knife_edge_vertices"})
+                          "dropped_not_sharp_length", "dropped_unmet", "dropped_unmet_length", "knife_edge_vertices",
+                          "kind_cuts"})
     EXPECT_TRUE(j["lines"].contains(key)) << key;
   EXPECT_EQ(j["lines"]["cycles"], 5);
   for (const char* key : {"moved", "junctions", "quadrics", "unfitted", "pulled", "rerouted", "unrouted", "seconds",

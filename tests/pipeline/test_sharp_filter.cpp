@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -364,4 +365,48 @@ TEST(SharpFilter, OneFaceAroundTheLineIsJudgedByItsSplitAngle) {
   const LineGraph loop = square_loop(10);
   const Evidence e = evidence(loop.vertex_count(), 0, 90, FacesMeet::one_face);
   EXPECT_EQ(drop_without_points(loop, e).vertex_count(), loop.vertex_count());
+}
+
+// Where the check left a junction with two lines, a border line running on into a sharp one
+// is cut there only when the sharp run stands as an open line would: long enough, its faces
+// met where enough is said, and no curve of one edge left.
+TEST(SharpFilter, CutsWhereABorderLineRunsIntoAMetSharpOne) {
+  // A path of n vertices 1 apart along x, border at `border`.
+  const auto path = [](std::uint32_t n, std::initializer_list<std::uint32_t> border) {
+    LineGraph g;
+    for (std::uint32_t v = 0; v < n; ++v) {
+      const bool b = std::find(border.begin(), border.end(), v) != border.end();
+      g.add_vertex(Vec3(v, 0, 0), 0, false, -1, b ? CurveKind::border : CurveKind::sharp);
+      if (v > 0) g.add_edge(v - 1, v);
+    }
+    return g;
+  };
+  // What each vertex says: yes at `yes`, no at `no`, nothing elsewhere.
+  const auto says = [](std::size_t n, std::initializer_list<std::uint32_t> yes, std::initializer_list<std::uint32_t> no) {
+    std::vector<std::int8_t> s(n, -1);
+    for (std::uint32_t v : yes) s[v] = 1;
+    for (std::uint32_t v : no) s[v] = 0;
+    return s;
+  };
+  using Ids = std::vector<std::uint32_t>;
+  // 0 end, 1-3 border, 4 the candidate, 5-7 sharp (the run 4 long, to the end 8).
+  const LineGraph g = path(9, {1, 2, 3});
+  EXPECT_EQ(cuts_with_met_sharp_side(g, says(9, {5, 6, 7}, {}), {4}, 0.5, 4.0), Ids{4});
+  EXPECT_EQ(cuts_with_met_sharp_side(g, says(9, {}, {}), {4}, 0.5, 4.0), Ids{4});          // nothing said
+  EXPECT_EQ(cuts_with_met_sharp_side(g, says(9, {5}, {6, 7}), {4}, 0.5, 4.0), Ids{});       // 1 of 3 met
+  EXPECT_EQ(cuts_with_met_sharp_side(g, says(9, {5, 6, 7}, {}), {4}, 0.5, 4.5), Ids{});     // too short
+  EXPECT_EQ(cuts_with_met_sharp_side(g, says(9, {5, 6, 7}, {}), {1}, 0.5, 0.0), Ids{});     // beside the end
+  // One kind on both sides: kept (to_curves does not cut there), even where nothing holds.
+  EXPECT_EQ(cuts_with_met_sharp_side(path(9, {}), says(9, {}, {5, 6, 7}), {4}, 0.5, 100.0), Ids{4});
+  // Two candidates: the cut at 4 goes (the sharp 5 does not meet), which makes 1-5 a border
+  // run; the cut at 6 then changes the kind to the met sharp 7-9, and holds.
+  const LineGraph two = path(11, {1, 2, 3});
+  EXPECT_EQ(cuts_with_met_sharp_side(two, says(11, {7, 8, 9}, {5}), {4, 6}, 0.5, 2.0), Ids{6});
+  // On a loop without a junction, the runs go round to the other candidate.
+  LineGraph loop = path(10, {0, 1, 2, 3});
+  loop.add_edge(9, 0);
+  EXPECT_EQ(cuts_with_met_sharp_side(loop, says(10, {5, 6, 7, 8}, {}), {4, 9}, 0.5, 5.0), (Ids{4, 9}));
+  // The sharp run too short, the cut at 4 goes; 9 is then one run round the loop, both sides of
+  // one kind, and stays (to_curves does not cut a loop at one vertex).
+  EXPECT_EQ(cuts_with_met_sharp_side(loop, says(10, {5, 6, 7, 8}, {}), {4, 9}, 0.5, 5.5), Ids{9});
 }
