@@ -274,36 +274,79 @@ void orient_sides(std::vector<VertexSides>& sides, const ClusterGraph& lines, co
     const float limit = 0.25f * d.squaredNorm();  // sin^2 30
     return square(normals[a].dot(d)) < limit && square(normals[b].dot(d)) < limit;
   };
-  std::vector<std::uint32_t> queue;
-  std::uint32_t pieces = 0;
-  for (std::uint32_t seed = 0; seed < n; ++seed) {
-    if (piece[seed] != UINT32_MAX) continue;
-    const std::int32_t label = clustering.label[seed];
-    piece[seed] = pieces;
-    queue.assign(1, seed);
-    for (std::size_t k = 0; k < queue.size(); ++k) {
-      const std::uint32_t a = queue[k];
-      for (std::uint32_t b : adjacency[a]) {
-        if (piece[b] != UINT32_MAX || clustering.label[b] != label || !along_surface(a, b)) continue;
-        piece[b] = pieces;
-        flip[b] = flip[a] ^ static_cast<std::uint8_t>(normals[a].dot(normals[b]) < 0.0f);
-        queue.push_back(b);
-      }
-    }
-    ++pieces;
+  // A piece lies in one cluster, so the clusters are walked in parallel, each from its points
+  // in increasing index (the seeds, and every walk, are those of one walk over the whole cloud
+  // by index); a point holds its seed, the smallest index of its piece, until the pieces are
+  // numbered in seed order. 10M cube: 0.48 s on one thread before (the whole of orient_sides
+  // 1.28 s).
+  std::vector<std::uint32_t> cluster_start(clustering.count() + 1, 0), by_cluster(n);
+  for (std::uint32_t p = 0; p < n; ++p) ++cluster_start[static_cast<std::size_t>(clustering.label[p]) + 1];
+  for (std::size_t c = 0; c < clustering.count(); ++c) cluster_start[c + 1] += cluster_start[c];
+  {
+    std::vector<std::uint32_t> at(cluster_start.begin(), cluster_start.end() - 1);
+    for (std::uint32_t p = 0; p < n; ++p) by_cluster[at[static_cast<std::size_t>(clustering.label[p])]++] = p;
   }
+  detail::ParallelError walk_error;  // bad_alloc carried out of the region
+#pragma omp parallel
+  {
+    std::vector<std::uint32_t> queue;
+#pragma omp for schedule(dynamic, 1)
+    for (std::int64_t c = 0; c < static_cast<std::int64_t>(clustering.count()); ++c) walk_error.run([&] {
+      const auto label = static_cast<std::int32_t>(c);
+      for (std::uint32_t k = cluster_start[static_cast<std::size_t>(c)]; k < cluster_start[static_cast<std::size_t>(c) + 1]; ++k) {
+        const std::uint32_t seed = by_cluster[k];
+        if (piece[seed] != UINT32_MAX) continue;
+        piece[seed] = seed;
+        queue.assign(1, seed);
+        for (std::size_t q = 0; q < queue.size(); ++q) {
+          const std::uint32_t a = queue[q];
+          for (std::uint32_t b : adjacency[a]) {
+            // The label first: another cluster's piece entries are another thread's.
+            if (clustering.label[b] != label || piece[b] != UINT32_MAX || !along_surface(a, b)) continue;
+            piece[b] = seed;
+            flip[b] = flip[a] ^ static_cast<std::uint8_t>(normals[a].dot(normals[b]) < 0.0f);
+            queue.push_back(b);
+          }
+        }
+      }
+    });
+  }
+  walk_error.rethrow();
+  std::vector<std::uint32_t>().swap(by_cluster);
+  std::uint32_t pieces = 0;
+  for (std::uint32_t p = 0; p < n; ++p) piece[p] = piece[p] == p ? pieces++ : piece[piece[p]];  // a seed comes first
   const auto oriented = [&](std::uint32_t p) { return flip[p] ? Eigen::Vector3f(-normals[p]) : normals[p]; };
   // 2. Neighbouring pieces vote, by their oriented normals' dot over every edge between them,
   // alike or opposite; the crease's small clusters, whose normals turn from one face to the
   // other, carry the orientation across (as Hoppe et al.'s tree over 1 - |n . n'| does, here
   // over pieces rather than points: their edges are few).
+  // In blocks of points, in parallel (the votes are sorted by (key, value) below: the order
+  // they are found in decides nothing).
   std::vector<std::pair<std::uint64_t, float>> edge_votes;
-  for (std::uint32_t a = 0; a < n; ++a)
-    for (std::uint32_t b : adjacency[a])
-      if (a < b && piece[a] != piece[b] && along_surface(a, b)) {
-        const std::uint64_t key = (std::uint64_t{std::min(piece[a], piece[b])} << 32) | std::max(piece[a], piece[b]);
-        edge_votes.emplace_back(key, oriented(a).dot(oriented(b)));
-      }
+  {
+    constexpr std::uint32_t block = 65536;
+    std::vector<std::vector<std::pair<std::uint64_t, float>>> block_votes((n + block - 1) / block);
+    detail::ParallelError vote_error;
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::int64_t k = 0; k < static_cast<std::int64_t>(block_votes.size()); ++k) vote_error.run([&] {
+      const std::uint32_t from = static_cast<std::uint32_t>(k) * block;
+      const std::size_t to = std::min(n, std::size_t{from} + block);
+      for (std::uint32_t a = from; a < to; ++a)
+        for (std::uint32_t b : adjacency[a])
+          if (a < b && piece[a] != piece[b] && along_surface(a, b)) {
+            const std::uint64_t key = (std::uint64_t{std::min(piece[a], piece[b])} << 32) | std::max(piece[a], piece[b]);
+            block_votes[static_cast<std::size_t>(k)].emplace_back(key, oriented(a).dot(oriented(b)));
+          }
+    });
+    vote_error.rethrow();
+    std::size_t total = 0;
+    for (const auto& v : block_votes) total += v.size();
+    edge_votes.reserve(total);
+    for (auto& v : block_votes) {
+      edge_votes.insert(edge_votes.end(), v.begin(), v.end());
+      std::vector<std::pair<std::uint64_t, float>>().swap(v);
+    }
+  }
   // Two sheets facing each other along a point's normal (the two sides of a thin wall, or of a
   // slot) face opposite ways, whatever lies between them: on a closed surface the first
   // surface a ray along the normal meets, either way, is met from the side its own outward

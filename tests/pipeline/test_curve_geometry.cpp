@@ -6,6 +6,7 @@
 #include "sharplines/cluster_graph.hpp"
 #include "sharplines/curves.hpp"
 #include "sharplines/detect.hpp"
+#include "sharplines/measure.hpp"
 #include "sharplines/mesh_sample.hpp"
 #include "sharplines/synth.hpp"
 
@@ -13,6 +14,7 @@
 #include "pipeline/step1_fixture.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <algorithm>
@@ -275,6 +277,43 @@ TEST(CurveGeometry, OrientSidesFindsOutwardOnStepOnesClusters) {
   std::vector<VertexSides> one(1);
   EXPECT_THROW(orient_sides(one, LineGraph(), c.points, c.step1.adjacency, c.step1.normals, c.step1.clustering),
                std::invalid_argument);
+}
+
+// The pieces are walked cluster by cluster in parallel and the votes gathered in blocks: one
+// thread and two give every side the same group and orientation (here the noisy L-block's
+// sides of the test above).
+TEST(CurveGeometry, OrientSidesOneAndTwoThreadsAgree) {
+  const SynthShape gen = generate_shape("lblock", {.points = 20000, .noise = 0.5});
+  const test::WithStep1 c = test::with_step1(gen.cloud);
+  const ClusterGraph all = build_cluster_graph(c.points, c.step1.adjacency, c.step1.clustering);
+  std::vector<VertexSides> sides;
+  for (std::uint32_t p = 0; p < c.points.size(); p += 40) {
+    const std::int32_t cluster = c.step1.clustering.label[p];
+    if (!all.large[static_cast<std::size_t>(cluster)]) continue;
+    VertexSides vs;
+    vs.count = 1;
+    vs.side[0] = VertexSide{cluster, (p % 80 == 0 ? 1.0 : -1.0) * gen.normals[p], Vec3::UnitX(), p};
+    sides.push_back(vs);
+  }
+  LineGraph none(ClusterGraph{});
+  for (std::size_t k = 0; k < sides.size(); ++k) none.add_vertex(Vec3::Zero());
+  // Without and with the sheets' votes (along the normals, scaled by the mean edge).
+  for (const double sheet_edge : {0.0, mean_edge_length(c.points, c.step1.adjacency)}) {
+    std::vector<VertexSides> one = sides, two = sides;
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(1);
+    orient_sides(one, none, c.points, c.step1.adjacency, c.step1.normals, c.step1.clustering, sheet_edge);
+    omp_set_num_threads(2);
+    orient_sides(two, none, c.points, c.step1.adjacency, c.step1.normals, c.step1.clustering, sheet_edge);
+    omp_set_num_threads(saved);
+    std::size_t oriented = 0;
+    for (std::size_t k = 0; k < sides.size(); ++k) {
+      EXPECT_EQ(one[k].side[0].group, two[k].side[0].group) << k << " sheet edge " << sheet_edge;
+      EXPECT_EQ(one[k].side[0].along, two[k].side[0].along) << k << " sheet edge " << sheet_edge;
+      oriented += one[k].side[0].along != 0;
+    }
+    EXPECT_GT(oriented, sides.size() / 2) << "sheet edge " << sheet_edge;
+  }
 }
 
 TEST(CurveGeometry, RefusesSidesOrCurvesOfAnotherGraph) {
