@@ -14,7 +14,8 @@ that side, and the side is "outward" when n . t > 0; error: the angle between n 
 (unsigned). A vertex is scored when both its sides find such samples and they are two faces
 (t_a, t_b more than 20 deg apart). True dihedral: 180 - angle(t_a, t_b); true convexity: t_a .
 d_b < 0, d_b the direction from x to the mean of b's samples. A curve's truth: the mean
-dihedral and the majority convexity of its scored vertices.
+dihedral and the majority convexity of its scored vertices (a tie: none, and the curve's
+convexity is not scored: neither known nor right).
 """
 import os
 import struct
@@ -182,10 +183,13 @@ def main(argv):
                     n_curves += 1
                     true_dihedral = np.mean([t[0] for t in truth])
                     votes = [t[1] for t in truth]
-                    true_convexity = max(set(votes), key=votes.count)
+                    # A tie is no truth (max over a set of strings broke it by Python's hash
+                    # seed: two runs of one binary differed by up to 0.011, lever at 0.3 s).
+                    convex, concave = votes.count("convex"), votes.count("concave")
+                    true_convexity = "convex" if convex > concave else "concave" if concave > convex else None
                     if dihedral is not None and np.isfinite(dihedral):
                         dihedral_errors.append(abs(dihedral - true_dihedral))
-                    if convexity in ("convex", "concave"):
+                    if convexity in ("convex", "concave") and true_convexity is not None:
                         known += 1
                         right += convexity == true_convexity
                 row = (len(scored), np.mean(outward) if outward else float("nan"),

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "sharplines/graph.hpp"
+#include "sharplines/localise.hpp"
 #include "sharplines/params.hpp"
 #include "sharplines/types.hpp"
 
@@ -69,8 +70,34 @@ std::vector<std::uint8_t> detect_border(const WorkingPoints& points, const Adjac
 //
 // Inputs:  lines   a line graph over `points` (working coordinates), kinds changed in place
 //          edge    the mean edge (the ball's unit); noise  the measured noise (same unit)
-// Returns how many vertices became sharp.
+// Returns how many vertices became sharp; `sharpened` (when given) lists them, increasing.
 std::size_t sharpen_knife_edges(LineGraph& lines, const WorkingPoints& points, double edge, double noise,
-                                const BorderParams& params = {});
+                                const BorderParams& params = {}, std::vector<std::uint32_t>* sharpened = nullptr);
+
+// The two faces of knife-edge vertices (sharpen_knife_edges made them sharp): the localisation
+// fitted them one side, the cluster that holds both faces, so a curve through them had one
+// face and no dihedral angle. The points within `radius` of the vertex are split by the plane
+// through the line's tangent and their mean offset from the vertex (a blade's mid-plane:
+// they all lie on one side of a knife edge, its two faces either side of their bisector),
+// each half fitted by a plane: the vertex gets two sides, each with its half's plane
+// normal turned away from the other half (outward: a knife edge is convex, the part ends
+// there; the cloud's own orientation, carried round the rim by neighbouring normals, turns
+// one face of a thin blade inside out, so the caller keeps these: along = 1), its direction into the half across the line (perpendicular to the line's tangent,
+// in its plane), its most common cluster, and as its point the nearest one past 2 mean edges
+// (a rim point's normal is neither face's: orient_sides orients the side by that point's;
+// `reach`, in mean edges, is the half's nearest point's), where both halves have min_points
+// and their planes meet at min_angle_deg or more (else the vertex keeps its sides). Orientation is left to orient_sides (curve_geometry.hpp).
+// Each vertex from the input alone: the result does not depend on the thread count.
+//
+// Inputs:  lines     the line graph (positions, neighbours: the tangent)
+//          vertices  those to describe (sharpen_knife_edges' `sharpened`)
+//          points, clustering  the working points and their labels
+//          radius    the ball, in the unit of the points; edge  the mean edge (reach's unit)
+//          sides     one per vertex of `lines`, replaced at the vertices described
+// Returns how many vertices got two sides; `described` (when given) lists them, increasing.
+std::size_t describe_knife_edges(const LineGraph& lines, const std::vector<std::uint32_t>& vertices,
+                                 const WorkingPoints& points, const Clustering& clustering, double radius,
+                                 std::size_t min_points, double min_angle_deg, double edge,
+                                 std::vector<VertexSides>& sides, std::vector<std::uint32_t>* described = nullptr);
 
 }  // namespace sharplines

@@ -326,7 +326,8 @@ std::vector<std::uint8_t> detail::detect_border_masked(const WorkingPoints& poin
 }
 
 std::size_t sharpen_knife_edges(LineGraph& lines, const WorkingPoints& points, double edge, double noise,
-                                const BorderParams& params) {
+                                const BorderParams& params, std::vector<std::uint32_t>* sharpened) {
+  if (sharpened) sharpened->clear();
   const std::size_t nv = lines.vertex_count();
   if (!(params.fold_share > 0.0) || !(edge > 0.0) || points.size() == 0 ||
       std::find(lines.kind.begin(), lines.kind.end(), CurveKind::border) == lines.kind.end())
@@ -399,8 +400,111 @@ std::size_t sharpen_knife_edges(LineGraph& lines, const WorkingPoints& points, d
   }
   std::size_t changed = 0;
   for (std::size_t v = 0; v < nv; ++v)
-    if (folded[v]) lines.kind[v] = CurveKind::sharp, ++changed;
+    if (folded[v]) {
+      lines.kind[v] = CurveKind::sharp, ++changed;
+      if (sharpened) sharpened->push_back(static_cast<std::uint32_t>(v));
+    }
   return changed;
+}
+
+std::size_t describe_knife_edges(const LineGraph& lines, const std::vector<std::uint32_t>& vertices,
+                                 const WorkingPoints& points, const Clustering& clustering, double radius,
+                                 std::size_t min_points, double min_angle_deg, double edge,
+                                 std::vector<VertexSides>& sides, std::vector<std::uint32_t>* described_vertices) {
+  if (described_vertices) described_vertices->clear();
+  if (vertices.empty() || !(radius > 0.0) || !(edge > 0.0) || points.size() == 0) return 0;
+  if (sides.size() != lines.vertex_count() || clustering.label.size() != points.size())
+    throw std::invalid_argument("describe_knife_edges: sides or labels do not match");
+  const detail::PointsWithin near(points, radius);
+  const double cos_min = std::cos(min_angle_deg * std::numbers::pi / 180.0);
+  std::vector<VertexSides> found_sides(vertices.size());
+  std::vector<std::uint8_t> described(vertices.size(), 0);
+  detail::ParallelError error;
+#pragma omp parallel
+  {
+    std::vector<std::pair<std::uint32_t, float>> found;
+    std::vector<std::uint32_t> half[2];
+    std::vector<std::int32_t> labels;
+#pragma omp for schedule(dynamic, 16)
+    for (std::int64_t k = 0; k < static_cast<std::int64_t>(vertices.size()); ++k) error.run([&] {
+      const std::uint32_t v = vertices[static_cast<std::size_t>(k)];
+      if (v >= lines.vertex_count() || lines.degree(v) == 0) return;
+      const Vec3 x = lines.position[v];
+      const auto& nb = lines.neighbours[v];
+      Vec3 tangent = nb.size() >= 2 ? Vec3(lines.position[nb[1]] - lines.position[nb[0]]) : Vec3(lines.position[nb[0]] - x);
+      if (!(tangent.norm() > 0.0)) return;
+      tangent.normalize();
+      near.find(x.cast<float>(), found);
+      if (found.size() < 2 * min_points + 1) return;
+      std::sort(found.begin(), found.end());  // by index: the fits do not depend on the search's order
+      std::vector<std::uint32_t> all(found.size());
+      for (std::size_t i = 0; i < found.size(); ++i) all[i] = found[i].first;
+      const Eigen::Vector3f xf = x.cast<float>();
+      // The blade's mid-plane: through the line and towards the points (they all lie on one
+      // side of a knife edge: the mean offset, across the tangent, is the bisector of its two
+      // faces). Not the points' best-fit plane: from a wedge of about 55 degrees on, the
+      // spread along the bisector is the smallest, and that plane cuts across both faces.
+      Vec3 bisector = fit_local_plane(xf, points.p, all).centre - x;
+      bisector -= bisector.dot(tangent) * tangent;
+      if (!(bisector.norm() > 0.0)) return;
+      const Vec3 across = tangent.cross(bisector).normalized();
+      half[0].clear(), half[1].clear();
+      for (std::uint32_t i : all) half[(points.p[i].cast<double>() - x).dot(across) > 0.0].push_back(i);
+      if (half[0].size() < min_points || half[1].size() < min_points) return;
+      VertexSides out;
+      out.count = 2;
+      for (int h = 0; h < 2; ++h) {
+        const LocalPlane plane = fit_local_plane(xf, points.p, half[h]);
+        VertexSide& side = out.side[static_cast<std::size_t>(h)];
+        // Outward: away from the other half (a knife edge is convex: the part ends there).
+        const Vec3 other = Vec3(fit_local_plane(xf, points.p, half[1 - h]).centre);
+        side.normal = plane.normal.dot(other - plane.centre) > 0.0 ? Vec3(-plane.normal) : plane.normal;
+        // Into the half, across the line: its centre's offset without the parts along the
+        // tangent and the normal.
+        Vec3 in = plane.centre - x;
+        in -= in.dot(tangent) * tangent;
+        in -= in.dot(plane.normal) * plane.normal;
+        if (!(in.norm() > 0.0)) return;
+        side.inward = in.normalized();
+        // The point whose outward normal orients the side (orient_sides): the nearest past 2
+        // mean edges, on the face proper (a rim point's normal, fitted over both faces, is
+        // neither's); the face reaches the vertex as its nearest point does.
+        std::uint32_t on_face = UINT32_MAX;
+        double best = INFINITY, best_on_face = INFINITY;
+        labels.clear();
+        for (std::uint32_t i : half[h]) {
+          const double d2 = (points.p[i].cast<double>() - x).squaredNorm();
+          best = std::min(best, d2);
+          if (d2 >= 4.0 * edge * edge && d2 < best_on_face) best_on_face = d2, on_face = i;
+          labels.push_back(clustering.label[i]);
+        }
+        if (on_face == UINT32_MAX) return;
+        std::sort(labels.begin(), labels.end());
+        std::int32_t common = labels.front();
+        for (std::size_t a = 0, run = 0, most = 0; a < labels.size(); a += run) {
+          run = static_cast<std::size_t>(std::upper_bound(labels.begin() + static_cast<std::ptrdiff_t>(a), labels.end(), labels[a]) -
+                                         (labels.begin() + static_cast<std::ptrdiff_t>(a)));
+          if (run > most) most = run, common = labels[a];
+        }
+        side.cluster = common;
+        side.point = on_face;
+        side.reach = std::sqrt(best) / edge;
+      }
+      // Two faces only where their planes meet at the angle (a flat border's halves, split by
+      // their own plane, are one plane's noise).
+      if (std::abs(out.side[0].normal.dot(out.side[1].normal)) > cos_min) return;
+      found_sides[static_cast<std::size_t>(k)] = out;
+      described[static_cast<std::size_t>(k)] = 1;
+    });
+  }
+  error.rethrow();
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < vertices.size(); ++k)
+    if (described[k]) {
+      sides[vertices[k]] = found_sides[k], ++count;
+      if (described_vertices) described_vertices->push_back(vertices[k]);
+    }
+  return count;
 }
 
 }  // namespace sharplines

@@ -421,7 +421,8 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
   std::vector<std::uint32_t> former_junction;
   std::vector<std::int8_t> said;
   // A border line along a knife edge (border.hpp: its two faces one cluster, its ring
-  // one-sided) is a sharp line.
+  // one-sided) is a sharp line; with the localisation on, relabelled after keep_lines_on_data
+  // and described by two faces (describe_knife_edges) before orient_sides.
   std::size_t knife_edge_vertices = 0;
   const auto knife_edges_sharp = [&](LineGraph g) {
     knife_edge_vertices =
@@ -465,15 +466,25 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
                                   &od, &sides);
       });
       said.resize(moved.vertex_count(), -1);
+      // The knife edges, before the sides are oriented: their curves get their two faces.
+      std::vector<std::uint32_t> sharpened, knife_sides;
+      if (params.border.enabled) {
+        knife_edge_vertices = sharpen_knife_edges(moved, points, edge, report.measure.noise, params.border, &sharpened);
+        const double radius = (report.measure.filtered ? params.localise.noisy_radius : params.localise.radius) * edge;
+        describe_knife_edges(moved, sharpened, points, step1.clustering, radius, params.localise.min_points,
+                             params.localise.min_angle_deg, edge, sides, &knife_sides);
+      }
       const auto t = Clock::now();
       orient_sides(sides, moved, points, step1.adjacency, step1.normals, step1.clustering,
                    report.measure.filtered ? 0.0 : edge);
+      for (std::uint32_t v : knife_sides)  // outward already (describe_knife_edges)
+        for (std::uint8_t i = 0; i < sides[v].count; ++i) sides[v].side[i].along = 1;
       geometry += seconds_since(t);
       return moved;
     });
     report.localise = {ls.moved, ls.junctions, ls.quadrics, ls.unfitted, od.pulled, od.rerouted, od.unrouted,
                        seconds, fit, on_data, geometry};
-    return knife_edges_sharp(std::move(out));
+    return out;
   });
   report.timings.graph = graph_seconds;
 

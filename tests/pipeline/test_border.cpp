@@ -364,3 +364,61 @@ TEST(SharpenKnifeEdges, AKnifeEdgeIsSharpAFacesEndIsBorder) {
   one.p.push_back(Eigen::Vector3f::Zero());
   EXPECT_EQ(sharpen_knife_edges(none, one, 0.1, 0.0), 0u);
 }
+
+// A knife edge made sharp gets its two faces: the ball's points split by their own plane (the
+// blade's mid-plane), each half a plane, its normal outward (away from the other face), its
+// direction into the face across the line. A 60 degree wedge along the x axis: face a the
+// half-plane z = 0, y > 0 (outward -z), face b turned up by 60 degrees (outward
+// (0, -sin 60, cos 60)); at noise 0 and 1 s. A face's end (one plane) is not described.
+TEST(DescribeKnifeEdges, AWedgeGetsItsTwoFacesOutward) {
+  const double h = 0.1, s = 0.5 * h, a = 60.0 * kPi / 180.0;
+  const Vec3 db(0, std::cos(a), std::sin(a)), nb(0, -std::sin(a), std::cos(a));
+  for (const bool knife : {true, false})
+    for (const double sigma : {0.0, s}) {
+      std::mt19937 rng(3);
+      std::uniform_real_distribution<double> ux(-15 * h, 15 * h), uy(0, 12 * h);
+      std::normal_distribution<double> noise(0.0, sigma > 0 ? sigma : 1.0);
+      WorkingPoints points;
+      Clustering clustering;
+      for (int i = 0; i < 2 * 30 * 12; ++i) {
+        const bool face_b = i % 2 == 1;
+        if (!knife && face_b) continue;
+        const double x = ux(rng), t = uy(rng), z = sigma > 0 ? noise(rng) : 0.0;
+        points.p.push_back((face_b ? Vec3(x, 0, 0) + t * db + z * nb : Vec3(x, t, z)).cast<float>());
+        clustering.label.push_back(0);  // one cluster holds both faces
+      }
+      clustering.size = {static_cast<std::uint32_t>(points.size())};
+      LineGraph lines;
+      for (int k = 0; k <= 20; ++k) lines.add_vertex(Vec3((k - 10) * h, 0, 0), 0, false, -1, CurveKind::sharp);
+      for (std::uint32_t k = 0; k < 20; ++k) lines.add_edge(k, k + 1);
+      std::vector<std::uint32_t> all(21);
+      for (std::uint32_t k = 0; k < 21; ++k) all[k] = k;
+      std::vector<VertexSides> sides(21);
+      for (VertexSides& vs : sides) vs.count = 1;  // the border side the localisation fitted
+      std::vector<std::uint32_t> described;
+      const std::size_t n = describe_knife_edges(lines, all, points, clustering, 6 * h, 10, 10.0, 1.1 * h, sides, &described);
+      const std::string what = std::string(knife ? "wedge" : "face's end") + ", noise " + std::to_string(sigma / s) + " s";
+      EXPECT_EQ(n, described.size()) << what;
+      if (!knife) {
+        EXPECT_EQ(n, 0u) << what;
+        for (const VertexSides& vs : sides) EXPECT_EQ(vs.count, 1) << what;
+        continue;
+      }
+      EXPECT_GE(n, 19u) << what;  // the ends of the line see half a ball
+      const double tolerance = sigma > 0 ? 8.0 : 2.0;  // degrees
+      const auto angle = [](const Vec3& u, const Vec3& v) { return std::acos(std::clamp(u.dot(v), -1.0, 1.0)) * 180.0 / kPi; };
+      for (std::uint32_t v : described) {
+        ASSERT_EQ(sides[v].count, 2) << what;
+        // Which side is face a: the one whose normal is nearer -z.
+        const bool swapped = sides[v].side[1].normal.z() < sides[v].side[0].normal.z() && sides[v].side[1].normal.y() > -0.5;
+        const VertexSide& fa = sides[v].side[swapped ? 1 : 0];
+        const VertexSide& fb = sides[v].side[swapped ? 0 : 1];
+        EXPECT_LT(angle(fa.normal, Vec3(0, 0, -1)), tolerance) << what << " vertex " << v;
+        EXPECT_LT(angle(fb.normal, nb), tolerance) << what << " vertex " << v;
+        EXPECT_LT(angle(fa.inward, Vec3(0, 1, 0)), tolerance) << what << " vertex " << v;
+        EXPECT_LT(angle(fb.inward, db), tolerance) << what << " vertex " << v;
+        EXPECT_EQ(fa.cluster, 0);
+        EXPECT_LT(fa.reach, 2.5) << what;  // its points reach the rim (as curve_geometry.cpp relates faces)
+      }
+    }
+}
