@@ -423,7 +423,7 @@ std::size_t describe_knife_edges(const LineGraph& lines, const std::vector<std::
 #pragma omp parallel
   {
     std::vector<std::pair<std::uint32_t, float>> found;
-    std::vector<std::uint32_t> half[2];
+    std::vector<std::uint32_t> all, half[2];
     std::vector<std::int32_t> labels;
 #pragma omp for schedule(dynamic, 16)
     for (std::int64_t k = 0; k < static_cast<std::int64_t>(vertices.size()); ++k) error.run([&] {
@@ -431,13 +431,14 @@ std::size_t describe_knife_edges(const LineGraph& lines, const std::vector<std::
       if (v >= lines.vertex_count() || lines.degree(v) == 0) return;
       const Vec3 x = lines.position[v];
       const auto& nb = lines.neighbours[v];
-      Vec3 tangent = nb.size() >= 2 ? Vec3(lines.position[nb[1]] - lines.position[nb[0]]) : Vec3(lines.position[nb[0]] - x);
+      Vec3 tangent = nb.size() >= 2 ? Vec3(lines.position[nb[1]] - lines.position[nb[0]])
+                                    : Vec3(lines.position[nb[0]] - x);
       if (!(tangent.norm() > 0.0)) return;
       tangent.normalize();
       near.find(x.cast<float>(), found);
       if (found.size() < 2 * min_points + 1) return;
       std::sort(found.begin(), found.end());  // by index: the fits do not depend on the search's order
-      std::vector<std::uint32_t> all(found.size());
+      all.resize(found.size());
       for (std::size_t i = 0; i < found.size(); ++i) all[i] = found[i].first;
       const Eigen::Vector3f xf = x.cast<float>();
       // The blade's mid-plane: through the line and towards the points (they all lie on one
@@ -451,19 +452,19 @@ std::size_t describe_knife_edges(const LineGraph& lines, const std::vector<std::
       half[0].clear(), half[1].clear();
       for (std::uint32_t i : all) half[(points.p[i].cast<double>() - x).dot(across) > 0.0].push_back(i);
       if (half[0].size() < min_points || half[1].size() < min_points) return;
+      const LocalPlane plane[2] = {fit_local_plane(xf, points.p, half[0]), fit_local_plane(xf, points.p, half[1])};
       VertexSides out;
       out.count = 2;
       for (int h = 0; h < 2; ++h) {
-        const LocalPlane plane = fit_local_plane(xf, points.p, half[h]);
+        const LocalPlane& own = plane[h];
         VertexSide& side = out.side[static_cast<std::size_t>(h)];
         // Outward: away from the other half (a knife edge is convex: the part ends there).
-        const Vec3 other = Vec3(fit_local_plane(xf, points.p, half[1 - h]).centre);
-        side.normal = plane.normal.dot(other - plane.centre) > 0.0 ? Vec3(-plane.normal) : plane.normal;
+        side.normal = own.normal.dot(plane[1 - h].centre - own.centre) > 0.0 ? Vec3(-own.normal) : own.normal;
         // Into the half, across the line: its centre's offset without the parts along the
         // tangent and the normal.
-        Vec3 in = plane.centre - x;
+        Vec3 in = own.centre - x;
         in -= in.dot(tangent) * tangent;
-        in -= in.dot(plane.normal) * plane.normal;
+        in -= in.dot(own.normal) * own.normal;
         if (!(in.norm() > 0.0)) return;
         side.inward = in.normalized();
         // The point whose outward normal orients the side (orient_sides): the nearest past 2
@@ -479,19 +480,18 @@ std::size_t describe_knife_edges(const LineGraph& lines, const std::vector<std::
           labels.push_back(clustering.label[i]);
         }
         if (on_face == UINT32_MAX) return;
+        // The half's most common cluster (ties: the lower id).
         std::sort(labels.begin(), labels.end());
-        std::int32_t common = labels.front();
-        for (std::size_t a = 0, run = 0, most = 0; a < labels.size(); a += run) {
-          run = static_cast<std::size_t>(std::upper_bound(labels.begin() + static_cast<std::ptrdiff_t>(a), labels.end(), labels[a]) -
-                                         (labels.begin() + static_cast<std::ptrdiff_t>(a)));
-          if (run > most) most = run, common = labels[a];
+        std::size_t most = 0;
+        for (std::size_t from = 0, to = 0; from < labels.size(); from = to) {
+          while (to < labels.size() && labels[to] == labels[from]) ++to;
+          if (to - from > most) most = to - from, side.cluster = labels[from];
         }
-        side.cluster = common;
         side.point = on_face;
         side.reach = std::sqrt(best) / edge;
       }
-      // Two faces only where their planes meet at the angle (a flat border's halves, split by
-      // their own plane, are one plane's noise).
+      // Two faces only where their planes meet at the angle (a face's end: its halves lie either
+      // side of its own plane, one plane's noise).
       if (std::abs(out.side[0].normal.dot(out.side[1].normal)) > cos_min) return;
       found_sides[static_cast<std::size_t>(k)] = out;
       described[static_cast<std::size_t>(k)] = 1;
