@@ -424,14 +424,18 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
   // one-sided) is a sharp line; with the localisation on, relabelled after keep_lines_on_data
   // and described by two faces (describe_knife_edges) before orient_sides.
   std::size_t knife_edge_vertices = 0;
-  const auto knife_edges_sharp = [&](LineGraph g) {
-    knife_edge_vertices =
-        params.border.enabled ? sharpen_knife_edges(g, points, edge, report.measure.noise, params.border) : 0;
-    return g;
+  const auto sharpen_knives = [&](LineGraph& g, std::vector<std::uint32_t>* sharpened) {
+    knife_edge_vertices = params.border.enabled
+                              ? sharpen_knife_edges(g, points, edge, report.measure.noise, params.border, sharpened)
+                              : 0;
   };
   stage("G_smooth", [&] {
     report.localise = {};
-    if (!params.localise.enabled) return knife_edges_sharp(smoothed());
+    if (!params.localise.enabled) {
+      LineGraph g = smoothed();
+      sharpen_knives(g, nullptr);
+      return g;
+    }
     const LineGraph s = smoothed();
     LocaliseStats ls;
     OnDataStats od;
@@ -468,8 +472,8 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
       said.resize(moved.vertex_count(), -1);
       // The knife edges, before the sides are oriented: their curves get their two faces.
       std::vector<std::uint32_t> sharpened, knife_sides;
-      if (params.border.enabled) {
-        knife_edge_vertices = sharpen_knife_edges(moved, points, edge, report.measure.noise, params.border, &sharpened);
+      sharpen_knives(moved, &sharpened);
+      if (!sharpened.empty()) {
         const double radius = (report.measure.filtered ? params.localise.noisy_radius : params.localise.radius) * edge;
         describe_knife_edges(moved, sharpened, points, step1.clustering, radius, params.localise.min_points,
                              params.localise.min_angle_deg, edge, sides, &knife_sides);

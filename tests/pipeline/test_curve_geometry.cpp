@@ -230,6 +230,27 @@ TEST(CurveGeometry, HoleRimIsOrientedThroughTheFaceItShares) {
   }
 }
 
+namespace {
+
+// One side at every 40th point of a large cluster of step 1: that cluster, the point's exact
+// normal times sign(point), inward +x.
+template <class Sign>
+std::vector<VertexSides> sides_on_large_clusters(const SynthShape& gen, const test::WithStep1& c, Sign&& sign) {
+  const ClusterGraph all = build_cluster_graph(c.points, c.step1.adjacency, c.step1.clustering);
+  std::vector<VertexSides> sides;
+  for (std::uint32_t p = 0; p < c.points.size(); p += 40) {
+    const std::int32_t cluster = c.step1.clustering.label[p];
+    if (!all.large[static_cast<std::size_t>(cluster)]) continue;
+    VertexSides vs;
+    vs.count = 1;
+    vs.side[0] = VertexSide{cluster, sign(p) * gen.normals[p], Vec3::UnitX(), p};
+    sides.push_back(vs);
+  }
+  return sides;
+}
+
+}  // namespace
+
 // orient_sides on step 1's output for a cube and an L-block (whose inside edge a flux over
 // the lines alone can get wrong): a side at every 40th point of a large cluster, its normal
 // the exact one turned over at random, must come back with `along` saying which way is out;
@@ -238,20 +259,13 @@ TEST(CurveGeometry, OrientSidesFindsOutwardOnStepOnesClusters) {
   for (const char* shape : {"cube", "lblock"}) {
     const SynthShape gen = generate_shape(shape, {.points = 20000});
     const test::WithStep1 c = test::with_step1(gen.cloud);
-    ClusterGraph all = build_cluster_graph(c.points, c.step1.adjacency, c.step1.clustering);
     std::mt19937 rng(3);
     std::uniform_int_distribution<int> coin(0, 1);
-    std::vector<VertexSides> sides;
     std::vector<int> turned;
-    for (std::uint32_t p = 0; p < c.points.size(); p += 40) {
-      const std::int32_t cluster = c.step1.clustering.label[p];
-      if (!all.large[static_cast<std::size_t>(cluster)]) continue;
-      VertexSides vs;
-      vs.count = 1;
+    std::vector<VertexSides> sides = sides_on_large_clusters(gen, c, [&](std::uint32_t) {
       turned.push_back(coin(rng) ? 1 : -1);
-      vs.side[0] = VertexSide{cluster, turned.back() * gen.normals[p], Vec3::UnitX(), p};
-      sides.push_back(vs);
-    }
+      return static_cast<double>(turned.back());
+    });
     ASSERT_GT(sides.size(), 300u) << shape;
     LineGraph none(ClusterGraph{});  // sides without lines: one vertex each, no edge
     for (std::size_t k = 0; k < sides.size(); ++k) none.add_vertex(Vec3::Zero());
@@ -285,16 +299,8 @@ TEST(CurveGeometry, OrientSidesFindsOutwardOnStepOnesClusters) {
 TEST(CurveGeometry, OrientSidesOneAndTwoThreadsAgree) {
   const SynthShape gen = generate_shape("lblock", {.points = 20000, .noise = 0.5});
   const test::WithStep1 c = test::with_step1(gen.cloud);
-  const ClusterGraph all = build_cluster_graph(c.points, c.step1.adjacency, c.step1.clustering);
-  std::vector<VertexSides> sides;
-  for (std::uint32_t p = 0; p < c.points.size(); p += 40) {
-    const std::int32_t cluster = c.step1.clustering.label[p];
-    if (!all.large[static_cast<std::size_t>(cluster)]) continue;
-    VertexSides vs;
-    vs.count = 1;
-    vs.side[0] = VertexSide{cluster, (p % 80 == 0 ? 1.0 : -1.0) * gen.normals[p], Vec3::UnitX(), p};
-    sides.push_back(vs);
-  }
+  const std::vector<VertexSides> sides =
+      sides_on_large_clusters(gen, c, [](std::uint32_t p) { return p % 80 == 0 ? 1.0 : -1.0; });
   LineGraph none(ClusterGraph{});
   for (std::size_t k = 0; k < sides.size(); ++k) none.add_vertex(Vec3::Zero());
   // Without and with the sheets' votes (along the normals, scaled by the mean edge).
