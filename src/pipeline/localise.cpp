@@ -21,7 +21,7 @@ namespace {
 // over the frame (e1, e2, n) at c; a plane has a3 = a4 = a5 = 0. f(x) = n.(x-c) - h: zero
 // on the surface, about the signed distance near it.
 struct Face {
-  Vec3 c, e1, e2, n;
+  Vec3 c = Vec3::Zero(), e1 = Vec3::Zero(), e2 = Vec3::Zero(), n = Vec3::Zero();
   std::array<double, 6> a{};
   bool quadric = false;
   double sigma = 0.0;  // robust spread of the points about the fit
@@ -176,9 +176,10 @@ double nearest(const std::vector<Vec3>& pts, const Vec3& x) {
 // and the direction along each face away from the line, towards its points' centre (across
 // the crease's tangent when there are two faces).
 VertexSides describe_sides(const std::vector<Face>& faces, const std::vector<std::vector<Vec3>>& side_points,
-                           const std::vector<std::int32_t>& face_cluster, const std::array<std::size_t, 4>& used,
-                           std::size_t count, const Vec3& x, bool crease,
-                           const std::vector<std::pair<std::uint32_t, float>>& found, const Clustering& clustering) {
+                           const std::vector<std::int32_t>& face_cluster, const std::vector<std::uint32_t>& face_sheet,
+                           const std::array<std::size_t, 4>& used, std::size_t count, const Vec3& x, bool crease,
+                           const std::vector<std::pair<std::uint32_t, float>>& found,
+                           const std::vector<std::uint32_t>& sheet_of, const Clustering& clustering) {
   VertexSides out;
   out.count = static_cast<std::uint8_t>(count);
   for (std::size_t i = 0; i < count; ++i) {
@@ -186,9 +187,15 @@ VertexSides describe_sides(const std::vector<Face>& faces, const std::vector<std
     const std::size_t k = used[i];
     side.cluster = face_cluster[k];
     side.normal = faces[k].gradient(x).normalized();
-    float nearest = INFINITY;  // the cluster's point nearest the vertex (ties: the lower index)
-    for (const auto& [p, d2] : found)
-      if (clustering.label[p] == side.cluster && d2 < nearest) nearest = d2, side.point = p;
+    // The cluster's point nearest the vertex (ties: the lower index), on the face's sheet
+    // where the cluster was split (the other sheet's would orient the face by the wrong side).
+    const std::uint32_t sheet = face_sheet[k];
+    float nearest = INFINITY;
+    for (std::size_t h = 0; h < found.size(); ++h) {
+      const auto& [p, d2] = found[h];
+      if (clustering.label[p] == side.cluster && (!sheet || sheet_of[h] == sheet) && d2 < nearest)
+        nearest = d2, side.point = p;
+    }
   }
   const Vec3 tangent = crease && count == 2 ? Vec3(out.side[0].normal.cross(out.side[1].normal).normalized()) : Vec3::Zero();
   for (std::size_t i = 0; i < count; ++i) {
@@ -204,12 +211,146 @@ VertexSides describe_sides(const std::vector<Face>& faces, const std::vector<std
   return out;
 }
 
+// One candidate face: a large cluster's points within the ball, or one sheet of them, and its
+// fit when split_into_sheets made it (fitted; `fit` when fit_ok, else the fit failed).
+struct Piece {
+  std::size_t points = 0;
+  std::uint32_t sheet = 0;  // 0: all the cluster's points in the ball; else sheet_of's mark
+  std::uint32_t cluster = 0;
+  bool fitted = false, fit_ok = false;
+  Face fit;
+
+  void set_fit(const std::optional<Face>& f) {
+    fitted = true;
+    fit_ok = f.has_value();
+    if (f) fit = *f;
+  }
+  std::optional<Face> cached_fit() const { return fit_ok ? std::optional<Face>(fit) : std::nullopt; }
+};
+
+Piece piece_of(std::size_t points, std::uint32_t sheet, std::uint32_t cluster) {
+  Piece p;
+  p.points = points, p.sheet = sheet, p.cluster = cluster;
+  return p;
+}
+
+// A cluster whose fit spreads more than kSplitSpread times the widest of its sheets' fits is
+// split (localise_lines): a thin wall's two sheets fitted together spread by about half its
+// thickness, each alone by the noise. Only clusters spread more than kSplitFloor mean edges
+// are looked at (a wall thinner than about 0.5 mean edges is a knife edge; on the clean 1M
+// cube, looking at every cluster cost 0.07 s, 40% of the localisation).
+constexpr double kSplitSpread = 2.0;
+constexpr double kSplitFloor = 0.25;
+// The clusters looked at: the most populated (localise_lines fits 8 faces at most).
+constexpr std::size_t kSplitClusters = 8;
+
+struct SheetScratch {
+  std::vector<std::uint32_t> sheet_of;  // per ball point (found's order): its sheet, 0 none
+  std::vector<std::uint32_t> queue;
+  std::vector<Vec3> pts, kept;
+};
+
+// Splits each of the first kSplitClusters pieces of `pieces` (one per cluster, most populated
+// first) into the sheets of its points in the ball, reachable from each other over step 1's
+// adjacency by edges up to max_edge, when its fit spreads more than kSplitFloor x spacing and
+// more than kSplitSpread times the widest of its sheets' fits; sheets below min_points join
+// the largest. found: the ball, sorted by index; pv: its centre. The pieces come out most
+// populated first (stable), each looked at with its fit.
+void split_into_sheets(const std::vector<std::pair<std::uint32_t, float>>& found, const Vec3& pv,
+                       const WorkingPoints& points, const Clustering& clustering, const Adjacency& adjacency,
+                       double spacing, const LocaliseParams& params, std::vector<Piece>& pieces,
+                       SheetScratch& s) {
+  const std::size_t min_points = static_cast<std::size_t>(std::max(params.min_points, 6));
+  const double max_edge = detail::kSheetMaxEdge * spacing;
+  const float max2 = static_cast<float>(max_edge * max_edge);
+  const auto slot = [&](std::uint32_t j) -> std::size_t {  // j's place in found, or found.size()
+    const auto by_index = [](const std::pair<std::uint32_t, float>& a, std::uint32_t b) { return a.first < b; };
+    const auto it = std::lower_bound(found.begin(), found.end(), j, by_index);
+    return it != found.end() && it->first == j ? static_cast<std::size_t>(it - found.begin()) : found.size();
+  };
+  const auto fit_of = [&](auto&& take) {  // the fit of the ball's points `take` accepts, as the caller fits
+    s.pts.clear();
+    for (std::size_t h = 0; h < found.size(); ++h)
+      if (take(h)) s.pts.push_back(points.p[found[h].first].cast<double>() - pv);
+    return fit_face(s.pts, params, s.kept);
+  };
+  s.sheet_of.assign(found.size(), 0);
+  std::uint32_t next = 0;
+  std::vector<Piece> out;
+  for (std::size_t w = 0; w < pieces.size(); ++w) {
+    Piece whole = pieces[w];
+    if (w >= kSplitClusters) {
+      out.push_back(whole);
+      continue;
+    }
+    const auto c = static_cast<std::int32_t>(whole.cluster);
+    whole.set_fit(fit_of([&](std::size_t h) { return clustering.label[found[h].first] == c; }));
+    if (whole.fit_ok && whole.fit.sigma <= kSplitFloor * spacing) {
+      out.push_back(whole);
+      continue;
+    }
+    const std::size_t first = out.size();
+    std::uint32_t small = 0;  // the sheet that takes the pieces below min_points (0: none yet)
+    std::size_t small_points = 0;
+    for (std::size_t h0 = 0; h0 < found.size(); ++h0) {
+      if (s.sheet_of[h0] || clustering.label[found[h0].first] != c) continue;
+      const std::uint32_t mark = ++next;
+      s.queue.assign({static_cast<std::uint32_t>(h0)});
+      s.sheet_of[h0] = mark;
+      for (std::size_t head = 0; head < s.queue.size(); ++head) {
+        const std::uint32_t i = found[s.queue[head]].first;
+        for (std::uint32_t j : adjacency[i]) {
+          if (clustering.label[j] != c || (points.p[j] - points.p[i]).squaredNorm() > max2) continue;
+          const std::size_t hj = slot(j);
+          if (hj == found.size() || s.sheet_of[hj]) continue;
+          s.sheet_of[hj] = mark;
+          s.queue.push_back(static_cast<std::uint32_t>(hj));
+        }
+      }
+      if (s.queue.size() >= min_points) {
+        out.push_back(piece_of(s.queue.size(), mark, whole.cluster));
+      } else {
+        if (!small) small = mark;
+        for (std::uint32_t h : s.queue) s.sheet_of[h] = small;
+        small_points += s.queue.size();
+      }
+    }
+    // The small pieces join the largest sheet (or are one, all the cluster has here).
+    std::size_t largest = first;
+    for (std::size_t k = first; k < out.size(); ++k)
+      if (out[k].points > out[largest].points) largest = k;
+    if (small_points > 0) {
+      if (largest == out.size()) {
+        out.push_back(piece_of(small_points, small, whole.cluster));
+      } else {
+        out[largest].points += small_points;
+        for (std::uint32_t& m : s.sheet_of)
+          if (m == small) m = out[largest].sheet;
+      }
+    }
+    bool split = out.size() - first >= 2;
+    double widest = 0.0;
+    for (std::size_t k = first; k < out.size() && split; ++k) {
+      const std::uint32_t mark = out[k].sheet;
+      out[k].set_fit(fit_of([&](std::size_t h) { return s.sheet_of[h] == mark; }));
+      if (out[k].fit_ok) widest = std::max(widest, out[k].fit.sigma);
+      else split = false;  // a sheet that cannot be fitted alone: the cluster stays whole
+    }
+    if (!split || (whole.fit_ok && whole.fit.sigma <= kSplitSpread * widest)) {
+      out.resize(first);
+      out.push_back(whole);
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Piece& a, const Piece& b) { return a.points > b.points; });
+  pieces.swap(out);
+}
+
 }  // namespace
 
 LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
                          const Clustering& clustering, double spacing, const LocaliseParams& params,
                          bool noisy, LocaliseStats* stats, std::vector<VertexSides>* sides,
-                         std::vector<FacesMeet>* meets) {
+                         std::vector<FacesMeet>* meets, const Adjacency* adjacency) {
   if (clustering.label.size() != points.size() || all.vertex_count() != clustering.count())
     throw std::invalid_argument("localise_lines: G_all, points and clustering do not match");
   LocaliseStats local;
@@ -234,6 +375,7 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
 
   // Points within the radius (points_within.hpp). Members are sorted by index before use.
   const detail::PointsWithin near(points, radius);
+  const bool use_sheets = adjacency && adjacency->size() == points.size();
 
   enum Outcome : std::uint8_t { kept = 0, moved = 1, moved_junction = 2 };
   std::vector<Vec3> target(nv);
@@ -249,7 +391,10 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
     std::vector<Vec3> kept_points;
     std::vector<Face> faces;
     std::vector<std::int32_t> face_cluster;  // per face: its most populated cluster
+    std::vector<std::uint32_t> face_sheet;   // ... and that cluster's sheet (Piece::sheet)
     std::vector<float> distances2;
+    std::vector<Piece> pieces;
+    SheetScratch sheets;
 #pragma omp for schedule(dynamic, 64)
     for (std::int64_t vi = 0; vi < static_cast<std::int64_t>(nv); ++vi) {
       error.run([&] {
@@ -273,6 +418,18 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
           i = j;
         }
         std::stable_sort(counts.begin(), counts.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+        // A cluster's points in the ball by sheet: one cluster can hold both sides of a thin
+        // wall (grown round its end), and one fit through both sheets is their mid-plane, a
+        // face no crease lies on, which every other face then joins (shape at 1.0 s: 78% of
+        // the vertices 2-6 s off its creases saw one face). Each piece reachable over step 1's
+        // edges within the ball (kSheetMaxEdge mean edges) is a candidate face, the pieces
+        // below min_points joining the largest; split only where the cluster's own fit spreads
+        // more than kSplitSpread times its pieces' (two pieces of one curved face fit as well
+        // together as apart: splitting them made faces that met along no crease).
+        pieces.clear();
+        for (const auto& [count, c] : counts) pieces.push_back(piece_of(count, 0, static_cast<std::uint32_t>(c)));
+        if (use_sheets)
+          split_into_sheets(found, pv, points, clustering, *adjacency, spacing, params, pieces, sheets);
         const bool border = g.kind[v] == CurveKind::border;
         const bool junction = !border && g.degree(v) >= 3;
         // Faces: the large clusters in the ball, most populated first, a cluster joining
@@ -281,13 +438,16 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
         side_points.clear();
         faces.clear();
         face_cluster.clear();
+        face_sheet.clear();
         std::vector<Vec3> pts;
-        for (std::size_t k = 0; k < counts.size() && k < 8; ++k) {
+        for (std::size_t k = 0; k < pieces.size() && k < 8; ++k) {
           pts.clear();
-          for (const auto& hit : found)
-            if (clustering.label[hit.first] == static_cast<std::int32_t>(counts[k].second))
-              pts.push_back(points.p[hit.first].cast<double>() - pv);  // relative to v: precision
-          const std::optional<Face> f = fit_face(pts, params, kept_points);
+          const Piece& piece = pieces[k];
+          for (std::size_t h = 0; h < found.size(); ++h)
+            if (piece.sheet ? sheets.sheet_of[h] == piece.sheet
+                            : clustering.label[found[h].first] == static_cast<std::int32_t>(piece.cluster))
+              pts.push_back(points.p[found[h].first].cast<double>() - pv);  // relative to v: precision
+          const std::optional<Face> f = piece.fitted ? piece.cached_fit() : fit_face(pts, params, kept_points);
           if (!f) continue;
           bool joined = false;
           for (std::size_t j = 0; j < faces.size() && !joined; ++j) {
@@ -300,7 +460,8 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
           }
           if (!joined) {
             side_points.push_back(pts), faces.push_back(*f);
-            face_cluster.push_back(static_cast<std::int32_t>(counts[k].second));
+            face_cluster.push_back(static_cast<std::int32_t>(piece.cluster));
+            face_sheet.push_back(piece.sheet);
           }
         }
         {
@@ -322,11 +483,15 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
           std::vector<std::vector<Vec3>> sp;
           std::vector<Face> fs;
           std::vector<std::int32_t> fc;
-          for (std::size_t k : by_size)
+          std::vector<std::uint32_t> fh;
+          for (std::size_t k : by_size) {
             sp.push_back(std::move(side_points[k])), fs.push_back(faces[k]), fc.push_back(face_cluster[k]);
+            fh.push_back(face_sheet[k]);
+          }
           side_points.swap(sp);
           faces.swap(fs);
           face_cluster.swap(fc);
+          face_sheet.swap(fh);
         }
         if (faces.size() < (border ? 1u : junction ? 3u : 2u)) {
           if (faces.size() == 1 && !border) meet_at[v] = FacesMeet::one_face;
@@ -439,7 +604,8 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
         if (off > max_off) return;  // on the data, not at the corner of two faces off the part
         if (sides) {
           VertexSides& vs = (*sides)[v];
-          vs = describe_sides(faces, side_points, face_cluster, used, used_count, *best, !border && !junction, found,
+          vs = describe_sides(faces, side_points, face_cluster, face_sheet, used, used_count, *best, !border && !junction,
+                              found, sheets.sheet_of,
                               clustering);
           for (std::size_t i = 0; i < vs.count; ++i)  // from the vertex as moved (curve_geometry.cpp: max_reach)
             if (vs.side[i].point < points.size())

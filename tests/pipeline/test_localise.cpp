@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <ranges>
 #include <utility>
 
 using namespace sharplines;
@@ -383,6 +384,78 @@ TEST(LocaliseLines, ANoisyCloudsTrueCreaseIsPlacedFirmly) {
       EXPECT_EQ(left.vertex_count(), s.line.vertex_count()) << angle << " " << seed;
     }
   EXPECT_LT(all_loose, all_vertices / 4);  // measured 38 of 210
+}
+
+// The adjacency of `points` by distance (brute force: test scenes are small): every pair
+// closer than `reach`, as step 1's Delaunay edges join neighbours along the surface.
+Adjacency adjacency_within(const WorkingPoints& points, double reach) {
+  Adjacency a;
+  const float r2 = static_cast<float>(reach * reach);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    for (std::size_t j = 0; j < points.size(); ++j)
+      if (j != i && (points.p[i] - points.p[j]).squaredNorm() < r2) a.indices.push_back(static_cast<std::uint32_t>(j));
+    a.offsets.push_back(static_cast<std::uint32_t>(a.indices.size()));
+  }
+  return a;
+}
+
+// A thin wall 5 h thick: sheets x = 0 and x = 5h (y in [-12h, 32h], z in [-12h, 0]) that are
+// one cluster, as a wall's two sides are when its faces grew round its end, and its top z = 0
+// another; points within 1.5 h of the two top edges small, noise 0.1 h. The line along the
+// edge x = z = 0, off it by 0.3-0.6 h. The noisy radius (10 h) holds both sheets: one fit
+// through them is their mid-plane, which the top then joins (one face, nothing moves); each
+// sheet fitted apart meets the top at the edge. Measured: every vertex within 0.22 h of the
+// edge (half of them within 0.05 h: the top's narrow strip tilts its fit), from 0.3-0.6 h,
+// its sides the sheet x = 0 and the top; without the adjacency (no split) none moves.
+TEST(LocaliseLines, AThinWallsTwoSheetsOfOneClusterAreTwoFaces) {
+  const double h = 0.1, w = 5 * h;
+  Scene s = start(2);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> uy(-12 * h, 32 * h), uz(-12 * h, 0), ux(0, w);
+  std::normal_distribution<double> noise(0.0, 0.1 * h);
+  for (int i = 0; i < 44 * 12; ++i)
+    for (const double x : {0.0, w}) {
+      const double z = uz(rng);
+      s.add(Vec3(x + noise(rng), uy(rng), z), 0, z > -1.5 * h);
+    }
+  for (int i = 0; i < 44 * 5; ++i) {
+    const double x = ux(rng);
+    s.add(Vec3(x, uy(rng), noise(rng)), 1, x < 1.5 * h || x > w - 1.5 * h);
+  }
+  s.finish();
+  std::uniform_real_distribution<double> u01(0, 1);
+  for (int k = 0; k <= 20; ++k) {
+    const double a = pi + pi / 2 * u01(rng), r = h * (0.3 + 0.3 * u01(rng));  // beside the edge, in the wall
+    const std::uint32_t v = s.vertex(Vec3(-r * std::cos(a), k * h, r * std::sin(a)));
+    if (k > 0) s.line.add_edge(v - 1, v);
+  }
+  const Adjacency adjacency = adjacency_within(s.points, 1.5 * h);
+  const auto edge_distance = [](const Vec3& p) { return std::hypot(p.x(), p.z()); };
+  LocaliseStats st;
+  std::vector<VertexSides> sides;
+  std::vector<FacesMeet> meets;
+  const LineGraph out = localise_lines(s.line, s.all, s.points, s.clustering, h, LocaliseParams{}, true, &st, &sides,
+                                       &meets, &adjacency);
+  EXPECT_EQ(st.moved, 21u);
+  for (std::uint32_t v = 0; v < out.vertex_count(); ++v) {
+    EXPECT_GT(edge_distance(s.line.position[v]), 0.29 * h) << v;
+    EXPECT_LT(edge_distance(out.position[v]), 0.25 * h) << v;
+    ASSERT_EQ(sides[v].count, 2u) << v;
+    for (const VertexSide& side : sides[v].side | std::views::take(2)) {
+      if (side.cluster == 0) {  // the sheet x = 0, and its nearest point on it, not on the other
+        EXPECT_GT(std::abs(side.normal.x()), 0.99) << v;
+        EXPECT_LT(std::abs(s.points.p[side.point].x()), 0.5 * h) << v;
+      } else {
+        EXPECT_EQ(side.cluster, 1) << v;
+        EXPECT_GT(std::abs(side.normal.z()), 0.99) << v;
+      }
+    }
+  }
+  LocaliseStats whole;
+  std::vector<FacesMeet> whole_meets;
+  localise_lines(s.line, s.all, s.points, s.clustering, h, LocaliseParams{}, true, &whole, nullptr, &whole_meets);
+  EXPECT_EQ(whole.moved, 0u);
+  for (FacesMeet m : whole_meets) EXPECT_EQ(m, FacesMeet::one_face);
 }
 
 TEST(LocaliseLines, OneAndTwoThreadsGiveTheSameBits) {
