@@ -263,11 +263,6 @@ void split_into_sheets(const std::vector<std::pair<std::uint32_t, float>>& found
   const std::size_t min_points = static_cast<std::size_t>(std::max(params.min_points, 6));
   const double max_edge = detail::kSheetMaxEdge * spacing;
   const float max2 = static_cast<float>(max_edge * max_edge);
-  const auto slot = [&](std::uint32_t j) -> std::size_t {  // j's place in found, or found.size()
-    const auto by_index = [](const std::pair<std::uint32_t, float>& a, std::uint32_t b) { return a.first < b; };
-    const auto it = std::lower_bound(found.begin(), found.end(), j, by_index);
-    return it != found.end() && it->first == j ? static_cast<std::size_t>(it - found.begin()) : found.size();
-  };
   const auto fit_of = [&](auto&& take) {  // the fit of the ball's points `take` accepts, as the caller fits
     s.pts.clear();
     for (std::size_t h = 0; h < found.size(); ++h)
@@ -301,7 +296,7 @@ void split_into_sheets(const std::vector<std::pair<std::uint32_t, float>>& found
         const std::uint32_t i = found[s.queue[head]].first;
         for (std::uint32_t j : adjacency[i]) {
           if (clustering.label[j] != c || (points.p[j] - points.p[i]).squaredNorm() > max2) continue;
-          const std::size_t hj = slot(j);
+          const std::size_t hj = detail::place_in(found, j);
           if (hj == found.size() || s.sheet_of[hj]) continue;
           s.sheet_of[hj] = mark;
           s.queue.push_back(static_cast<std::uint32_t>(hj));

@@ -54,11 +54,6 @@ void keep_one_sheet(std::vector<std::pair<std::uint32_t, float>>& found, const W
   std::vector<float>& distances2 = scratch.distances2;
   std::sort(found.begin(), found.end());
   if (found.size() < 2 || !(spacing > 0.0) || adjacency.size() != points.size()) return;
-  const auto slot = [&](std::uint32_t j) -> std::size_t {  // j's place in found, or found.size()
-    const auto by_index = [](const std::pair<std::uint32_t, float>& a, std::uint32_t b) { return a.first < b; };
-    const auto it = std::lower_bound(found.begin(), found.end(), j, by_index);
-    return it != found.end() && it->first == j ? static_cast<std::size_t>(it - found.begin()) : found.size();
-  };
   std::size_t start = 0;
   for (std::size_t k = 1; k < found.size(); ++k)
     if (found[k].second < found[start].second) start = k;  // ties: the lower index (found is sorted)
@@ -73,7 +68,7 @@ void keep_one_sheet(std::vector<std::pair<std::uint32_t, float>>& found, const W
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const std::uint32_t i = found[queue[head]].first;
     for (std::uint32_t j : adjacency[i]) {
-      const std::size_t s = slot(j);
+      const std::size_t s = place_in(found, j);
       if (s == found.size() || reached[s] || (points.p[j] - points.p[i]).squaredNorm() > max2) continue;
       reached[s] = 1;
       queue.push_back(static_cast<std::uint32_t>(s));

@@ -41,6 +41,14 @@ class PointsWithin {
   std::unique_ptr<Tree> tree_;
 };
 
+// The place of point j in `found` (a ball sorted by index: PointsWithin::find, then sorted),
+// or found.size() when j is not in it.
+inline std::size_t place_in(const std::vector<std::pair<std::uint32_t, float>>& found, std::uint32_t j) {
+  const auto by_index = [](const std::pair<std::uint32_t, float>& a, std::uint32_t b) { return a.first < b; };
+  const auto it = std::lower_bound(found.begin(), found.end(), j, by_index);
+  return it != found.end() && it->first == j ? static_cast<std::size_t>(it - found.begin()) : found.size();
+}
+
 // The local mean edge from the squared distances `d2` of the points found around a place:
 // for points spread evenly over a surface the k-th nearest lies about sqrt(k / pi) over the
 // root of the density away, and the mean Delaunay edge is about 1.1 over it; so 1.1
