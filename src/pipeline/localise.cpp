@@ -340,6 +340,97 @@ void split_into_sheets(const std::vector<std::pair<std::uint32_t, float>>& found
   pieces.swap(out);
 }
 
+// Where a pair of faces around a vertex meets: its distance from the vertex, the pair, the place.
+struct Meeting {
+  double norm = 0.0;
+  std::size_t a = 0, b = 0;
+  Vec3 x = Vec3::Zero();
+};
+
+// The places a line vertex could take that choose_along_lines weighs (the nearest first), and
+// the weight of the step between consecutive places against each vertex's move. Measured
+// (corpus, 15 parts, mean F1 at T = 2 s at 0.3 / 1.0 s, uniform; against the nearest alone
+// 0.7773 / 0.6477): weight 0.5 0.7767 / 0.6484, 1 0.7766 / 0.6498, 2 0.7772 / 0.6499, 4 0.7773 /
+// 0.6488 (docs/REAL_PARTS.md, "Along the line").
+constexpr std::size_t kAlternatives = 4;
+constexpr double kStepWeight = 2.0;
+
+// One place per vertex along each run of placed vertices of degree 2 (every vertex of the run
+// with at least one alternative, none a border vertex): the run's places that minimise the
+// sum of each vertex's move plus kStepWeight x the distance between consecutive places (Viterbi over the
+// run; ties: the nearer alternative). Two creases a few spacings apart (a narrow face, a thin
+// wall's rim) both meet near a line between them; the nearest for each vertex alone zigzags
+// between them. Writes `choice` (index into the alternatives); returns the vertices whose
+// choice is not the nearest, in increasing order.
+std::vector<std::uint32_t> choose_along_lines(const LineGraph& g,
+                                              const std::vector<std::array<Vec3, kAlternatives>>& at,
+                                              const std::vector<std::uint8_t>& count, std::vector<std::uint8_t>& choice) {
+  const std::uint32_t nv = static_cast<std::uint32_t>(g.vertex_count());
+  const auto in_run = [&](std::uint32_t v) {
+    return g.degree(v) == 2 && count[v] > 0 && g.kind[v] != CurveKind::border;
+  };
+  std::vector<std::uint8_t> seen(nv, 0);
+  std::vector<std::uint32_t> run, changed;
+  std::vector<std::array<double, kAlternatives>> cost;
+  std::vector<std::array<std::uint8_t, kAlternatives>> from;
+  for (std::uint32_t start = 0; start < nv; ++start) {
+    if (seen[start] || !in_run(start)) continue;
+    // Back from start to the run's end (or round a loop to start), then forward from there.
+    std::uint32_t end = start, previous = UINT32_MAX;
+    for (;;) {
+      const auto& nb = g.neighbours[end];
+      const std::uint32_t next = nb[0] != previous ? nb[0] : nb[1];
+      if (!in_run(next) || next == start) break;
+      previous = end, end = next;
+    }
+    run.assign({end});
+    seen[end] = 1;
+    for (std::uint32_t here = end;;) {
+      std::uint32_t next = UINT32_MAX;
+      for (std::uint32_t w : g.neighbours[here])
+        if (in_run(w) && !seen[w]) {
+          next = w;
+          break;
+        }
+      if (next == UINT32_MAX) break;
+      seen[next] = 1;
+      run.push_back(next);
+      here = next;
+    }
+    if (run.size() < 2) continue;
+    cost.assign(run.size(), {});
+    from.assign(run.size(), {});
+    for (std::size_t i = 0; i < run.size(); ++i) {
+      const std::uint32_t v = run[i];
+      for (std::size_t k = 0; k < count[v]; ++k) {
+        const double move = (at[v][k] - g.position[v]).norm();
+        if (i == 0) {
+          cost[i][k] = move;
+          continue;
+        }
+        const std::uint32_t u = run[i - 1];
+        double best = INFINITY;
+        for (std::size_t m = 0; m < count[u]; ++m) {
+          const double c = cost[i - 1][m] + kStepWeight * (at[v][k] - at[u][m]).norm();
+          if (c < best) best = c, from[i][k] = static_cast<std::uint8_t>(m);
+        }
+        cost[i][k] = best + move;
+      }
+    }
+    std::size_t k = 0;
+    const std::uint32_t last = run.back();
+    for (std::size_t m = 1; m < count[last]; ++m)
+      if (cost.back()[m] < cost.back()[k]) k = m;
+    for (std::size_t i = run.size(); i-- > 0;) {
+      choice[run[i]] = static_cast<std::uint8_t>(k);
+      if (k != 0) changed.push_back(run[i]);
+      if (i > 0) k = from[i][k];
+    }
+  }
+  std::sort(changed.begin(), changed.end());
+  return changed;
+}
+
 }  // namespace
 
 LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
@@ -373,6 +464,11 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
   const bool use_sheets = adjacency && adjacency->size() == points.size();
 
   enum Outcome : std::uint8_t { kept = 0, moved = 1, moved_junction = 2 };
+  // Per vertex: the places it could take (choose_along_lines), the one chosen; the vertices
+  // placed again on another than the nearest.
+  std::vector<std::array<Vec3, kAlternatives>> alternative_at(nv);
+  std::vector<std::uint8_t> alternative_count(nv, 0), choice(nv, 0);
+  std::vector<std::uint32_t> rechosen;
   std::vector<Vec3> target(nv);
   std::vector<std::uint8_t> outcome(nv, kept);
   std::vector<std::uint8_t> quadrics(nv, 0);
@@ -390,10 +486,10 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
     std::vector<float> distances2;
     std::vector<Piece> pieces;
     SheetScratch sheets;
-#pragma omp for schedule(dynamic, 64)
-    for (std::int64_t vi = 0; vi < static_cast<std::int64_t>(nv); ++vi) {
-      error.run([&] {
-        const std::uint32_t v = static_cast<std::uint32_t>(vi);
+    std::vector<Meeting> meetings;
+    std::vector<std::pair<std::size_t, double>> alternatives;  // (meeting, off the data)
+    // Places v; `chosen` (pass 3) the alternative to take, else the nearest meeting.
+    const auto place = [&](std::uint32_t v, bool chosen) {
         const Vec3 pv = g.position[v];
         const Eigen::Vector3f q = pv.cast<float>();
         near.find(q, found);
@@ -575,19 +671,25 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
         // beside a cylinder split into facets) was often missing (docs/REAL_PARTS.md, "Faces
         // that meet": corpus mean F1 +0.001 to +0.010; the three first, the rest only where
         // those do not meet: 0.003 less on 20 clouds).
-        if (!border && !junction)
+        meetings.clear();
+        if (!border && !junction) {
           for (std::size_t a = 0; a < faces.size(); ++a)
             for (std::size_t b = a + 1; b < faces.size(); ++b) {
               if (!ok[a] || !ok[b]) continue;
               const std::optional<Vec3> x = meet({&faces[a], &faces[b]}, origin, min_sin, 1e-6 * spacing);
-              if (x && (nearest(side_points[a], *x) > max_gap || nearest(side_points[b], *x) > max_gap)) continue;
-              if (x && (!best || x->norm() < best->norm())) {
-                best = x;
-                quads = static_cast<std::uint8_t>(faces[a].quadric + faces[b].quadric);
-                used = {a, b, 0, 0};
-                used_count = 2;
-              }
+              if (!x || nearest(side_points[a], *x) > max_gap || nearest(side_points[b], *x) > max_gap) continue;
+              meetings.push_back({x->norm(), a, b, *x});
             }
+          // Nearest first; of equally near ones the first pair (the order they were sought in).
+          std::stable_sort(meetings.begin(), meetings.end(), [](const Meeting& x, const Meeting& y) { return x.norm < y.norm; });
+          if (!meetings.empty()) {
+            const Meeting& m = meetings.front();
+            best = m.x;
+            quads = static_cast<std::uint8_t>(faces[m.a].quadric + faces[m.b].quadric);
+            used = {m.a, m.b, 0, 0};
+            used_count = 2;
+          }
+        }
         // No pair met within max_gap of their points: a fillet wider than that, or a narrow
         // face or a blade's curved edge (counting the first when the meeting point is off the
         // part cost the propeller at 0.1 s 0.04 of F1: its blades' faces meet off it too).
@@ -595,8 +697,30 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
         meet_at[v] = FacesMeet::too_far;
         if (best->norm() > max_move) return;
         meet_at[v] = FacesMeet::off_the_data;
-        const double off = border ? 0.0 : local_edges_off_the_data(*best);
+        double off = border ? 0.0 : local_edges_off_the_data(*best);
         if (off > max_off) return;  // on the data, not at the corner of two faces off the part
+        // The places a vertex of degree 1 or 2 could take (the nearest first): where each
+        // pair meets within max_move and max_off; choose_along_lines picks one per vertex
+        // so that the line does not zigzag between two creases beside it.
+        if (!border && !junction) {
+          alternatives.assign({{0, off}});
+          for (std::size_t k = 1; k < meetings.size() && alternatives.size() < kAlternatives; ++k) {
+            if (meetings[k].norm > max_move) break;
+            const double o = local_edges_off_the_data(meetings[k].x);
+            if (o <= max_off) alternatives.emplace_back(k, o);
+          }
+          if (!chosen) {
+            alternative_count[v] = static_cast<std::uint8_t>(alternatives.size());
+            for (std::size_t k = 0; k < alternatives.size(); ++k)
+              alternative_at[v][k] = pv + meetings[alternatives[k].first].x;
+          } else if (choice[v] < alternatives.size()) {
+            const auto& [k, o] = alternatives[choice[v]];
+            const Meeting& m = meetings[k];
+            best = m.x, off = o;
+            quads = static_cast<std::uint8_t>(faces[m.a].quadric + faces[m.b].quadric);
+            used = {m.a, m.b, 0, 0};
+          }
+        }
         if (sides) {
           VertexSides& vs = (*sides)[v];
           vs = describe_sides(faces, side_points, face_cluster, face_sheet, used, used_count, *best, !border && !junction,
@@ -610,8 +734,15 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
         target[v] = pv + *best;
         outcome[v] = junction ? moved_junction : moved;
         quadrics[v] = quads;
-      });
-    }
+    };
+#pragma omp for schedule(dynamic, 64)
+    for (std::int64_t vi = 0; vi < static_cast<std::int64_t>(nv); ++vi)
+      error.run([&] { place(static_cast<std::uint32_t>(vi), false); });
+#pragma omp single
+    error.run([&] { rechosen = choose_along_lines(g, alternative_at, alternative_count, choice); });
+#pragma omp for schedule(dynamic, 16)
+    for (std::int64_t k = 0; k < static_cast<std::int64_t>(rechosen.size()); ++k)
+      error.run([&] { place(rechosen[static_cast<std::size_t>(k)], true); });
   }
   error.rethrow();
 

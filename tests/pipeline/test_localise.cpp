@@ -458,6 +458,43 @@ TEST(LocaliseLines, AThinWallsTwoSheetsOfOneClusterAreTwoFaces) {
   for (FacesMeet m : whole_meets) EXPECT_EQ(m, FacesMeet::one_face);
 }
 
+// A rib 5 h wide: walls x = 0 and x = 5h (z < 0, clusters 0 and 2) under a top z = 0
+// (cluster 1), points within 1.5 h of its two edges small, clean. A line down the rib's
+// middle, z = -0.3 h, its vertices 0.2 h to either side in turn: each alone is nearest the
+// edge on its own side, so placed one by one the line zigzags across the rib (about 5 h a
+// step). Chosen along the line (choose_along_lines), every inner vertex takes the same edge.
+TEST(LocaliseLines, ALineBetweenTwoCreasesFollowsOneOfThem) {
+  const double h = 0.1, w = 5 * h;
+  Scene s = start(3);
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> uy(-12 * h, 32 * h), uz(-10 * h, 0), ux(0, w);
+  for (int i = 0; i < 44 * 10; ++i) {
+    const double z = uz(rng);
+    s.add(Vec3(0, uy(rng), z), 0, z > -1.5 * h);
+    s.add(Vec3(w, uy(rng), z), 2, z > -1.5 * h);
+  }
+  for (int i = 0; i < 44 * 5; ++i) {
+    const double x = ux(rng);
+    s.add(Vec3(x, uy(rng), 0), 1, x < 1.5 * h || x > w - 1.5 * h);
+  }
+  s.finish();
+  for (int k = 0; k <= 20; ++k) {
+    const std::uint32_t v = s.vertex(Vec3(w / 2 + (k % 2 ? 0.2 : -0.2) * h, k * h, -0.3 * h));
+    if (k > 0) s.line.add_edge(v - 1, v);
+  }
+  LocaliseStats st;
+  const LineGraph out = localise_lines(s.line, s.all, s.points, s.clustering, h, LocaliseParams{}, false, &st);
+  EXPECT_EQ(st.moved, 21u);
+  int left = 0, right = 0;
+  for (std::uint32_t v = 1; v < 20; ++v) {  // the inner vertices (the ends are each their own)
+    const Vec3& p = out.position[v];
+    const bool on_left = std::hypot(p.x(), p.z()) < 0.1 * h, on_right = std::hypot(p.x() - w, p.z()) < 0.1 * h;
+    EXPECT_TRUE(on_left || on_right) << v << ": " << p.transpose();
+    left += on_left, right += on_right;
+  }
+  EXPECT_TRUE(left == 19 || right == 19) << left << " left, " << right << " right";
+}
+
 TEST(LocaliseLines, OneAndTwoThreadsGiveTheSameBits) {
   const double h = 0.1;
   const Scene s = wedge(pi / 3, h, 0.3 * h, 6);
