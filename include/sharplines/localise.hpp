@@ -76,7 +76,10 @@ struct VertexSides {
 // height field over that plane when an F-test (curved_f) says the face is curved (circles,
 // cylinders). Then:
 // - a vertex of degree 1 or 2 moves to the closest point of the intersection of two faces:
-//   of all the faces fitted, the pair whose intersection is closest to v;
+//   of all the faces fitted, the pair whose intersection is closest to v; but along a run of
+//   placed degree-2 vertices the places (up to 4 a vertex: the pairs meeting within max_move
+//   and max_off) are chosen together, each vertex's move plus twice the step between
+//   consecutive places least, so that a line between two creases follows one of them;
 // - a junction (degree >= 3) moves to the least-squares common point of its three or four
 //   most populated faces (Gauss-Newton on their tangent planes);
 // - a border vertex (kind border) moves onto the surface of the face passing nearest to it
@@ -90,8 +93,9 @@ struct VertexSides {
 // is placed loosely: noise scatters the points round a true corner, and a fillet's corner
 // lies farther; the sharpness check's second part counts it as no meeting). Then
 // `smooth_iterations` Taubin passes (lambda 0.5, mu -0.53) move the unfitted degree-2 vertices
-// only, the others fixed, so that they follow their neighbours. Each vertex is computed from
-// the input alone: the result does not depend on the thread count.
+// only, the others fixed, so that they follow their neighbours. Each vertex's places are
+// computed from the input alone and each run's choice in one pass in vertex order: the result
+// does not depend on the thread count.
 //
 // Inputs:  lines       G_smooth (or any line graph over the same points)
 //          all         G_all: all.large says which clusters are faces
