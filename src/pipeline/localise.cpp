@@ -351,14 +351,14 @@ struct Meeting {
 // the weight of the step between consecutive places against each vertex's move. Measured
 // (corpus, 15 parts, mean F1 at T = 2 s at 0.3 / 1.0 s, uniform; against the nearest alone
 // 0.7773 / 0.6477): weight 0.5 0.7767 / 0.6484, 1 0.7766 / 0.6498, 2 0.7772 / 0.6499, 4 0.7773 /
-// 0.6488 (docs/REAL_PARTS.md, "Along the line").
+// 0.6488 (docs/LOCALISATION.md, "Along the line").
 constexpr std::size_t kAlternatives = 4;
 constexpr double kStepWeight = 2.0;
 
 // One place per vertex along each run of placed vertices of degree 2 (every vertex of the run
 // with at least one alternative, none a border vertex): the run's places that minimise the
-// sum of each vertex's move plus kStepWeight x the distance between consecutive places (Viterbi over the
-// run; ties: the nearer alternative). Two creases a few spacings apart (a narrow face, a thin
+// sum of each vertex's move plus kStepWeight x the distance between consecutive places
+// (Viterbi over the run; ties: the nearer alternative). Two creases a few spacings apart (a narrow face, a thin
 // wall's rim) both meet near a line between them; the nearest for each vertex alone zigzags
 // between them. Writes `choice` (index into the alternatives); returns the vertices whose
 // choice is not the nearest, in increasing order.
