@@ -364,7 +364,8 @@ constexpr double kStepWeight = 2.0;
 // choice is not the nearest, in increasing order.
 std::vector<std::uint32_t> choose_along_lines(const LineGraph& g,
                                               const std::vector<std::array<Vec3, kAlternatives>>& at,
-                                              const std::vector<std::uint8_t>& count, std::vector<std::uint8_t>& choice) {
+                                              const std::vector<std::uint8_t>& count,
+                                              std::vector<std::uint8_t>& choice) {
   const std::uint32_t nv = static_cast<std::uint32_t>(g.vertex_count());
   const auto in_run = [&](std::uint32_t v) {
     return g.degree(v) == 2 && count[v] > 0 && g.kind[v] != CurveKind::border;
@@ -681,7 +682,8 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
               meetings.push_back({x->norm(), a, b, *x});
             }
           // Nearest first; of equally near ones the first pair (the order they were sought in).
-          std::stable_sort(meetings.begin(), meetings.end(), [](const Meeting& x, const Meeting& y) { return x.norm < y.norm; });
+          std::stable_sort(meetings.begin(), meetings.end(),
+                           [](const Meeting& x, const Meeting& y) { return x.norm < y.norm; });
           if (!meetings.empty()) {
             const Meeting& m = meetings.front();
             best = m.x;
@@ -723,9 +725,8 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
         }
         if (sides) {
           VertexSides& vs = (*sides)[v];
-          vs = describe_sides(faces, side_points, face_cluster, face_sheet, used, used_count, *best, !border && !junction,
-                              found, sheets.sheet_of,
-                              clustering);
+          vs = describe_sides(faces, side_points, face_cluster, face_sheet, used, used_count, *best,
+                              !border && !junction, found, sheets.sheet_of, clustering);
           for (std::size_t i = 0; i < vs.count; ++i)  // from the vertex as moved (curve_geometry.cpp: max_reach)
             if (vs.side[i].point < points.size())
               vs.side[i].reach = (points.p[vs.side[i].point].cast<double>() - (pv + *best)).norm() / spacing;
