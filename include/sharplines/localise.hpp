@@ -66,7 +66,7 @@ struct VertexSides {
 // The faces are the large clusters (all.large) with at least min_points points within
 // `radius` (`noisy_radius` when `noisy`) of v, or, given step 1's `adjacency`, the sheets of
 // such a cluster's points there where it holds both sides of a thin wall (its fit spreads
-// more than twice its sheets' and more than a quarter mean edge), a cluster joining the first
+// more than twice its sheets', more than a quarter mean edge and more than twice the noise), a cluster joining the first
 // face whose fitted surface its points lie on (a noisy cloud's segmentation splits curved
 // faces into many large clusters). Each face is fitted by a plane (principal axes), made robust by dropping
 // the points farther than 3 robust sigmas from it, refitted without the points whose
@@ -106,6 +106,8 @@ struct VertexSides {
 //          noisy       the cloud is noisy (Report::Measure::filtered): noisy_radius, noisy_max_gap
 //          adjacency   step 1's (optional): the sheets of a cluster are its points in the ball
 //                      joined by its edges up to 1.5 mean edges (none: each cluster is one face)
+//          noise       the cloud's (Report::Measure::noise): a cluster spread less than twice
+//                      it is not looked at for sheets
 // Output:  the same graph with moved positions; *stats filled when given; *sides (when given)
 //          one per vertex, the faces of each moved vertex at its new place; *meets (when
 //          given) one per vertex, what the fits found there
@@ -113,6 +115,7 @@ struct VertexSides {
 LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
                          const Clustering& clustering, double spacing, const LocaliseParams& params,
                          bool noisy, LocaliseStats* stats = nullptr, std::vector<VertexSides>* sides = nullptr,
-                         std::vector<FacesMeet>* meets = nullptr, const Adjacency* adjacency = nullptr);
+                         std::vector<FacesMeet>* meets = nullptr, const Adjacency* adjacency = nullptr,
+                         double noise = 0.0);
 
 }  // namespace sharplines

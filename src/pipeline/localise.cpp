@@ -237,8 +237,10 @@ Piece piece_of(std::size_t points, std::uint32_t sheet, std::uint32_t cluster) {
 // A cluster whose fit spreads more than kSplitSpread times the widest of its sheets' fits is
 // split (localise_lines): a thin wall's two sheets fitted together spread by about half its
 // thickness, each alone by the noise. Only clusters spread more than kSplitFloor mean edges
-// are looked at (a wall thinner than about 0.5 mean edges is a knife edge; on the clean 1M
-// cube, looking at every cluster cost 0.07 s, 40% of the localisation).
+// and more than kSplitSpread times the cloud's noise are looked at (a wall thinner than about
+// 0.5 mean edges is a knife edge, and no sheet spreads less than the noise; looking at every
+// cluster cost 0.07 s on the clean 1M cube, 40% of the localisation, and at noise 1.0 s the
+// mean edge floor alone doubled it, 0.8-1.1 -> 1.4-1.8 s).
 constexpr double kSplitSpread = 2.0;
 constexpr double kSplitFloor = 0.25;
 // The clusters looked at: the most populated (localise_lines fits 8 faces at most).
@@ -252,13 +254,13 @@ struct SheetScratch {
 
 // Splits each of the first kSplitClusters pieces of `pieces` (one per cluster, most populated
 // first) into the sheets of its points in the ball, reachable from each other over step 1's
-// adjacency by edges up to max_edge, when its fit spreads more than kSplitFloor x spacing and
-// more than kSplitSpread times the widest of its sheets' fits; sheets below min_points join
+// adjacency by edges up to max_edge, when its fit spreads more than `floor` and more than
+// kSplitSpread times the widest of its sheets' fits; sheets below min_points join
 // the largest. found: the ball, sorted by index; pv: its centre. The pieces come out most
 // populated first (stable), each looked at with its fit.
 void split_into_sheets(const std::vector<std::pair<std::uint32_t, float>>& found, const Vec3& pv,
                        const WorkingPoints& points, const Clustering& clustering, const Adjacency& adjacency,
-                       double spacing, const LocaliseParams& params, std::vector<Piece>& pieces,
+                       double spacing, double floor, const LocaliseParams& params, std::vector<Piece>& pieces,
                        SheetScratch& s) {
   const std::size_t min_points = static_cast<std::size_t>(std::max(params.min_points, 6));
   const double max_edge = detail::kSheetMaxEdge * spacing;
@@ -280,7 +282,7 @@ void split_into_sheets(const std::vector<std::pair<std::uint32_t, float>>& found
     }
     const auto c = static_cast<std::int32_t>(whole.cluster);
     whole.set_fit(fit_of([&](std::size_t h) { return clustering.label[found[h].first] == c; }));
-    if (whole.fit_ok && whole.fit.sigma <= kSplitFloor * spacing) {
+    if (whole.fit_ok && whole.fit.sigma <= floor) {
       out.push_back(whole);
       continue;
     }
@@ -437,7 +439,7 @@ std::vector<std::uint32_t> choose_along_lines(const LineGraph& g,
 LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
                          const Clustering& clustering, double spacing, const LocaliseParams& params,
                          bool noisy, LocaliseStats* stats, std::vector<VertexSides>* sides,
-                         std::vector<FacesMeet>* meets, const Adjacency* adjacency) {
+                         std::vector<FacesMeet>* meets, const Adjacency* adjacency, double noise) {
   if (clustering.label.size() != points.size() || all.vertex_count() != clustering.count())
     throw std::invalid_argument("localise_lines: G_all, points and clustering do not match");
   LocaliseStats local;
@@ -463,6 +465,7 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
   // Points within the radius (points_within.hpp). Members are sorted by index before use.
   const detail::PointsWithin near(points, radius);
   const bool use_sheets = adjacency && adjacency->size() == points.size();
+  const double split_floor = std::max(kSplitFloor * spacing, kSplitSpread * std::max(noise, 0.0));
 
   enum Outcome : std::uint8_t { kept = 0, moved = 1, moved_junction = 2 };
   // Per vertex: the places it could take (choose_along_lines), the one chosen; the vertices
@@ -521,7 +524,7 @@ LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const 
         pieces.clear();
         for (const auto& [count, c] : counts) pieces.push_back(piece_of(count, 0, static_cast<std::uint32_t>(c)));
         if (use_sheets)
-          split_into_sheets(found, pv, points, clustering, *adjacency, spacing, params, pieces, sheets);
+          split_into_sheets(found, pv, points, clustering, *adjacency, spacing, split_floor, params, pieces, sheets);
         const bool border = g.kind[v] == CurveKind::border;
         const bool junction = !border && g.degree(v) >= 3;
         // Faces: the large clusters in the ball, most populated first, a cluster joining

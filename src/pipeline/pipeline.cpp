@@ -444,7 +444,7 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
       std::vector<FacesMeet> meets;
       LineGraph moved = timed(fit, [&] {
         return localise_lines(s, all, points, step1.clustering, edge, params.localise, report.measure.filtered, &ls,
-                              &sides, &meets, &step1.adjacency);
+                              &sides, &meets, &step1.adjacency, report.measure.noise);
       });
       // A line whose faces meet nowhere along it runs over a fillet or a smooth face
       // (sharp_filter.hpp: the sharpness check's second part).
