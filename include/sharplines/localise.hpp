@@ -66,10 +66,10 @@ struct VertexSides {
 // The faces are the large clusters (all.large) with at least min_points points within
 // `radius` (`noisy_radius` when `noisy`) of v, or, given step 1's `adjacency`, the sheets of
 // such a cluster's points there where it holds both sides of a thin wall (its fit spreads
-// more than twice its sheets', more than a quarter mean edge and more than twice the noise), a cluster joining the first
-// face whose fitted surface its points lie on (a noisy cloud's segmentation splits curved
-// faces into many large clusters). Each face is fitted by a plane (principal axes), made robust by dropping
-// the points farther than 3 robust sigmas from it, refitted without the points whose
+// more than twice its sheets', more than a quarter mean edge and more than twice the noise),
+// a cluster joining the first face whose fitted surface its points lie on (a noisy cloud's
+// segmentation splits curved faces into many large clusters). Each face is fitted by a plane
+// (principal axes), made robust by dropping the points farther than 3 robust sigmas from it, refitted without the points whose
 // projection onto it lies within `exclude` of its crease with another face (the crease's own
 // points, whose clusters and positions are the least certain; measured along the face, so
 // that the cut does not truncate the noise and bias the fit), then refined to a quadric
