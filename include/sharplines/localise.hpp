@@ -69,12 +69,12 @@ struct VertexSides {
 // more than twice its sheets', more than a quarter mean edge and more than twice the noise),
 // a cluster joining the first face whose fitted surface its points lie on (a noisy cloud's
 // segmentation splits curved faces into many large clusters). Each face is fitted by a plane
-// (principal axes), made robust by dropping the points farther than 3 robust sigmas from it, refitted without the points whose
-// projection onto it lies within `exclude` of its crease with another face (the crease's own
-// points, whose clusters and positions are the least certain; measured along the face, so
-// that the cut does not truncate the noise and bias the fit), then refined to a quadric
-// height field over that plane when an F-test (curved_f) says the face is curved (circles,
-// cylinders). Then:
+// (principal axes), made robust by dropping the points farther than 3 robust sigmas from it,
+// refitted without the points whose projection onto it lies within `exclude` of its crease
+// with another face (the crease's own points, whose clusters and positions are the least
+// certain; measured along the face, so that the cut does not truncate the noise and bias
+// the fit), then refined to a quadric height field over that plane when an F-test (curved_f)
+// says the face is curved (circles, cylinders). Then:
 // - a vertex of degree 1 or 2 moves to the closest point of the intersection of two faces:
 //   of all the faces fitted, the pair whose intersection is closest to v; but along a run of
 //   placed degree-2 vertices the places (up to 4 a vertex: the pairs meeting within max_move
