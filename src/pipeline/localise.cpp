@@ -250,6 +250,7 @@ struct SheetScratch {
   std::vector<std::uint32_t> sheet_of;  // per ball point (found's order): its sheet, 0 none
   std::vector<std::uint32_t> queue;
   std::vector<Vec3> pts, kept;
+  std::vector<Piece> out;
 };
 
 // Splits each of the first kSplitClusters pieces of `pieces` (one per cluster, most populated
@@ -273,7 +274,8 @@ void split_into_sheets(const std::vector<std::pair<std::uint32_t, float>>& found
   };
   s.sheet_of.assign(found.size(), 0);
   std::uint32_t next = 0;
-  std::vector<Piece> out;
+  std::vector<Piece>& out = s.out;
+  out.clear();
   for (std::size_t w = 0; w < pieces.size(); ++w) {
     Piece whole = pieces[w];
     if (w >= kSplitClusters) {
@@ -292,18 +294,8 @@ void split_into_sheets(const std::vector<std::pair<std::uint32_t, float>>& found
     for (std::size_t h0 = 0; h0 < found.size(); ++h0) {
       if (s.sheet_of[h0] || clustering.label[found[h0].first] != c) continue;
       const std::uint32_t mark = ++next;
-      s.queue.assign({static_cast<std::uint32_t>(h0)});
-      s.sheet_of[h0] = mark;
-      for (std::size_t head = 0; head < s.queue.size(); ++head) {
-        const std::uint32_t i = found[s.queue[head]].first;
-        for (std::uint32_t j : adjacency[i]) {
-          if (clustering.label[j] != c || (points.p[j] - points.p[i]).squaredNorm() > max2) continue;
-          const std::size_t hj = detail::place_in(found, j);
-          if (hj == found.size() || s.sheet_of[hj]) continue;
-          s.sheet_of[hj] = mark;
-          s.queue.push_back(static_cast<std::uint32_t>(hj));
-        }
-      }
+      detail::flood_ball(found, points, adjacency, h0, max2, [&](std::uint32_t j) { return clustering.label[j] == c; },
+                         s.sheet_of, mark, s.queue);
       if (s.queue.size() >= min_points) {
         out.push_back(piece_of(s.queue.size(), mark, whole.cluster));
       } else {

@@ -49,31 +49,20 @@ void PointsWithin::find(const Eigen::Vector3f& q, std::vector<std::pair<std::uin
 
 void keep_one_sheet(std::vector<std::pair<std::uint32_t, float>>& found, const WorkingPoints& points,
                     const Adjacency& adjacency, double spacing, SheetScratch& scratch) {
-  std::vector<std::uint8_t>& reached = scratch.reached;
-  std::vector<std::uint32_t>& queue = scratch.queue;
+  std::vector<std::uint32_t>& reached = scratch.reached;
   std::vector<float>& distances2 = scratch.distances2;
   std::sort(found.begin(), found.end());
   if (found.size() < 2 || !(spacing > 0.0) || adjacency.size() != points.size()) return;
   std::size_t start = 0;
   for (std::size_t k = 1; k < found.size(); ++k)
     if (found[k].second < found[start].second) start = k;  // ties: the lower index (found is sorted)
-  reached.assign(found.size(), 0);
-  queue.assign({static_cast<std::uint32_t>(start)});
-  reached[start] = 1;
   // Where the cloud is sparser than on average (scanner sampling), the local mean edge there.
   distances2.clear();
   for (const auto& hit : found) distances2.push_back(hit.second);
   const double limit = kSheetMaxEdge * std::max(spacing, local_mean_edge(distances2, 0, 0.0));
-  const float max2 = static_cast<float>(limit * limit);
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const std::uint32_t i = found[queue[head]].first;
-    for (std::uint32_t j : adjacency[i]) {
-      const std::size_t s = place_in(found, j);
-      if (s == found.size() || reached[s] || (points.p[j] - points.p[i]).squaredNorm() > max2) continue;
-      reached[s] = 1;
-      queue.push_back(static_cast<std::uint32_t>(s));
-    }
-  }
+  reached.assign(found.size(), 0);
+  flood_ball(found, points, adjacency, start, static_cast<float>(limit * limit), [](std::uint32_t) { return true; },
+             reached, 1, scratch.queue);
   std::size_t kept = 0;
   for (std::size_t k = 0; k < found.size(); ++k)
     if (reached[k]) found[kept++] = found[k];

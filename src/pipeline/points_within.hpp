@@ -49,6 +49,29 @@ inline std::size_t place_in(const std::vector<std::pair<std::uint32_t, float>>& 
   return it != found.end() && it->first == j ? static_cast<std::size_t>(it - found.begin()) : found.size();
 }
 
+// Floods the ball `found` (sorted by index) from its place `seed` over `adjacency`: through
+// the points j of the ball that `joins(j)` accepts, by edges of squared length up to max2,
+// each place reached marked `mark` in `marks` (one per place; 0: not reached yet, and only
+// those are entered). `queue` ends holding the places reached, in the order reached
+// (keep_one_sheet; the localisation's split_into_sheets).
+template <class Joins>
+void flood_ball(const std::vector<std::pair<std::uint32_t, float>>& found, const WorkingPoints& points,
+                const Adjacency& adjacency, std::size_t seed, float max2, Joins&& joins,
+                std::vector<std::uint32_t>& marks, std::uint32_t mark, std::vector<std::uint32_t>& queue) {
+  queue.assign({static_cast<std::uint32_t>(seed)});
+  marks[seed] = mark;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const std::uint32_t i = found[queue[head]].first;
+    for (std::uint32_t j : adjacency[i]) {
+      if (!joins(j) || (points.p[j] - points.p[i]).squaredNorm() > max2) continue;
+      const std::size_t h = place_in(found, j);
+      if (h == found.size() || marks[h]) continue;
+      marks[h] = mark;
+      queue.push_back(static_cast<std::uint32_t>(h));
+    }
+  }
+}
+
 // The local mean edge from the squared distances `d2` of the points found around a place:
 // for points spread evenly over a surface the k-th nearest lies about sqrt(k / pi) over the
 // root of the density away, and the mean Delaunay edge is about 1.1 over it; so 1.1
@@ -76,7 +99,7 @@ inline double local_mean_edge(std::vector<float>& d2, std::size_t skip, double o
 // much (the points whose rings reach across the wall have long edges of their own).
 constexpr double kSheetMaxEdge = 1.5;
 struct SheetScratch {
-  std::vector<std::uint8_t> reached;
+  std::vector<std::uint32_t> reached;
   std::vector<std::uint32_t> queue;
   std::vector<float> distances2;
 };
