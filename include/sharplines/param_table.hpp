@@ -176,6 +176,9 @@ void for_each_param(P& p, F&& f) {
   f(ParamSpec{"localise.max_move", "--localise-max-move", detect, 0, inf, true, false, "positive",
               "A vertex the localisation would move further (mean edges) stays where it is"},
     p.localise.max_move);
+  f(ParamSpec{"localise.max_edge", "--localise-max-edge", detect, 0, inf, false, false, "at least 0",
+              "Line edges longer than this (mean edges) are cut into equal pieces before the localisation places them (0: none)"},
+    p.localise.max_edge);
   f(ParamSpec{"localise.max_gap", "--localise-max-gap", detect, 0, inf, true, false, "positive",
               "A vertex moves only where both faces come this close (mean edges) to where it would go"},
     p.localise.max_gap);

@@ -142,6 +142,14 @@ struct LocaliseParams {
   // another face are left out of its fit (1 measured neutral to slightly better than 0).
   double exclude = 1.0;
   double max_move = 3.0;        // a vertex that would move further (mean edges) stays
+  // Before the fits, a line edge longer than this (mean edges) is cut into equal pieces, its
+  // new vertices placed like the others: a curved crease is then followed, not cut by chords
+  // between vertices a few s apart (a bore's rim of a few s radius as a square; a sparse
+  // chain of small clusters). Measured over 3 seeds of the corpus (uniform), mean F1 at 0 /
+  // 0.1 / 0.3 / 1.0 s: 0.75: +0.0004 / +0.0008 / +0.0034 / +0.0024; 1: +0.0003 / +0.0012 /
+  // +0.0034 / +0.0034 (no seed lower); 1.5: +0.0002 / +0.0007 / +0.0023 / +0.0016; 2: less
+  // (docs/LOCALISATION.md, "Long edges"). 0: no cut.
+  double max_edge = 1.0;
   // A vertex moves only where both faces come within this (mean edges, clean; noisy) of the
   // point it moves to: two faces that meet through a fillet or a shallow crease intersect
   // where neither is. On creases the distance measured was at most 2.2 (97%) clean, 3.5

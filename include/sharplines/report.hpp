@@ -72,6 +72,7 @@ struct Report {
   } timings;
 
   struct Localise {            // localise.hpp, run inside the G_smooth stage after the smoothing
+    std::size_t added = 0;     // vertices the long edges' cut added (subdivide_long_edges)
     std::size_t moved = 0, junctions = 0, quadrics = 0, unfitted = 0;
     std::size_t pulled = 0, rerouted = 0, unrouted = 0;  // on_data.hpp, after the localisation
     double seconds = 0;        // all of it: the next three and the sharpness check's second part

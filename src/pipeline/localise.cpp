@@ -428,6 +428,33 @@ std::vector<std::uint32_t> choose_along_lines(const LineGraph& g,
 
 }  // namespace
 
+LineGraph subdivide_long_edges(const LineGraph& lines, double max_length, std::size_t* added) {
+  constexpr double kMaxPieces = 256.0;
+  LineGraph g = lines;
+  if (added) *added = 0;
+  if (!(max_length > 0.0)) return g;
+  for (const auto& [a, b] : lines.edges()) {
+    const Vec3 pa = lines.position[a], pb = lines.position[b];
+    const double length = (pb - pa).norm();
+    if (!(length > max_length) || !std::isfinite(length)) continue;
+    // At most kMaxPieces: a cloud of near duplicates has a mean edge near 0.
+    const auto pieces = static_cast<std::uint32_t>(std::min(std::ceil(length / max_length), kMaxPieces));
+    const CurveKind kind = lines.kind[a] == lines.kind[b] ? lines.kind[a] : CurveKind::sharp;
+    g.remove_edge(a, b);
+    std::uint32_t last = a;
+    for (std::uint32_t k = 1; k < pieces; ++k) {
+      const std::uint32_t nearer = 2 * k <= pieces ? a : b;
+      const std::uint32_t v = g.add_vertex(pa + (static_cast<double>(k) / pieces) * (pb - pa), 0, false,
+                                           lines.cluster[nearer], kind);
+      g.add_edge(last, v);
+      last = v;
+    }
+    g.add_edge(last, b);
+  }
+  if (added) *added = g.vertex_count() - lines.vertex_count();
+  return g;
+}
+
 LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
                          const Clustering& clustering, double spacing, const LocaliseParams& params,
                          bool noisy, LocaliseStats* stats, std::vector<VertexSides>* sides,

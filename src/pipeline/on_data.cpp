@@ -6,7 +6,9 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <numbers>
+#include <optional>
 #include <queue>
 #include <stdexcept>
 #include <unordered_map>
@@ -112,13 +114,33 @@ LineGraph keep_lines_on_data(const LineGraph& lines, const WorkingPoints& points
   // Points a vertex was put on (few: a set, not a flag a point, which at 10M points would be
   // 1 byte a point more at this stage).
   std::unordered_set<std::uint32_t> taken;
+  // Where its candidates are all taken (vertices crowding over a hole: a long border edge
+  // across it, cut by subdivide_long_edges, left the bearing's clean scan a vertex 8 s off
+  // its data), the nearest point not taken within the first radius, else within a larger one
+  // (built then; few vertices get here). None: it stays.
+  std::unique_ptr<detail::PointsWithin> wider;
+  std::vector<std::pair<std::uint32_t, float>> ball;
+  std::vector<std::pair<double, std::uint32_t>> by_distance;
+  const auto nearest_untaken = [&](const Vec3& x) -> std::optional<std::uint32_t> {
+    for (int pass = 0; pass < 2; ++pass) {
+      if (pass == 1 && !wider) wider = std::make_unique<detail::PointsWithin>(points, 16.0 * spacing);
+      (pass == 0 ? near : *wider).find(x.cast<float>(), ball);
+      by_distance.clear();
+      for (const auto& hit : ball) by_distance.emplace_back((points.p[hit.first].cast<double>() - x).squaredNorm(), hit.first);
+      std::sort(by_distance.begin(), by_distance.end());
+      for (const auto& [d2, p] : by_distance)
+        if (!taken.count(p)) return p;
+    }
+    return std::nullopt;
+  };
   for (std::uint32_t v = 0; v < nv; ++v) {
     if (!to[v].off || to[v].count == 0) continue;
     std::size_t k = 0;
     while (k < to[v].count && taken.count(to[v].nearest[k])) ++k;
-    if (k == to[v].count) continue;  // all taken: it stays
-    taken.insert(to[v].nearest[k]);
-    g.position[v] = points.p[to[v].nearest[k]].cast<double>();
+    const std::optional<std::uint32_t> p = k < to[v].count ? std::optional(to[v].nearest[k]) : nearest_untaken(g.position[v]);
+    if (!p) continue;
+    taken.insert(*p);
+    g.position[v] = points.p[*p].cast<double>();
     ++st.pulled;
   }
 

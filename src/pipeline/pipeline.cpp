@@ -436,7 +436,8 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
       sharpen_knives(g, nullptr);
       return g;
     }
-    const LineGraph s = smoothed();
+    std::size_t added = 0;
+    const LineGraph s = subdivide_long_edges(smoothed(), params.localise.max_edge * edge, &added);
     LocaliseStats ls;
     OnDataStats od;
     double seconds = 0.0, fit = 0.0, on_data = 0.0, geometry = 0.0;
@@ -452,7 +453,7 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
       std::vector<std::size_t> degree_before(moved.vertex_count());
       for (std::uint32_t v = 0; v < moved.vertex_count(); ++v) degree_before[v] = moved.degree(v);
       moved = drop_unmet_lines(moved, meets, &sides, all, points, step1.clustering, edge, params, &unmet_stats, &kept,
-                               &step1.adjacency, &said);
+                               &step1.adjacency, &said, s.vertex_count() - added);
       if (unmet_stats.dropped_pieces > 0) {
         std::uint32_t k = 0;
         for (std::size_t v = 0; v < kept.size(); ++v)
@@ -486,7 +487,7 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
       geometry += seconds_since(t);
       return moved;
     });
-    report.localise = {ls.moved, ls.junctions, ls.quadrics, ls.unfitted, od.pulled, od.rerouted, od.unrouted,
+    report.localise = {added, ls.moved, ls.junctions, ls.quadrics, ls.unfitted, od.pulled, od.rerouted, od.unrouted,
                        seconds, fit, on_data, geometry};
     return out;
   });

@@ -51,7 +51,8 @@ std::string Report::to_json(int indent) const {
                   {"graph", timings.graph},
                   {"write", timings.write},
                   {"total", timings.total}};
-  j["localise"] = {{"moved", localise.moved},
+  j["localise"] = {{"added", localise.added},
+                   {"moved", localise.moved},
                    {"junctions", localise.junctions},
                    {"quadrics", localise.quadrics},
                    {"unfitted", localise.unfitted},

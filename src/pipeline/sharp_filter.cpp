@@ -281,7 +281,8 @@ constexpr double kMinKnown = 0.3;
 LineGraph drop_unmet_lines(const LineGraph& lines, const std::vector<FacesMeet>& meets,
                            const std::vector<VertexSides>* sides, const ClusterGraph& all, const WorkingPoints& points,
                            const Clustering& clustering, double spacing, const Params& params, SharpFilterStats* stats,
-                           std::vector<std::uint8_t>* kept, const Adjacency* surface, std::vector<std::int8_t>* said) {
+                           std::vector<std::uint8_t>* kept, const Adjacency* surface, std::vector<std::int8_t>* said,
+                           std::size_t judging) {
   SharpFilterStats local;
   SharpFilterStats& st = stats ? *stats : local;
   st = SharpFilterStats{};
@@ -327,13 +328,18 @@ LineGraph drop_unmet_lines(const LineGraph& lines, const std::vector<FacesMeet>&
   const auto drop = [&](const std::vector<std::uint32_t>& path, bool loop, bool) {
     std::size_t own = 0, known = 0, met = 0;
     bool border = false;
-    own_vertices(path, loop, [&](std::uint32_t v) {
-      border = border || lines.kind[v] == CurveKind::border;
+    const auto count = [&](std::uint32_t v) {
       ++own;
       const int e = evidence(v);
       known += e >= 0;
       met += e == 1;
+    };
+    own_vertices(path, loop, [&](std::uint32_t v) {
+      border = border || lines.kind[v] == CurveKind::border;
+      if (v < judging) count(v);
     });
+    // A single edge, cut: judged by its ends, as before the cut.
+    if (own == 0 && !loop && path.size() > 2) count(path.front()), count(path.back());
     // A border lies on one face: nothing to meet.
     if (border || static_cast<double>(known) < kMinKnown * static_cast<double>(own)) return false;
     ++st.checked_pieces;

@@ -85,7 +85,7 @@ TEST(DetectCli, ReportHasEveryKeyStatsPrintsTheStagesAndStagesWritesTheSixGraphs
                           "kind_cuts"})
     EXPECT_TRUE(j["lines"].contains(key)) << key;
   EXPECT_EQ(j["lines"]["cycles"], 5);
-  for (const char* key : {"moved", "junctions", "quadrics", "unfitted", "pulled", "rerouted", "unrouted", "seconds",
+  for (const char* key : {"added", "moved", "junctions", "quadrics", "unfitted", "pulled", "rerouted", "unrouted", "seconds",
                           "fit_seconds", "on_data_seconds", "geometry_seconds"})
     EXPECT_TRUE(j["localise"].contains(key)) << key;
   EXPECT_GT(j["localise"]["moved"].get<int>(), 0);  // the line vertices placed on the edges

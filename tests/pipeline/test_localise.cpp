@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -493,6 +494,123 @@ TEST(LocaliseLines, ALineBetweenTwoCreasesFollowsOneOfThem) {
     left += on_left, right += on_right;
   }
   EXPECT_TRUE(left == 19 || right == 19) << left << " left, " << right << " right";
+}
+
+// A Y of three arms from a junction at the origin: 3.5 long (cut in 4 at max 1), 0.5 (left),
+// 2.0 exactly (left: not longer), and a border-to-sharp edge of 1.5 off the first arm's end
+// (cut in 2, the new vertex sharp). Old vertices keep their index, place and degree.
+TEST(SubdivideLongEdges, CutsEachLongEdgeIntoTheFewestEqualPieces) {
+  LineGraph g;
+  const std::uint32_t j = g.add_vertex(Vec3::Zero(), 5, false, 10);
+  const std::uint32_t a = g.add_vertex(Vec3(3.5, 0, 0), 5, false, 11);
+  const std::uint32_t b = g.add_vertex(Vec3(0, 0.5, 0), 5, false, 12);
+  const std::uint32_t c = g.add_vertex(Vec3(0, 0, -2.0), 5, false, 13);
+  const std::uint32_t d = g.add_vertex(Vec3(3.5, 1.5, 0), 0, false, -1, CurveKind::border);
+  g.add_edge(j, a), g.add_edge(j, b), g.add_edge(j, c), g.add_edge(a, d);
+  std::size_t added = 99;
+  const LineGraph out = subdivide_long_edges(g, 2.0 / 2.0, &added);
+  // 3.5 -> 4 pieces (3 new), 2.0 -> 2 pieces (1 new), 1.5 -> 2 (1 new).
+  ASSERT_EQ(added, 5u);
+  ASSERT_EQ(out.vertex_count(), g.vertex_count() + 5);
+  for (std::uint32_t v = 0; v < g.vertex_count(); ++v) {
+    EXPECT_EQ(out.position[v], g.position[v]);
+    EXPECT_EQ(out.degree(v), g.degree(v)) << v;
+    EXPECT_EQ(out.kind[v], g.kind[v]);
+  }
+  EXPECT_EQ(out.edge_count(), g.edge_count() + 5);
+  double longest = 0;
+  for (const auto& [u, v] : out.edges()) longest = std::max(longest, (out.position[u] - out.position[v]).norm());
+  EXPECT_LE(longest, 1.0 + 1e-12);
+  // The first arm's new vertices at 0.875, 1.75, 2.625 along x, degree 2, of the nearer end's
+  // cluster (the middle one of the first end's), sharp, size 0, not large.
+  std::vector<std::pair<double, std::uint32_t>> on_arm;
+  for (std::uint32_t v = 5; v < out.vertex_count(); ++v)
+    if (out.position[v].y() == 0 && out.position[v].z() == 0) on_arm.emplace_back(out.position[v].x(), v);
+  std::sort(on_arm.begin(), on_arm.end());
+  ASSERT_EQ(on_arm.size(), 3u);
+  const std::int32_t clusters[] = {10, 10, 11};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::uint32_t v = on_arm[k].second;
+    EXPECT_NEAR(on_arm[k].first, 0.875 * static_cast<double>(k + 1), 1e-12);
+    EXPECT_EQ(out.degree(v), 2u);
+    EXPECT_EQ(out.cluster[v], clusters[k]) << k;
+    EXPECT_EQ(out.kind[v], CurveKind::sharp);
+    EXPECT_EQ(out.size[v], 0u);
+    EXPECT_EQ(out.large[v], 0u);
+  }
+  EXPECT_FALSE(out.has_edge(j, a));
+  // The border-to-sharp edge's new vertex is sharp, at its middle.
+  bool found = false;
+  for (std::uint32_t v = 5; v < out.vertex_count(); ++v)
+    if ((out.position[v] - Vec3(3.5, 0.75, 0)).norm() < 1e-12) {
+      found = true;
+      EXPECT_EQ(out.kind[v], CurveKind::sharp);
+    }
+  EXPECT_TRUE(found);
+  // 0 (or less): unchanged; a huge edge against a tiny length: at most 256 pieces.
+  EXPECT_EQ(subdivide_long_edges(g, 0.0, &added).vertex_count(), g.vertex_count());
+  EXPECT_EQ(added, 0u);
+  EXPECT_EQ(subdivide_long_edges(g, 1e-300, &added).vertex_count(), g.vertex_count() + 4 * 255);
+}
+
+// A boss: a cylinder of radius 10 h, its flat top a disc, the crease the top's rim; the line
+// an octagon on the rim (chords of about 7.7 h, sagging 0.76 h inside it). Localised as it
+// is, its vertices land on the rim but its edges still cut inside; cut into pieces of at most
+// 1 h first, the pieces follow the rim. Measured: the line's samples a mean 0.58 h (at most
+// 1.05 h) from the rim uncut, 0.10 h cut; between placed vertices at most 0.19 h (2 of the
+// 65 vertices are left off the data's reach, as 2% of places on an even sample are: max_off).
+TEST(SubdivideLongEdges, ABossRimLinedAsAnOctagonIsFollowedOnceCut) {
+  const double h = 0.02, radius = 10 * h, sigma = 0.05 * h;
+  Scene s = start(2);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u01(0, 1);
+  std::normal_distribution<double> noise(0.0, sigma);
+  const int side = static_cast<int>(2 * pi * radius * 12 * h / (h * h)), disc = static_cast<int>(pi * radius * radius / (h * h));
+  for (int i = 0; i < side; ++i) {
+    const double a = 2 * pi * u01(rng), z = -12 * h * u01(rng), r = radius + noise(rng);
+    s.add(Vec3(r * std::cos(a), r * std::sin(a), z), 0, z > -1.5 * h);
+  }
+  for (int i = 0; i < disc; ++i) {
+    const double a = 2 * pi * u01(rng), r = radius * std::sqrt(u01(rng));
+    s.add(Vec3(r * std::cos(a), r * std::sin(a), noise(rng)), 1, r > radius - 1.5 * h);
+  }
+  s.finish();
+  const int n = 8;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * pi * (k + 0.3 * u01(rng)) / n;
+    const std::uint32_t v = s.vertex(Vec3(radius * std::cos(a), radius * std::sin(a), 0.3 * h));
+    if (k > 0) s.line.add_edge(v - 1, v);
+  }
+  s.line.add_edge(0, n - 1);
+  const auto rim_distance = [&](const Vec3& p) { return std::hypot(p.head<2>().norm() - radius, p.z()); };
+  // Over samples every h / 20 along the edges (those between placed vertices, when given).
+  const auto distances = [&](const LineGraph& g, const std::vector<FacesMeet>* placed) {
+    double sum = 0, worst = 0;
+    std::size_t count = 0;
+    for (const auto& [a, b] : g.edges()) {
+      if (placed && ((*placed)[a] != FacesMeet::placed || (*placed)[b] != FacesMeet::placed)) continue;
+      for (int t = 0; t < 20; ++t) {
+        const double d = rim_distance(g.position[a] + (t / 20.0) * (g.position[b] - g.position[a]));
+        sum += d, worst = std::max(worst, d), ++count;
+      }
+    }
+    return std::pair(sum / static_cast<double>(count), worst);
+  };
+  const LineGraph uncut = localise_lines(s.line, s.all, s.points, s.clustering, h, LocaliseParams{}, false);
+  std::size_t added = 0;
+  const LineGraph pieces = subdivide_long_edges(s.line, h, &added);
+  LocaliseStats st;
+  std::vector<FacesMeet> meets;
+  const LineGraph cut = localise_lines(pieces, s.all, s.points, s.clustering, h, LocaliseParams{}, false, &st,
+                                       nullptr, &meets);
+  EXPECT_GE(added, 8u * 7u);
+  EXPECT_GE(st.moved, cut.vertex_count() * 9 / 10);
+  for (std::uint32_t v = 0; v < cut.vertex_count(); ++v) EXPECT_EQ(cut.degree(v), 2u) << v;
+  const auto [uncut_mean, uncut_worst] = distances(uncut, nullptr);
+  EXPECT_GT(uncut_mean, 0.4 * h);
+  EXPECT_GT(uncut_worst, 0.9 * h);
+  EXPECT_LT(distances(cut, nullptr).first, 0.12 * h);
+  EXPECT_LT(distances(cut, &meets).second, 0.25 * h);
 }
 
 TEST(LocaliseLines, OneAndTwoThreadsGiveTheSameBits) {

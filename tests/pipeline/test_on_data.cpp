@@ -109,6 +109,28 @@ TEST(KeepLinesOnData, AVertexOffTheDataMovesToItsNearestPoint) {
   EXPECT_EQ(noisy.pulled, 0u);
 }
 
+// Six vertices crowding three mean edges above one point (as a long edge cut into pieces
+// over a hole leaves them): they share their 4 nearest candidates, and before 2026-12-25 the
+// two that found them all taken stayed in the air; now each takes the nearest point no other
+// took.
+TEST(KeepLinesOnData, VerticesCrowdingOffTheDataEachTakeAPointOfTheirOwn) {
+  const Notched s;
+  std::vector<Vec3> ps{s.at(10, 4)};
+  for (int k = 0; k < 6; ++k) ps.push_back(s.at(30, 4) + Vec3(0.01 * k * s.h, 0.0, 1.5 * s.h));
+  ps.push_back(s.at(50, 4));
+  const LineGraph line = polyline(ps, CurveKind::sharp);
+  OnDataStats st;
+  const LineGraph out = keep_lines_on_data(line, s.points, s.adjacency, s.clustering, s.spacing(), 0.0, {}, &st);
+  EXPECT_EQ(st.pulled, 6u);
+  for (std::uint32_t v = 1; v <= 6; ++v) {
+    double nearest = INFINITY;
+    for (const auto& p : s.points.p) nearest = std::min(nearest, (p.cast<double>() - out.position[v]).norm());
+    EXPECT_LT(nearest, 1e-6) << v;
+    for (std::uint32_t w = 1; w < v; ++w) EXPECT_NE(out.position[v], out.position[w]) << v << " " << w;
+  }
+  EXPECT_LT(worst_off(out, s.points), 1.0 * s.spacing());
+}
+
 TEST(KeepLinesOnData, ABorderAcrossANotchFollowsItsRim) {
   const Notched s;
   // The top border, x from 0 to 30h, one vertex every grid step but across the notch's

@@ -100,9 +100,9 @@ TEST(Params, EveryParameterIsInTheReportAndAReportFedBackGivesTheSameParameters)
         }
     });
   });
-  // 35 + outliers.sparse_factor, sparse_region, close.closed_only, sharp.angle_deg + 14 of
+  // 35 + outliers.sparse_factor, sparse_region, close.closed_only, sharp.angle_deg + 15 of
   // localise + noise.light_below + sharp.min_met_share + border.fold_share
-  EXPECT_EQ(compared, std::size_t{56});
+  EXPECT_EQ(compared, std::size_t{57});
 }
 
 TEST(Params, AnObjectOfSomeParametersKeepsTheRestAtTheirDefaults) {
