@@ -52,9 +52,15 @@ namespace sharplines {
 //                  increasing order
 //          g       the graph the curves came from (G_smooth)
 //          sides   one per vertex of g (localise_lines' `sides`)
+//          relating  (optional) one per vertex of g: 0 where a vertex's own two faces are not
+//                  related (the vertices subdivide_long_edges added: placed on another pair
+//                  than their neighbours, they turned whole trees over, t13_data at 0.3 s
+//                  0.996 -> 0.55 of its side normals outward); its faces still relate along
+//                  the line
 // Output:  curves.geometry, side_normal_a and side_normal_b filled; positions untouched
 // Throws std::invalid_argument when curves, g and sides do not match.
-void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<VertexSides>& sides);
+void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<VertexSides>& sides,
+                     const std::vector<std::uint8_t>* relating = nullptr);
 
 // Fills each side's group and along from the cloud's own orientation: each connected piece
 // of a cluster (over `adjacency`) is walked breadth first, each normal turned to agree with
@@ -72,11 +78,11 @@ void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<Ve
 // apart. Serial and ordered: the same whatever the threads.
 // Two sheets facing each other along a point's normal (a thin wall's sides, a slot's) vote for
 // opposed outward normals too when sheet_edge (the mean edge the search is scaled by) is
-// positive: the pipeline's clean clouds only.
+// positive: the pipeline's clean clouds only. `relating` as for describe_curves.
 // Inputs:  sides   one per vertex of `lines` (localise_lines' output)
 //          points, adjacency, normals, clustering  what localise_lines saw (step 1's)
 void orient_sides(std::vector<VertexSides>& sides, const ClusterGraph& lines, const WorkingPoints& points,
                   const Adjacency& adjacency, const std::vector<Eigen::Vector3f>& normals, const Clustering& clustering,
-                  double sheet_edge = 0.0);
+                  double sheet_edge = 0.0, const std::vector<std::uint8_t>* relating = nullptr);
 
 }  // namespace sharplines

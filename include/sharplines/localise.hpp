@@ -62,6 +62,16 @@ struct VertexSides {
   std::uint8_t count = 0;
 };
 
+// Before the localisation: each edge of `lines` longer than max_length is cut into the fewest
+// equal pieces no longer than it (at most 256), in edge order (deterministic). The new
+// vertices lie on the edge, of its kind (sharp where its ends differ), of the cluster of the
+// nearer end (the first one at the middle), size 0, not large; they are appended, every old
+// vertex keeps its index. A chain of small clusters can be sparse (lever's clean scan: 22 of
+// its 3,714 edges over 6 s), and an edge cuts every bend between its ends; cut, the
+// localisation places each piece's vertices on the crease (LocaliseParams::max_edge).
+// *added (when given): the new vertices. max_length 0 or less: `lines` unchanged.
+LineGraph subdivide_long_edges(const LineGraph& lines, double max_length, std::size_t* added = nullptr);
+
 // Moves each vertex v of `lines` onto the surfaces of the large clusters (faces) around it.
 // The faces are the large clusters (all.large) with at least min_points points within
 // `radius` (`noisy_radius` when `noisy`) of v, or, given step 1's `adjacency`, the sheets of
@@ -112,16 +122,6 @@ struct VertexSides {
 //          one per vertex, the faces of each moved vertex at its new place; *meets (when
 //          given) one per vertex, what the fits found there
 // Throws std::invalid_argument when `all`, `points` and `clustering` do not match.
-// Before the localisation: each edge of `lines` longer than max_length is cut into the fewest
-// equal pieces no longer than it (at most 256), in edge order (deterministic). The new vertices lie on the
-// edge, of its kind (sharp where its ends differ), of the cluster of the nearer end (the
-// first one at the middle), size 0, not large; they are appended, every old vertex keeps its
-// index. A chain of small clusters can be sparse (lever's clean scan: 22 edges over 6 s of
-// 3,714), and an edge cuts every bend between its ends; cut, the localisation places each
-// piece's vertices on the crease (LocaliseParams::max_edge). *added (when given): the new
-// vertices. max_length 0 or less: `lines` unchanged.
-LineGraph subdivide_long_edges(const LineGraph& lines, double max_length, std::size_t* added = nullptr);
-
 LineGraph localise_lines(const LineGraph& lines, const ClusterGraph& all, const WorkingPoints& points,
                          const Clustering& clustering, double spacing, const LocaliseParams& params,
                          bool noisy, LocaliseStats* stats = nullptr, std::vector<VertexSides>* sides = nullptr,

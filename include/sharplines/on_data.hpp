@@ -43,9 +43,9 @@ struct OnDataLimits {
 // - A vertex off the data moves to its nearest point not taken by another vertex (of its 4
 //   nearest; where those are all taken, of the points within the search radius, else within
 //   16 mean edges; none: it stays): two vertices at one place are one to whoever reads the
-//   lines by position, a junction or an end that is not there. Its sides (when given) are kept: the
-//   faces fitted where it was still describe the line there (cleared, they broke the
-//   orientation's chains along the curves: convexity right at 0.3 s 0.929 -> 0.914).
+//   lines by position, a junction or an end that is not there. Its sides (when given) are
+//   kept: the faces fitted where it was still describe the line there (cleared, they broke
+//   the orientation's chains along the curves: convexity right at 0.3 s 0.929 -> 0.914).
 // - An edge with a sample off the data (edge_off) is replaced by the shortest path over the
 //   adjacency between the points nearest its ends, when that path is at most border_detour
 //   (a border edge: both ends border) or sharp_detour times the edge's length (else left: a

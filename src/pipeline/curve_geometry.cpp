@@ -103,7 +103,8 @@ void line_relations(const ClusterGraph& g, const std::vector<VertexSides>& sides
 
 }  // namespace
 
-void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<VertexSides>& sides) {
+void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<VertexSides>& sides,
+                     const std::vector<std::uint8_t>* relating) {
   const std::size_t nv = g.vertex_count();
   if (sides.size() != nv) throw std::invalid_argument("describe_curves: one VertexSides per vertex of the graph expected");
   std::vector<std::uint32_t> vertex_of;  // position -> vertex of g
@@ -149,6 +150,7 @@ void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<Ve
   // by its weight. Summed, a wrong relation here and there (a poor fit) is outvoted.
   std::map<std::pair<std::uint32_t, std::uint32_t>, double> votes;
   line_relations(g, sides, [&](std::uint32_t v, std::uint32_t i, std::uint32_t w, std::uint32_t j, double weight) {
+    if (v == w && relating && v < relating->size() && !(*relating)[v]) return;
     const std::uint32_t a = first[v] + i, b = first[w] + j;
     if (std::abs(weight) < min_weight || super[a] == super[b]) return;
     votes[std::minmax(super[a], super[b])] += weight * within[a] * within[b];
@@ -255,7 +257,7 @@ void describe_curves(Curves& curves, const ClusterGraph& g, const std::vector<Ve
 
 void orient_sides(std::vector<VertexSides>& sides, const ClusterGraph& lines, const WorkingPoints& points,
                   const Adjacency& adjacency, const std::vector<Eigen::Vector3f>& normals, const Clustering& clustering,
-                  double sheet_edge) {
+                  double sheet_edge, const std::vector<std::uint8_t>* relating) {
   const std::size_t n = normals.size();
   if (points.size() != n || adjacency.size() != n || clustering.label.size() != n)
     throw std::invalid_argument("orient_sides: points, adjacency, normals and clustering do not match");
@@ -420,6 +422,7 @@ void orient_sides(std::vector<VertexSides>& sides, const ClusterGraph& lines, co
     return c > 0.5 ? 1.0 : c < -0.5 ? -1.0 : 0.0;
   };
   line_relations(lines, sides, [&](std::uint32_t v, std::uint32_t i, std::uint32_t w, std::uint32_t j, double weight) {
+    if (v == w && relating && v < relating->size() && !(*relating)[v]) return;
     const VertexSide &x = sides[v].side[i], &y = sides[w].side[j];
     const double sx = side_sign(x), sy = side_sign(y);
     if (sx == 0.0 || sy == 0.0 || std::abs(weight) < min_weight || piece[x.point] == piece[y.point]) return;

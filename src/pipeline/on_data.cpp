@@ -126,7 +126,8 @@ LineGraph keep_lines_on_data(const LineGraph& lines, const WorkingPoints& points
       if (pass == 1 && !wider) wider = std::make_unique<detail::PointsWithin>(points, 16.0 * spacing);
       (pass == 0 ? near : *wider).find(x.cast<float>(), ball);
       by_distance.clear();
-      for (const auto& hit : ball) by_distance.emplace_back((points.p[hit.first].cast<double>() - x).squaredNorm(), hit.first);
+      for (const auto& hit : ball)
+        by_distance.emplace_back((points.p[hit.first].cast<double>() - x).squaredNorm(), hit.first);
       std::sort(by_distance.begin(), by_distance.end());
       for (const auto& [d2, p] : by_distance)
         if (!taken.count(p)) return p;
@@ -137,7 +138,8 @@ LineGraph keep_lines_on_data(const LineGraph& lines, const WorkingPoints& points
     if (!to[v].off || to[v].count == 0) continue;
     std::size_t k = 0;
     while (k < to[v].count && taken.count(to[v].nearest[k])) ++k;
-    const std::optional<std::uint32_t> p = k < to[v].count ? std::optional(to[v].nearest[k]) : nearest_untaken(g.position[v]);
+    const std::optional<std::uint32_t> p =
+        k < to[v].count ? std::optional(to[v].nearest[k]) : nearest_untaken(g.position[v]);
     if (!p) continue;
     taken.insert(*p);
     g.position[v] = points.p[*p].cast<double>();

@@ -415,6 +415,7 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
   // The localisation (localise.hpp) finishes step 7's graph, timed and counted apart; the
   // faces it fitted describe the curves (curve_geometry.hpp).
   std::vector<VertexSides> sides;
+  std::vector<std::uint8_t> own;  // per vertex of G_smooth: 0 for those the long edges' cut added
   SharpFilterStats unmet_stats;
   // Where the sharpness check's second part left a junction with two lines, and what each
   // vertex said of its faces (sharp_filter.hpp: cuts_with_met_sharp_side), for to_curves.
@@ -454,15 +455,20 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
       for (std::uint32_t v = 0; v < moved.vertex_count(); ++v) degree_before[v] = moved.degree(v);
       moved = drop_unmet_lines(moved, meets, &sides, all, points, step1.clustering, edge, params, &unmet_stats, &kept,
                                &step1.adjacency, &said, s.vertex_count() - added);
+      // 1 for the vertices the graph had before the long edges' cut, through the renumbering.
+      own.assign(s.vertex_count(), 1);
+      std::fill(own.end() - static_cast<std::ptrdiff_t>(added), own.end(), std::uint8_t{0});
       if (unmet_stats.dropped_pieces > 0) {
         std::uint32_t k = 0;
         for (std::size_t v = 0; v < kept.size(); ++v)
           if (kept[v]) {
             // A junction it left with two lines: where a curve may be cut into its kinds.
             if (degree_before[v] >= 3 && moved.degree(k) == 2) former_junction.push_back(k);
+            own[k] = own[v];
             sides[k++] = sides[v];
           }
         sides.resize(k);
+        own.resize(k);
       }
       // Where no fit held, nothing is left off the data (on_data.hpp; it appends the vertices
       // it adds, and says nothing of them).
@@ -480,8 +486,11 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
                              params.localise.min_angle_deg, edge, sides, &knife_sides);
       }
       const auto t = Clock::now();
+      // The cut's vertices do not relate their own two faces (placed on another pair than their
+      // neighbours, they turned whole trees over: t13_data at 0.3 s 0.996 -> 0.55 outward).
+      own.resize(moved.vertex_count(), 1);
       orient_sides(sides, moved, points, step1.adjacency, step1.normals, step1.clustering,
-                   report.measure.filtered ? 0.0 : edge);
+                   report.measure.filtered ? 0.0 : edge, &own);
       for (std::uint32_t v : knife_sides)  // outward already (describe_knife_edges)
         for (std::uint8_t i = 0; i < sides[v].count; ++i) sides[v].side[i].along = 1;
       geometry += seconds_since(t);
@@ -513,7 +522,7 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
   }
   if (params.localise.enabled) {
     const auto t = Clock::now();
-    describe_curves(result.curves, stages.back().graph(), sides);
+    describe_curves(result.curves, stages.back().graph(), sides, &own);
     const double described = seconds_since(t);
     report.localise.seconds += described;
     report.localise.geometry_seconds += described;

@@ -111,6 +111,44 @@ TEST(CurveGeometry, CubeEdgesAreConvexAtNinetyDegreesBetweenTheirTwoFaces) {
   }
 }
 
+// The vertices a long edge's cut added (subdivide_long_edges) may stand on another pair of
+// faces than their neighbours; their own two faces' relation is left out (`relating`). Here
+// the cube's edges, 2 vertices each, cut so that 8 of every 9 vertices are added, each added
+// one with the right faces but one inward direction turned (its faces' relation the wrong
+// way): left to relate, they outvote the others and turn faces inside out; left out, every
+// edge comes out convex with its side normals outward.
+TEST(CurveGeometry, TheVerticesALongEdgesCutAddedDoNotRelateTheirOwnFaces) {
+  const CubeLines c = cube_lines(2, 4);
+  std::size_t added = 0;
+  const LineGraph g = subdivide_long_edges(c.g, 1.01 / 27.0, &added);  // each piece of 1/3 in 9
+  const std::size_t own = c.g.vertex_count();
+  ASSERT_EQ(added, 12u * 3u * 8u);
+  std::vector<VertexSides> sides = c.sides;
+  std::vector<std::uint8_t> relating(g.vertex_count(), 1);
+  for (std::uint32_t v = static_cast<std::uint32_t>(own); v < g.vertex_count(); ++v) {
+    std::uint32_t nearest = 8;  // the nearest own vertex along an edge: its faces
+    for (std::uint32_t w = 8; w < own; ++w)
+      if ((g.position[w] - g.position[v]).norm() < (g.position[nearest] - g.position[v]).norm()) nearest = w;
+    VertexSides s = c.sides[nearest];
+    s.side[0].inward = -s.side[0].inward;
+    sides.push_back(s);
+    relating[v] = 0;
+  }
+  const auto wrong = [&](const std::vector<std::uint8_t>* r) {
+    Curves curves = to_curves(g, Vec3::Zero());
+    describe_curves(curves, g, sides, r);
+    std::size_t count = 0;
+    for (const CurveGeometry& geo : curves.geometry) count += geo.convexity != Convexity::convex;
+    for (std::size_t ci = 0; ci < curves.curves.size(); ++ci)
+      for (std::uint32_t p : curves.curves[ci].vertices)
+        if (p >= 8 && p < own)  // to_curves keeps g's vertex order
+          count += (curves.side_normal_a[p] - outward_of(curves.geometry[ci].face_a)).norm() > 1e-9;
+    return count;
+  };
+  EXPECT_EQ(wrong(&relating), 0u);
+  EXPECT_GT(wrong(nullptr), 0u);
+}
+
 // The inside edge of an L: the solid [-1, 1]^2 x [0, 3] less the quadrant x, y > 0, its
 // faces A = {y = 0, 0 < x < 1} (outward +y), B = {x = 0, 0 < y < 1} (+x), C = {x = 1} (+x),
 // D = {y = 1} (+y), bottom F = {z = 0} (-z). Lines: the vertical edges A-B (inside), A-C and

@@ -294,6 +294,38 @@ TEST(SharpFilter, DropsLinesWhoseFacesMeetNowhereAlongThem) {
   }
 }
 
+// The vertices subdivide_long_edges appended (from `judging` on) do not count: a loop whose
+// 40 own vertices say their faces meet off the data goes though 60 appended ones say they
+// meet (counted, they would keep it); a single edge cut in pieces is judged by its two ends.
+TEST(SharpFilter, TheVerticesALongEdgesCutAddedDoNotJudgeItsPiece) {
+  const Params p;
+  LineGraph loop = square_loop(10);  // 40 vertices
+  std::size_t added = 0;
+  loop = subdivide_long_edges(loop, 1.0 / 2.5, &added);  // every edge of 1 in 3 pieces
+  ASSERT_EQ(added, 80u);
+  Evidence e = evidence(loop.vertex_count(), 0, 90, FacesMeet::off_the_data);
+  for (std::size_t v = 40; v < loop.vertex_count(); ++v) e.meets[v] = FacesMeet::placed, e.sides[v] = sides_at(90);
+  SharpFilterStats counted, judged;
+  drop_unmet_lines(loop, e.meets, &e.sides, kNone, kNoPoints, kNoClusters, 1.0, p, &counted);
+  EXPECT_EQ(counted.dropped_pieces, 0u);
+  drop_unmet_lines(loop, e.meets, &e.sides, kNone, kNoPoints, kNoClusters, 1.0, p, &judged, nullptr, nullptr, nullptr,
+                   40);
+  EXPECT_EQ(judged.dropped_pieces, 1u);
+  // One edge between two ends that say no, cut in 4: its 3 inner vertices say yes, yet the
+  // piece is judged by its ends, as uncut.
+  LineGraph edge;
+  edge.add_vertex(Vec3(0, 0, 0));
+  edge.add_vertex(Vec3(4, 0, 0));
+  edge.add_edge(0, 1);
+  const LineGraph cut = subdivide_long_edges(edge, 1.0, &added);
+  ASSERT_EQ(added, 3u);
+  Evidence f = evidence(cut.vertex_count(), 0, 90, FacesMeet::off_the_data);
+  for (std::size_t v = 2; v < cut.vertex_count(); ++v) f.meets[v] = FacesMeet::placed, f.sides[v] = sides_at(90);
+  SharpFilterStats one;
+  drop_unmet_lines(cut, f.meets, &f.sides, kNone, kNoPoints, kNoClusters, 1.0, p, &one, nullptr, nullptr, nullptr, 2);
+  EXPECT_EQ(one.dropped_pieces, 1u);
+}
+
 // Too little evidence (under 3 in 10 of the vertices say anything): kept whatever it says.
 TEST(SharpFilter, TooLittleEvidenceKeepsTheLine) {
   const LineGraph loop = square_loop(10);
