@@ -497,8 +497,9 @@ TEST(LocaliseLines, ALineBetweenTwoCreasesFollowsOneOfThem) {
 }
 
 // A Y of three arms from a junction at the origin: 3.5 long (cut in 4 at max 1), 0.5 (left),
-// 2.0 exactly (left: not longer), and a border-to-sharp edge of 1.5 off the first arm's end
-// (cut in 2, the new vertex sharp). Old vertices keep their index, place and degree.
+// 2.0 (cut in 2), and a border-to-sharp edge of 1.5 off the first arm's end (cut in 2, the new
+// vertex sharp). Old vertices keep their index, place and degree. At max 2 the 2.0 arm, not
+// longer, is left.
 TEST(SubdivideLongEdges, CutsEachLongEdgeIntoTheFewestEqualPieces) {
   LineGraph g;
   const std::uint32_t j = g.add_vertex(Vec3::Zero(), 5, false, 10);
@@ -508,7 +509,7 @@ TEST(SubdivideLongEdges, CutsEachLongEdgeIntoTheFewestEqualPieces) {
   const std::uint32_t d = g.add_vertex(Vec3(3.5, 1.5, 0), 0, false, -1, CurveKind::border);
   g.add_edge(j, a), g.add_edge(j, b), g.add_edge(j, c), g.add_edge(a, d);
   std::size_t added = 99;
-  const LineGraph out = subdivide_long_edges(g, 2.0 / 2.0, &added);
+  const LineGraph out = subdivide_long_edges(g, 1.0, &added);
   // 3.5 -> 4 pieces (3 new), 2.0 -> 2 pieces (1 new), 1.5 -> 2 (1 new).
   ASSERT_EQ(added, 5u);
   ASSERT_EQ(out.vertex_count(), g.vertex_count() + 5);
@@ -547,6 +548,8 @@ TEST(SubdivideLongEdges, CutsEachLongEdgeIntoTheFewestEqualPieces) {
       EXPECT_EQ(out.kind[v], CurveKind::sharp);
     }
   EXPECT_TRUE(found);
+  EXPECT_EQ(subdivide_long_edges(g, 2.0, &added).vertex_count(), g.vertex_count() + 1);  // 3.5 in 2
+  EXPECT_EQ(added, 1u);
   // 0 (or less): unchanged; a huge edge against a tiny length: at most 256 pieces.
   EXPECT_EQ(subdivide_long_edges(g, 0.0, &added).vertex_count(), g.vertex_count());
   EXPECT_EQ(added, 0u);
