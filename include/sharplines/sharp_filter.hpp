@@ -86,17 +86,17 @@ LineGraph drop_shallow_lines(const LineGraph& lines, const ClusterGraph& all, co
 // the result: 1 its faces meet, 0 they do not, -1 nothing known (all -1 when the check is off).
 // Inputs:  lines       G_smooth as the localisation left it; meets, sides its outputs for it
 //          all, points, clustering, spacing, surface   as for drop_shallow_lines (the side angles)
-//          judging     only the vertices below this index count in a piece's shares (the
-//                      vertices subdivide_long_edges appended place the line, they do not
-//                      judge it: counted, a long edge's vertices outvoted the rest of its piece,
-//                      and the generated cube at 0.6 s kept a false piece, 12 -> 15 curves);
-//                      they get their `said` all the same
+//          counted     (optional) one per vertex: 0 for the vertices subdivide_long_edges
+//                      added, which do not count in a piece's shares (they place the line, they
+//                      do not judge it: counted, a long edge's vertices outvoted the rest of its
+//                      piece, and the generated cube at 0.6 s kept a false piece, 12 -> 15
+//                      curves); they get their `said` all the same
 LineGraph drop_unmet_lines(const LineGraph& lines, const std::vector<FacesMeet>& meets,
                            const std::vector<VertexSides>* sides, const ClusterGraph& all, const WorkingPoints& points,
                            const Clustering& clustering, double spacing, const Params& params,
                            SharpFilterStats* stats = nullptr, std::vector<std::uint8_t>* kept = nullptr,
                            const Adjacency* surface = nullptr, std::vector<std::int8_t>* said = nullptr,
-                           std::size_t judging = SIZE_MAX);
+                           const std::vector<std::uint8_t>* counted = nullptr);
 
 // Where the check dropped a piece at a junction, two lines remain there, and a border line can
 // run on into a sharp one (a chain to_curves labels by its majority). Of `candidates` (such

@@ -99,32 +99,34 @@ LineGraph keep_lines_on_data(const LineGraph& lines, const WorkingPoints& points
       to[v] = nearest_on_data(g.position[v], points, near, nullptr, spacing, limits.vertex_off, noise, found, d2);
     }
   }
-  // The few with no point within the first radius: their nearest point within a larger one
-  // (built only then: on the 1M cube the search structure's setup alone is about 1% of detect).
-  bool any_far = false;
-  for (std::uint32_t v = 0; v < nv && !any_far; ++v) any_far = g.degree(v) > 0 && to[v].count == 0;
-  if (any_far) {
-    const detail::PointsWithin far(points, 16.0 * spacing);
+  // A larger radius for the few with no point, or no point left, within the first (built
+  // only when one needs it: on the 1M cube the search structure's setup alone is about 1% of
+  // detect).
+  std::unique_ptr<detail::PointsWithin> far_structure;
+  const auto far = [&]() -> const detail::PointsWithin& {
+    if (!far_structure) far_structure = std::make_unique<detail::PointsWithin>(points, 16.0 * spacing);
+    return *far_structure;
+  };
+  // The few with no point within the first radius: their nearest point within the larger one.
+  {
     std::vector<std::pair<std::uint32_t, float>> found;
     std::vector<float> d2;
     for (std::uint32_t v = 0; v < nv; ++v)
       if (g.degree(v) > 0 && to[v].count == 0)
-        to[v] = nearest_on_data(g.position[v], points, near, &far, spacing, limits.vertex_off, noise, found, d2);
+        to[v] = nearest_on_data(g.position[v], points, near, &far(), spacing, limits.vertex_off, noise, found, d2);
   }
   // Points a vertex was put on (few: a set, not a flag a point, which at 10M points would be
   // 1 byte a point more at this stage).
   std::unordered_set<std::uint32_t> taken;
   // Where its candidates are all taken (vertices crowding over a hole: a long border edge
   // across it, cut by subdivide_long_edges, left the bearing's clean scan a vertex 8 s off
-  // its data), the nearest point not taken within the first radius, else within a larger one
-  // (built then; few vertices get here). None: it stays.
-  std::unique_ptr<detail::PointsWithin> wider;
+  // its data), the nearest point not taken within the first radius, else within the larger
+  // one (few vertices get here). None: it stays.
   std::vector<std::pair<std::uint32_t, float>> ball;
   std::vector<std::pair<double, std::uint32_t>> by_distance;
   const auto nearest_untaken = [&](const Vec3& x) -> std::optional<std::uint32_t> {
     for (int pass = 0; pass < 2; ++pass) {
-      if (pass == 1 && !wider) wider = std::make_unique<detail::PointsWithin>(points, 16.0 * spacing);
-      (pass == 0 ? near : *wider).find(x.cast<float>(), ball);
+      (pass == 0 ? near : far()).find(x.cast<float>(), ball);
       by_distance.clear();
       for (const auto& hit : ball)
         by_distance.emplace_back((points.p[hit.first].cast<double>() - x).squaredNorm(), hit.first);

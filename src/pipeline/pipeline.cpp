@@ -453,11 +453,12 @@ PipelineResult pipeline(const PointCloud& cloud, PointCloud* consumed, const Par
       std::vector<std::uint8_t> kept;
       std::vector<std::size_t> degree_before(moved.vertex_count());
       for (std::uint32_t v = 0; v < moved.vertex_count(); ++v) degree_before[v] = moved.degree(v);
-      moved = drop_unmet_lines(moved, meets, &sides, all, points, step1.clustering, edge, params, &unmet_stats, &kept,
-                               &step1.adjacency, &said, s.vertex_count() - added);
-      // 1 for the vertices the graph had before the long edges' cut, through the renumbering.
+      // 1 for the vertices the graph had before the long edges' cut (they come first), followed
+      // through the renumberings below.
       own.assign(s.vertex_count(), 1);
       std::fill(own.end() - static_cast<std::ptrdiff_t>(added), own.end(), std::uint8_t{0});
+      moved = drop_unmet_lines(moved, meets, &sides, all, points, step1.clustering, edge, params, &unmet_stats, &kept,
+                               &step1.adjacency, &said, &own);
       if (unmet_stats.dropped_pieces > 0) {
         std::uint32_t k = 0;
         for (std::size_t v = 0; v < kept.size(); ++v)

@@ -282,7 +282,7 @@ LineGraph drop_unmet_lines(const LineGraph& lines, const std::vector<FacesMeet>&
                            const std::vector<VertexSides>* sides, const ClusterGraph& all, const WorkingPoints& points,
                            const Clustering& clustering, double spacing, const Params& params, SharpFilterStats* stats,
                            std::vector<std::uint8_t>* kept, const Adjacency* surface, std::vector<std::int8_t>* said,
-                           std::size_t judging) {
+                           const std::vector<std::uint8_t>* counted) {
   SharpFilterStats local;
   SharpFilterStats& st = stats ? *stats : local;
   st = SharpFilterStats{};
@@ -336,7 +336,7 @@ LineGraph drop_unmet_lines(const LineGraph& lines, const std::vector<FacesMeet>&
     };
     own_vertices(path, loop, [&](std::uint32_t v) {
       border = border || lines.kind[v] == CurveKind::border;
-      if (v < judging) count(v);
+      if (!counted || v >= counted->size() || (*counted)[v]) count(v);
     });
     // A single edge, cut: judged by its ends, as before the cut.
     if (own == 0 && !loop && path.size() > 2) count(path.front()), count(path.back());

@@ -294,7 +294,7 @@ TEST(SharpFilter, DropsLinesWhoseFacesMeetNowhereAlongThem) {
   }
 }
 
-// The vertices subdivide_long_edges appended (from `judging` on) do not count: a loop whose
+// The vertices subdivide_long_edges appended (0 in `counted`) do not count: a loop whose
 // 40 own vertices say their faces meet off the data goes though 60 appended ones say they
 // meet (counted, they would keep it); a single edge cut in pieces is judged by its two ends.
 TEST(SharpFilter, TheVerticesALongEdgesCutAddedDoNotJudgeItsPiece) {
@@ -308,8 +308,10 @@ TEST(SharpFilter, TheVerticesALongEdgesCutAddedDoNotJudgeItsPiece) {
   SharpFilterStats counted, judged;
   drop_unmet_lines(loop, e.meets, &e.sides, kNone, kNoPoints, kNoClusters, 1.0, p, &counted);
   EXPECT_EQ(counted.dropped_pieces, 0u);
+  std::vector<std::uint8_t> own(loop.vertex_count(), 0);
+  std::fill(own.begin(), own.begin() + 40, std::uint8_t{1});
   drop_unmet_lines(loop, e.meets, &e.sides, kNone, kNoPoints, kNoClusters, 1.0, p, &judged, nullptr, nullptr, nullptr,
-                   40);
+                   &own);
   EXPECT_EQ(judged.dropped_pieces, 1u);
   // One edge between two ends that say no, cut in 4: its 3 inner vertices say yes, yet the
   // piece is judged by its ends, as uncut.
@@ -322,7 +324,8 @@ TEST(SharpFilter, TheVerticesALongEdgesCutAddedDoNotJudgeItsPiece) {
   Evidence f = evidence(cut.vertex_count(), 0, 90, FacesMeet::off_the_data);
   for (std::size_t v = 2; v < cut.vertex_count(); ++v) f.meets[v] = FacesMeet::placed, f.sides[v] = sides_at(90);
   SharpFilterStats one;
-  drop_unmet_lines(cut, f.meets, &f.sides, kNone, kNoPoints, kNoClusters, 1.0, p, &one, nullptr, nullptr, nullptr, 2);
+  const std::vector<std::uint8_t> ends{1, 1, 0, 0, 0};
+  drop_unmet_lines(cut, f.meets, &f.sides, kNone, kNoPoints, kNoClusters, 1.0, p, &one, nullptr, nullptr, nullptr, &ends);
   EXPECT_EQ(one.dropped_pieces, 1u);
 }
 
