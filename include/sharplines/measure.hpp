@@ -23,16 +23,18 @@ struct CloudMeasure {
 
 // The noise: at each sampled point, its 2-ring (about 19 points within 2 spacings) cut down
 // to the point's own sheet (the other side of a thin wall left out: offsets from the plane of
-// the point's nearest neighbours, cut at gaps wider than the distance to its neighbours), a
-// least-squares quadric height fitted to that sheet (so that curvature, fillets and cylinders
+// the point's nearest neighbours, cut at gaps wider than the distance to its neighbours;
+// where noise fills that gap, the group of the 4-ring's quadric residuals on the far side
+// of a clear two-way split), a least-squares quadric height fitted to that sheet (so that curvature, fillets and cylinders
 // leave no residual), and its sum of squared residuals divided by the 15th percentile of
 // chi^2 with (points - 6) degrees of freedom; the noise is the square root of the 15th
 // percentile of these over the samples. Creases and facet edges of tessellated parts leave
 // large residuals at a minority of points, which a low percentile ignores; the chi^2 divisor
 // makes it unbiased for Gaussian noise. Measured (scripts and figures: docs/REAL_PARTS.md):
-// clean corpus parts 0.000-0.014 s (the 2-ring plane median gave 0.03-1.8 s), noisy ones
-// within 3% of the truth at 0.1-1.0 s except the two thin-walled parts at 1.0 s (1.37, 1.54),
-// the generated parts within 3%. The spacing is the median edge, less the noise's share of
+// clean corpus parts 0.000-0.010 s (the 2-ring plane median gave 0.03-1.8 s), noisy ones
+// within 3% of the truth at 0.1-1.0 s except the two thin-walled parts (TR12J_OCC +20% at
+// 0.1 s; at 1.0 s t13_data +8%, TR12J_OCC +17%: +37% and +53% before the split), the
+// generated parts within 3%. The spacing is the median edge, less the noise's share of
 // it (edge^2 = spacing^2 + 1.75 sigma^2, measured). Every decision of the pipeline reads
 // `spacing` (about 2.2 s) and `noise`.
 // Reported only, the unit s (spacing.hpp), over the same sampled points and their 2-rings
@@ -47,7 +49,8 @@ struct CloudMeasure {
 //               along the normal does not move: an estimate of the clean cloud's s (spacing.hpp),
 //               0.98-1.01 of it on every generated part from 0 to 2 s of noise (uniform and
 //               scanner sampling; tests/pipeline/test_measure.cpp).
-// Deterministic: sampled points are every (P / max_samples)-th, rounded up.
+// Deterministic: sampled points are every (P / max_samples)-th, rounded up; measured in
+// parallel and summed in sample order (the same bits whatever the thread count).
 //
 // Inputs:  points     working points (P)
 //          adjacency  symmetric point adjacency (step 1)

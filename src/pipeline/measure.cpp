@@ -4,6 +4,7 @@
 
 #include "pipeline/ring_walk.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/QR>
 
 #include <algorithm>
@@ -110,6 +111,89 @@ struct SheetFit {
   }
 };
 
+// The far side of a thin wall, where noise fills the gap between the wall's two sides
+// (about 1 s of noise on a wall 3-5 s thick: t13_data, TR12J_OCC) and fit_sheet's gap cut
+// keeps both. A quadric height fitted to the centre's wider kWallRings-ring (about 60
+// points: one sheet's curvature is gone from its residuals) then leaves them in two groups,
+// one per side. The best 2-means split of the sorted residuals (each group at least an
+// eighth) leaves a within-group sum of squares that, for one Gaussian sheet of m points,
+// is 0.36 of the total on average and below 0.363 - 0.85 / sqrt(m) in about 1% of samples
+// (simulated, m = 30 to 80); two sheets 3.5 sigma apart fall below it in 80-97% (4 sigma:
+// all). Returns the ids of `wide` in the group without the centre, sorted; empty when the
+// split is not below that bound. Fixed-size normal equations, and the 4-ring grown on from
+// the 2-ring already walked: a first version (QR, the walk from the start, serial) added
+// 0.5 s to a noisy 50k-point detect, this one 0.07-0.19 s (2 threads), nothing when clean.
+class WallSplit {
+ public:
+  const std::vector<std::uint32_t>& far_side(std::span<const Eigen::Vector3f> p, std::uint32_t centre,
+                                             const std::vector<std::uint32_t>& wide, const LocalPlane& plane) {
+    far_.clear();
+    const std::size_t count = wide.size() + 1;
+    if (count < 24) return far_;
+    double scale2 = 0.0;
+    for (std::uint32_t j : wide) scale2 += (p[j] - p[centre]).cast<double>().squaredNorm();
+    const double scale = std::sqrt(scale2 / static_cast<double>(wide.size()));
+    if (!(scale > 0.0)) return far_;
+    row_.resize(count);
+    Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> atz = Eigen::Matrix<double, 6, 1>::Zero();
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::uint32_t j = k == 0 ? centre : wide[k - 1];
+      const Eigen::Vector3d d = (p[j] - p[centre]).cast<double>() / scale;
+      const double x = d.dot(plane.u), y = d.dot(plane.v), z = d.dot(plane.normal);
+      Eigen::Matrix<double, 6, 1> a;
+      a << x * x, x * y, y * y, x, y, 1.0;
+      ata.selfadjointView<Eigen::Lower>().rankUpdate(a);
+      atz += a * z;
+      row_[k] = {a, z};
+    }
+    const Eigen::LDLT<Eigen::Matrix<double, 6, 6>, Eigen::Lower> ldlt(ata);
+    const Eigen::Matrix<double, 6, 1> d = ldlt.vectorD().cwiseAbs();
+    if (ldlt.info() != Eigen::Success || !(d.minCoeff() > 1e-9 * d.maxCoeff())) return far_;
+    const Eigen::Matrix<double, 6, 1> coef = ldlt.solve(atz);
+    res_.resize(count);
+    for (std::size_t k = 0; k < count; ++k) res_[k] = {row_[k].first.dot(coef) - row_[k].second, static_cast<std::uint32_t>(k)};
+    std::sort(res_.begin(), res_.end());
+    // Prefix sums of the sorted residuals and their squares: every split's sum of squares in O(1).
+    sum_.assign(count + 1, 0.0);
+    sq_.assign(count + 1, 0.0);
+    for (std::size_t k = 0; k < count; ++k) {
+      sum_[k + 1] = sum_[k] + res_[k].first;
+      sq_[k + 1] = sq_[k] + res_[k].first * res_[k].first;
+    }
+    const auto within = [&](std::size_t lo, std::size_t hi) {
+      const double s1 = sum_[hi] - sum_[lo];
+      return sq_[hi] - sq_[lo] - s1 * s1 / static_cast<double>(hi - lo);
+    };
+    const double total = within(0, count);
+    double best = total;
+    std::size_t cut = 0;
+    const std::size_t least = std::max<std::size_t>(4, count / 8);
+    for (std::size_t c = least; c + least <= count; ++c) {
+      const double v = within(0, c) + within(c, count);
+      if (v < best) best = v, cut = c;
+    }
+    const double bound = 0.363 - 0.85 / std::sqrt(static_cast<double>(count));
+    if (cut == 0 || !(best < bound * total)) return far_;
+    std::size_t at = 0;
+    while (res_[at].second != 0) ++at;  // the centre's place
+    const std::size_t lo = at < cut ? cut : 0, hi = at < cut ? count : cut;
+    for (std::size_t k = lo; k < hi; ++k) far_.push_back(wide[res_[k].second - 1]);
+    std::sort(far_.begin(), far_.end());
+    return far_;
+  }
+
+ private:
+  std::vector<std::pair<Eigen::Matrix<double, 6, 1>, double>> row_;
+  std::vector<std::pair<double, std::uint32_t>> res_;
+  std::vector<double> sum_, sq_;
+  std::vector<std::uint32_t> far_;
+};
+constexpr int kWallRings = 4;
+// A residual (a variance) below (kWallFloor x the nearest distance)^2 is a clean face's:
+// no wall test there (clean parts measure 0.000-0.010 s; the noise path starts near 0.14 s).
+constexpr double kWallFloor = 0.02;
+
 }  // namespace
 
 CloudMeasure measure_cloud(const WorkingPoints& points, const Adjacency& adjacency, std::size_t max_samples) {
@@ -118,37 +202,74 @@ CloudMeasure measure_cloud(const WorkingPoints& points, const Adjacency& adjacen
   if (n == 0 || adjacency.size() != n) return m;
   const std::size_t stride = std::max<std::size_t>(1, (n + max_samples - 1) / std::max<std::size_t>(1, max_samples));
 
-  std::vector<double> edges, residuals;
+  // The samples are measured in parallel, each into its own slot, and summed in sample
+  // order: the same bits whatever the thread count.
+  const std::size_t count = (n + stride - 1) / stride;
+  struct Sample {
+    double nearest = -1.0, tangent = 0.0, residual = -1.0;  // nearest < 0: not a sample
+  };
+  std::vector<Sample> sample(count);
+  std::vector<std::uint32_t> edge_count(count + 1, 0);
+  for (std::size_t c = 0; c < count; ++c) edge_count[c + 1] = edge_count[c] + static_cast<std::uint32_t>(adjacency[c * stride].size());
+  std::vector<double> edges(edge_count[count], 0.0);
+#pragma omp parallel
+  {
+    std::vector<std::uint32_t> two_ring, wide, sheet, kept;
+    detail::RingWalk walk;
+    SheetFit fit;
+    WallSplit wall;
+#pragma omp for schedule(dynamic, 64)
+    for (std::int64_t c = 0; c < static_cast<std::int64_t>(count); ++c) {
+      const std::size_t i = static_cast<std::size_t>(c) * stride;
+      std::size_t e = edge_count[static_cast<std::size_t>(c)];
+      for (std::uint32_t j : adjacency[i]) edges[e++] = (points.p[i] - points.p[j]).cast<double>().norm();
+      walk.reach(static_cast<std::uint32_t>(i), adjacency, 2);
+      two_ring.clear();
+      for (std::uint32_t j : walk.members())
+        if (j != i) two_ring.push_back(j);
+      if (two_ring.size() + 1 < 8) continue;  // too few for a residual worth the name
+      Sample& out = sample[static_cast<std::size_t>(c)];
+      // The nearest neighbour in space, over the whole 2-ring (measure.hpp).
+      double nearest2 = std::numeric_limits<double>::infinity();
+      for (std::uint32_t j : two_ring) nearest2 = std::min(nearest2, (points.p[j] - points.p[i]).cast<double>().squaredNorm());
+      out.nearest = std::sqrt(nearest2);
+      // The sheet of the centre, its plane and the quadric residual (measure.hpp).
+      const LocalPlane plane = fit_sheet(points.p, static_cast<std::uint32_t>(i), two_ring, sheet);
+      double tangent2 = std::numeric_limits<double>::infinity();
+      for (std::uint32_t j : sheet.empty() ? two_ring : sheet) {
+        const Eigen::Vector3d d = (points.p[j] - points.p[i]).cast<double>();
+        const double along = d.dot(plane.normal);
+        tangent2 = std::min(tangent2, d.squaredNorm() - along * along);
+      }
+      out.tangent = std::sqrt(std::max(tangent2, 0.0));
+      out.residual = fit.residual(points.p, static_cast<std::uint32_t>(i), sheet, plane);
+      // The far side of a thin wall that no gap cut off, looked for only where the residual
+      // is not negligible (a clean cloud's faces: none of them, so no cost there).
+      if (!(out.residual > kWallFloor * kWallFloor * nearest2)) continue;
+      for (int d = 2; d < kWallRings; ++d)  // the walk holds the 2-ring: two rings more
+        if (!walk.expand(adjacency)) break;
+      wide.clear();
+      for (std::uint32_t j : walk.members())
+        if (j != i) wide.push_back(j);
+      const std::vector<std::uint32_t>& far = wall.far_side(points.p, static_cast<std::uint32_t>(i), wide, plane);
+      if (far.empty()) continue;
+      kept.clear();
+      for (std::uint32_t j : sheet)
+        if (!std::binary_search(far.begin(), far.end(), j)) kept.push_back(j);
+      if (kept.size() + 1 < 10) continue;
+      sheet.swap(kept);
+      out.residual = fit.residual(points.p, static_cast<std::uint32_t>(i), sheet, plane);
+    }
+  }
+  std::erase_if(edges, [](double l) { return !(l > 0.0); });
+  std::vector<double> residuals;
   double nearest_sum = 0.0, tangent_sum = 0.0;
-  std::vector<std::uint32_t> two_ring, sheet;
-  detail::RingWalk walk;
-  SheetFit fit;
-  for (std::size_t i = 0; i < n; i += stride) {
-    for (std::uint32_t j : adjacency[i]) {
-      const double l = (points.p[i] - points.p[j]).cast<double>().norm();
-      if (l > 0.0) edges.push_back(l);
-    }
-    walk.reach(static_cast<std::uint32_t>(i), adjacency, 2);
-    two_ring.clear();
-    for (std::uint32_t j : walk.members())
-      if (j != i) two_ring.push_back(j);
-    if (two_ring.size() + 1 < 8) continue;  // too few for a residual worth the name
-    // The nearest neighbour in space, over the whole 2-ring (measure.hpp).
-    double nearest2 = std::numeric_limits<double>::infinity();
-    for (std::uint32_t j : two_ring) nearest2 = std::min(nearest2, (points.p[j] - points.p[i]).cast<double>().squaredNorm());
-    nearest_sum += std::sqrt(nearest2);
+  for (const Sample& x : sample) {
+    if (x.nearest < 0.0) continue;
+    nearest_sum += x.nearest;
+    tangent_sum += x.tangent;
     ++m.samples;
-    // The sheet of the centre, its plane and the quadric residual (measure.hpp).
-    const LocalPlane plane = fit_sheet(points.p, static_cast<std::uint32_t>(i), two_ring, sheet);
-    double tangent2 = std::numeric_limits<double>::infinity();
-    for (std::uint32_t j : sheet.empty() ? two_ring : sheet) {
-      const Eigen::Vector3d d = (points.p[j] - points.p[i]).cast<double>();
-      const double along = d.dot(plane.normal);
-      tangent2 = std::min(tangent2, d.squaredNorm() - along * along);
-    }
-    tangent_sum += std::sqrt(std::max(tangent2, 0.0));
-    const double r = fit.residual(points.p, static_cast<std::uint32_t>(i), sheet, plane);
-    if (r >= 0.0) residuals.push_back(r);
+    if (x.residual >= 0.0) residuals.push_back(x.residual);
   }
   m.edge_median = median(edges);
   m.nn_spacing = m.samples > 0 ? nearest_sum / static_cast<double>(m.samples) : 0.0;

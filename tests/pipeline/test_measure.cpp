@@ -5,6 +5,7 @@
 #include "sharplines/synth.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <Eigen/Geometry>
 
@@ -166,4 +167,39 @@ TEST(Measure, ThinWallIsNotNoise) {
       EXPECT_NEAR(m.noise / (sigma * h), 1.0, 0.15);
     }
   }
+}
+
+// A thin wall under noise that fills its gap: two sheets 3.5 spacings apart with noise of
+// 0.8 and 1 spacing (t13_data and TR12J_OCC at 1 s: walls 3-5 s). No gap cuts the 2-ring
+// there; the wider ring's quadric residuals split in two (measure.cpp, WallSplit). Measured
+// 1.30 and 1.24 sigma without the split, 1.08 and 0.96 with it; the one-sheet cylinder
+// beside it 0.96 / 0.94 either way (the generated sheets' own bias at that noise).
+TEST(Measure, ThinWallUnderNoiseThatFillsItsGapIsNotNoise) {
+  const double h = 0.01;
+  for (double sigma : {0.8, 1.0}) {
+    SCOPED_TRACE(sigma);
+    const WorkingPoints wall = bent_sheets(h, 40 * h, 3.5 * h, sigma * h, 8, 140);
+    EXPECT_NEAR(measure_cloud(wall, run_step1(wall, Params{}).adjacency).noise / (sigma * h), 1.0, 0.1);
+    const WorkingPoints one = bent_sheets(h, 40 * h, 0.0, sigma * h, 9, 140);
+    EXPECT_NEAR(measure_cloud(one, run_step1(one, Params{}).adjacency).noise / (sigma * h), 1.0, 0.08);
+  }
+}
+
+// The samples are measured in parallel and summed in sample order: the same bits on one
+// thread and on two (a noisy thin wall, where the wall split runs at most samples).
+TEST(Measure, SameBitsWhateverTheThreadCount) {
+  const double h = 0.01;
+  const WorkingPoints w = bent_sheets(h, 40 * h, 3.5 * h, h, 10, 60);
+  const Adjacency adjacency = run_step1(w, Params{}).adjacency;
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const CloudMeasure one = measure_cloud(w, adjacency);
+  omp_set_num_threads(2);
+  const CloudMeasure two = measure_cloud(w, adjacency);
+  omp_set_num_threads(saved);
+  EXPECT_EQ(one.noise, two.noise);
+  EXPECT_EQ(one.s, two.s);
+  EXPECT_EQ(one.nn_spacing, two.nn_spacing);
+  EXPECT_EQ(one.edge_median, two.edge_median);
+  EXPECT_EQ(one.samples, two.samples);
 }
