@@ -243,14 +243,15 @@ def main(argv):
                         run([exe, "render", cloud, "--lines", lines, "--gt", gt, "--size", "640x320", "-o", picture])
     print()
     print("Mean over the parts, per sampling and noise level (chamfer and median: medians over the parts,")
-    print("a part with no line at all having an infinite chamfer):")
+    print("a part with no line at all having an infinite chamfer and median, and a precision of 1):")
     print()
     print("| sampling | noise | est. noise | P | R | F1 | endpoints | chamfer (median) | median (median) | seconds |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for (sampling, noise), rows in means.items():
         a = np.array(rows, dtype=float)
         mean = a.mean(0)
-        med = np.median(a, 0)
+        # A part with no line has no median distance (nan): infinitely far, as its chamfer.
+        med = np.median(np.where(np.isnan(a), np.inf, a), 0)
         print(f"| {sampling} | {noise} | {fmt(mean[0])} | {fmt(mean[1])} | {fmt(mean[2])} | {fmt(mean[3])} | "
               f"{mean[4]:.1f} | {fmt(med[5])} | {fmt(med[6])} | {mean[7]:.2f} |")
     print_pictures(parts)
