@@ -4,6 +4,8 @@
 
 #include "pipeline/ring_walk.hpp"
 
+#include <omp.h>
+
 #include <Eigen/Cholesky>
 #include <Eigen/QR>
 
@@ -193,6 +195,69 @@ constexpr int kWallRings = 4;
 // A residual (a variance) below (kWallFloor x the nearest distance)^2 is a clean face's:
 // no wall test there (clean parts measure 0.000-0.010 s; the noise path starts near 0.14 s).
 constexpr double kWallFloor = 0.02;
+// Every kWallProbe-th sample tests for a wall first; only where more than kWallGate of those
+// samples split (one Gaussian sheet: 1-1.5% of the corpus's samples; t13_data and TR12J_OCC
+// 40-75%, shape at 1.0 s 13%) are the others tested, and otherwise the probes' splits are
+// undone: a cloud without thin walls measures what it did without the test, at an eighth of
+// its cost (hinge at 1.0 s, 50k points: +0.08 s testing every sample).
+constexpr std::size_t kWallProbe = 8;
+constexpr double kWallGate = 0.05;
+
+struct Sample {
+  double nearest = -1.0, tangent = 0.0;  // nearest < 0: not a sample (too few neighbours)
+  double residual = -1.0;                // after the wall test, when it ran (< 0: none)
+  double one_sheet = -1.0;               // before it
+  bool split = false;  // the wall test ran and split
+};
+
+struct SampleScratch {
+  std::vector<std::uint32_t> two_ring, wide, sheet, kept;
+  detail::RingWalk walk;
+  SheetFit fit;
+  WallSplit wall;
+};
+
+// The measures at point i (measure.hpp); the wall test only when `wall_test`.
+Sample measure_sample(std::span<const Eigen::Vector3f> p, const Adjacency& adjacency, std::uint32_t i, bool wall_test,
+                      SampleScratch& s) {
+  Sample out;
+  s.walk.reach(i, adjacency, 2);
+  s.two_ring.clear();
+  for (std::uint32_t j : s.walk.members())
+    if (j != i) s.two_ring.push_back(j);
+  if (s.two_ring.size() + 1 < 8) return out;  // too few for a residual worth the name
+  // The nearest neighbour in space, over the whole 2-ring (measure.hpp).
+  double nearest2 = std::numeric_limits<double>::infinity();
+  for (std::uint32_t j : s.two_ring) nearest2 = std::min(nearest2, (p[j] - p[i]).cast<double>().squaredNorm());
+  out.nearest = std::sqrt(nearest2);
+  // The sheet of the centre, its plane and the quadric residual (measure.hpp).
+  const LocalPlane plane = fit_sheet(p, i, s.two_ring, s.sheet);
+  double tangent2 = std::numeric_limits<double>::infinity();
+  for (std::uint32_t j : s.sheet.empty() ? s.two_ring : s.sheet) {
+    const Eigen::Vector3d d = (p[j] - p[i]).cast<double>();
+    const double along = d.dot(plane.normal);
+    tangent2 = std::min(tangent2, d.squaredNorm() - along * along);
+  }
+  out.tangent = std::sqrt(std::max(tangent2, 0.0));
+  out.residual = out.one_sheet = s.fit.residual(p, i, s.sheet, plane);
+  // The far side of a thin wall that no gap cut off, looked for only where the residual is
+  // not negligible (a clean cloud's flat faces: none of them).
+  if (!wall_test || !(out.residual > kWallFloor * kWallFloor * nearest2)) return out;
+  for (int d = 2; d < kWallRings; ++d)  // the walk holds the 2-ring: two rings more
+    if (!s.walk.expand(adjacency)) break;
+  s.wide.clear();
+  for (std::uint32_t j : s.walk.members())
+    if (j != i) s.wide.push_back(j);
+  const std::vector<std::uint32_t>& far = s.wall.far_side(p, i, s.wide, plane);
+  if (far.empty()) return out;
+  s.kept.clear();
+  for (std::uint32_t j : s.sheet)
+    if (!std::binary_search(far.begin(), far.end(), j)) s.kept.push_back(j);
+  if (s.kept.size() + 1 < 10) return out;
+  out.split = true;
+  out.residual = s.fit.residual(p, i, s.kept, plane);
+  return out;
+}
 
 }  // namespace
 
@@ -205,61 +270,30 @@ CloudMeasure measure_cloud(const WorkingPoints& points, const Adjacency& adjacen
   // The samples are measured in parallel, each into its own slot, and summed in sample
   // order: the same bits whatever the thread count.
   const std::size_t count = (n + stride - 1) / stride;
-  struct Sample {
-    double nearest = -1.0, tangent = 0.0, residual = -1.0;  // nearest < 0: not a sample
-  };
   std::vector<Sample> sample(count);
   std::vector<std::uint32_t> edge_count(count + 1, 0);
   for (std::size_t c = 0; c < count; ++c) edge_count[c + 1] = edge_count[c] + static_cast<std::uint32_t>(adjacency[c * stride].size());
   std::vector<double> edges(edge_count[count], 0.0);
-#pragma omp parallel
-  {
-    std::vector<std::uint32_t> two_ring, wide, sheet, kept;
-    detail::RingWalk walk;
-    SheetFit fit;
-    WallSplit wall;
-#pragma omp for schedule(dynamic, 64)
-    for (std::int64_t c = 0; c < static_cast<std::int64_t>(count); ++c) {
-      const std::size_t i = static_cast<std::size_t>(c) * stride;
-      std::size_t e = edge_count[static_cast<std::size_t>(c)];
-      for (std::uint32_t j : adjacency[i]) edges[e++] = (points.p[i] - points.p[j]).cast<double>().norm();
-      walk.reach(static_cast<std::uint32_t>(i), adjacency, 2);
-      two_ring.clear();
-      for (std::uint32_t j : walk.members())
-        if (j != i) two_ring.push_back(j);
-      if (two_ring.size() + 1 < 8) continue;  // too few for a residual worth the name
-      Sample& out = sample[static_cast<std::size_t>(c)];
-      // The nearest neighbour in space, over the whole 2-ring (measure.hpp).
-      double nearest2 = std::numeric_limits<double>::infinity();
-      for (std::uint32_t j : two_ring) nearest2 = std::min(nearest2, (points.p[j] - points.p[i]).cast<double>().squaredNorm());
-      out.nearest = std::sqrt(nearest2);
-      // The sheet of the centre, its plane and the quadric residual (measure.hpp).
-      const LocalPlane plane = fit_sheet(points.p, static_cast<std::uint32_t>(i), two_ring, sheet);
-      double tangent2 = std::numeric_limits<double>::infinity();
-      for (std::uint32_t j : sheet.empty() ? two_ring : sheet) {
-        const Eigen::Vector3d d = (points.p[j] - points.p[i]).cast<double>();
-        const double along = d.dot(plane.normal);
-        tangent2 = std::min(tangent2, d.squaredNorm() - along * along);
-      }
-      out.tangent = std::sqrt(std::max(tangent2, 0.0));
-      out.residual = fit.residual(points.p, static_cast<std::uint32_t>(i), sheet, plane);
-      // The far side of a thin wall that no gap cut off, looked for only where the residual
-      // is not negligible (a clean cloud's faces: none of them, so no cost there).
-      if (!(out.residual > kWallFloor * kWallFloor * nearest2)) continue;
-      for (int d = 2; d < kWallRings; ++d)  // the walk holds the 2-ring: two rings more
-        if (!walk.expand(adjacency)) break;
-      wide.clear();
-      for (std::uint32_t j : walk.members())
-        if (j != i) wide.push_back(j);
-      const std::vector<std::uint32_t>& far = wall.far_side(points.p, static_cast<std::uint32_t>(i), wide, plane);
-      if (far.empty()) continue;
-      kept.clear();
-      for (std::uint32_t j : sheet)
-        if (!std::binary_search(far.begin(), far.end(), j)) kept.push_back(j);
-      if (kept.size() + 1 < 10) continue;
-      sheet.swap(kept);
-      out.residual = fit.residual(points.p, static_cast<std::uint32_t>(i), sheet, plane);
-    }
+  std::vector<SampleScratch> scratch(static_cast<std::size_t>(omp_get_max_threads()));
+#pragma omp parallel for schedule(dynamic, 64)
+  for (std::int64_t c = 0; c < static_cast<std::int64_t>(count); ++c) {
+    const auto i = static_cast<std::uint32_t>(static_cast<std::size_t>(c) * stride);
+    std::size_t e = edge_count[static_cast<std::size_t>(c)];
+    for (std::uint32_t j : adjacency[i]) edges[e++] = (points.p[i] - points.p[j]).cast<double>().norm();
+    sample[static_cast<std::size_t>(c)] = measure_sample(points.p, adjacency, i, c % kWallProbe == 0,
+                                                          scratch[static_cast<std::size_t>(omp_get_thread_num())]);
+  }
+  std::size_t probes = 0, split = 0;
+  for (std::size_t c = 0; c < count; c += kWallProbe) probes += sample[c].one_sheet >= 0.0, split += sample[c].split;
+  if (static_cast<double>(split) > kWallGate * static_cast<double>(probes)) {
+#pragma omp parallel for schedule(dynamic, 64)
+    for (std::int64_t c = 0; c < static_cast<std::int64_t>(count); ++c)
+      if (c % kWallProbe != 0 && sample[static_cast<std::size_t>(c)].one_sheet >= 0.0)
+        sample[static_cast<std::size_t>(c)] =
+            measure_sample(points.p, adjacency, static_cast<std::uint32_t>(static_cast<std::size_t>(c) * stride), true,
+                           scratch[static_cast<std::size_t>(omp_get_thread_num())]);
+  } else {
+    for (Sample& x : sample) x.residual = x.one_sheet;
   }
   std::erase_if(edges, [](double l) { return !(l > 0.0); });
   std::vector<double> residuals;
