@@ -25,7 +25,8 @@ struct CloudMeasure {
 // to the point's own sheet (the other side of a thin wall left out: offsets from the plane of
 // the point's nearest neighbours, cut at gaps wider than the distance to its neighbours;
 // where noise fills that gap, the group of the 4-ring's quadric residuals on the far side
-// of a clear two-way split), a least-squares quadric height fitted to that sheet (so that curvature, fillets and cylinders
+// of a clear two-way split, on clouds where every 8th sample's test finds such splits
+// often), a least-squares quadric height fitted to that sheet (so that curvature, fillets and cylinders
 // leave no residual), and its sum of squared residuals divided by the 15th percentile of
 // chi^2 with (points - 6) degrees of freedom; the noise is the square root of the 15th
 // percentile of these over the samples. Creases and facet edges of tessellated parts leave
