@@ -19,6 +19,7 @@ struct CloudMeasure {
   double nn_spacing = 0;   // mean distance from a point to its nearest neighbour (below)
   double s = 0;            // the same within the fitted plane: the clean cloud's s (below)
   std::size_t samples = 0; // points the estimates were taken at
+  double wall_share = 0;   // share of the samples a thin wall's far side was left out of (below)
 };
 
 // The noise: at each sampled point, its 2-ring (about 19 points within 2 spacings) cut down

@@ -49,6 +49,9 @@ struct Report {
     // (within 2% from 0 to 2 s of noise); noise_s = noise / s, the noise in s. Reported
     // only: no decision reads them.
     double nn_spacing = 0, s = 0, noise_s = 0;
+    // The share of the noise estimate's samples whose 2-ring held a thin wall's far side that
+    // no gap cut off (measure.hpp; 0 when too few of them did to look further). Reported only.
+    double wall_share = 0;
     double neighbour_angle_deg = 0;   // median angle between adjacent step-1 normals
     bool filtered = false;            // noise above the threshold: normals refitted and filtered
     int support_rings = 0;            // rings of the wider normal fit (noise.hpp), 0 when clean

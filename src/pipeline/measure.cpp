@@ -293,7 +293,7 @@ CloudMeasure measure_cloud(const WorkingPoints& points, const Adjacency& adjacen
             measure_sample(points.p, adjacency, static_cast<std::uint32_t>(static_cast<std::size_t>(c) * stride), true,
                            scratch[static_cast<std::size_t>(omp_get_thread_num())]);
   } else {
-    for (Sample& x : sample) x.residual = x.one_sheet;
+    for (Sample& x : sample) x.residual = x.one_sheet, x.split = false;
   }
   std::erase_if(edges, [](double l) { return !(l > 0.0); });
   std::vector<double> residuals;
@@ -304,7 +304,9 @@ CloudMeasure measure_cloud(const WorkingPoints& points, const Adjacency& adjacen
     tangent_sum += x.tangent;
     ++m.samples;
     if (x.residual >= 0.0) residuals.push_back(x.residual);
+    m.wall_share += x.split;
   }
+  if (m.samples > 0) m.wall_share /= static_cast<double>(m.samples);
   m.edge_median = median(edges);
   m.nn_spacing = m.samples > 0 ? nearest_sum / static_cast<double>(m.samples) : 0.0;
   m.s = m.samples > 0 ? tangent_sum / static_cast<double>(m.samples) : 0.0;

@@ -22,6 +22,7 @@ NoiseAdapted adapt_step1_to_noise(const WorkingPoints& points, Step1Result step1
   out.nn_spacing = m.nn_spacing;
   out.s = m.s;
   out.noise_s = m.s > 0 ? m.noise / m.s : 0.0;
+  out.wall_share = m.wall_share;
   out.alpha_deg = alpha_max;
   out.neighbour_angle_deg = median_neighbour_angle_deg(step1.normals, step1.adjacency);
   if (noise.threshold < 0 || !(out.noise_ratio > noise.threshold)) return {std::move(step1), out};

@@ -27,6 +27,7 @@ std::string Report::to_json(int indent) const {
                   {"nn_spacing", measure.nn_spacing},
                   {"s", measure.s},
                   {"noise_s", measure.noise_s},
+                  {"wall_share", measure.wall_share},
                   {"neighbour_angle_deg", measure.neighbour_angle_deg},
                   {"filtered", measure.filtered},
                   {"support_rings", measure.support_rings},

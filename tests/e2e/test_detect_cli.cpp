@@ -68,8 +68,8 @@ TEST(DetectCli, ReportHasEveryKeyStatsPrintsTheStagesAndStagesWritesTheSixGraphs
   for (const char* key : {"clusters_small", "clusters_large", "small_avg_size"})
     EXPECT_TRUE(j["segmentation"].contains(key)) << key;
   EXPECT_EQ(j["segmentation"]["clusters_large"], 6);
-  for (const char* key : {"edge_spacing", "noise", "noise_ratio", "nn_spacing", "s", "noise_s", "neighbour_angle_deg",
-                          "filtered", "support_rings", "shift_rings", "filter_passes", "fitted_angle_deg",
+  for (const char* key : {"edge_spacing", "noise", "noise_ratio", "nn_spacing", "s", "noise_s", "wall_share",
+                          "neighbour_angle_deg", "filtered", "support_rings", "shift_rings", "filter_passes", "fitted_angle_deg",
                           "filtered_angle_deg", "alpha_deg"})
     EXPECT_TRUE(j["measure"].contains(key)) << key;
   // The two lengths apart: s as measured within 2% of the generator's (the GT records it),

@@ -179,9 +179,13 @@ TEST(Measure, ThinWallUnderNoiseThatFillsItsGapIsNotNoise) {
   for (double sigma : {0.8, 1.0}) {
     SCOPED_TRACE(sigma);
     const WorkingPoints wall = bent_sheets(h, 40 * h, 3.5 * h, sigma * h, 8, 140);
-    EXPECT_NEAR(measure_cloud(wall, run_step1(wall, Params{}).adjacency).noise / (sigma * h), 1.0, 0.1);
+    const CloudMeasure walled = measure_cloud(wall, run_step1(wall, Params{}).adjacency);
+    EXPECT_NEAR(walled.noise / (sigma * h), 1.0, 0.1);
+    EXPECT_GT(walled.wall_share, 0.3);
     const WorkingPoints one = bent_sheets(h, 40 * h, 0.0, sigma * h, 9, 140);
-    EXPECT_NEAR(measure_cloud(one, run_step1(one, Params{}).adjacency).noise / (sigma * h), 1.0, 0.08);
+    const CloudMeasure single = measure_cloud(one, run_step1(one, Params{}).adjacency);
+    EXPECT_NEAR(single.noise / (sigma * h), 1.0, 0.08);
+    EXPECT_EQ(single.wall_share, 0.0);  // too few splits: none kept
   }
 }
 
