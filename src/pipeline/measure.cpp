@@ -78,6 +78,29 @@ LocalPlane fit_sheet(std::span<const Eigen::Vector3f> p, std::uint32_t centre, c
   return plane;
 }
 
+// The rows of a least-squares quadric height over `centre` and `ids` in the frame of
+// `plane`, the offsets divided by their RMS distance from the centre (returned; 0, and no
+// row, when all coincide with it): row(k, terms, height) for k = 0 (the centre) to ids.size(),
+// terms = x^2, xy, y^2, x, y, 1 and height along the normal. Shared by the residual and the
+// wall split.
+template <class Row>
+double quadric_rows(std::span<const Eigen::Vector3f> p, std::uint32_t centre, const std::vector<std::uint32_t>& ids,
+                    const LocalPlane& plane, Row&& row) {
+  double scale2 = 0.0;
+  for (std::uint32_t j : ids) scale2 += (p[j] - p[centre]).cast<double>().squaredNorm();
+  const double scale = std::sqrt(scale2 / static_cast<double>(ids.size()));
+  if (!(scale > 0.0)) return 0.0;
+  for (std::size_t k = 0; k <= ids.size(); ++k) {
+    const std::uint32_t j = k == 0 ? centre : ids[k - 1];
+    const Eigen::Vector3d d = (p[j] - p[centre]).cast<double>() / scale;
+    const double x = d.dot(plane.u), y = d.dot(plane.v);
+    Eigen::Matrix<double, 6, 1> terms;
+    terms << x * x, x * y, y * y, x, y, 1.0;
+    row(k, terms, d.dot(plane.normal));
+  }
+  return scale;
+}
+
 // Least-squares quadric height z = a x^2 + b xy + c y^2 + d x + e y + f over the centre and
 // its sheet, in the frame of the sheet's plane (z along its normal): the sum of squared
 // residuals it leaves, divided by the 15th percentile of chi^2 with m - 6
@@ -93,17 +116,11 @@ struct SheetFit {
     if (count < 10) return -1.0;
     a.resize(static_cast<Eigen::Index>(count), 6);
     z.resize(static_cast<Eigen::Index>(count));
-    double scale2 = 0.0;
-    for (std::uint32_t j : sheet) scale2 += (p[j] - p[centre]).cast<double>().squaredNorm();
-    const double scale = std::sqrt(scale2 / static_cast<double>(sheet.size()));
+    const double scale = quadric_rows(p, centre, sheet, plane, [&](std::size_t k, const auto& terms, double height) {
+      a.row(static_cast<Eigen::Index>(k)) = terms.transpose();
+      z(static_cast<Eigen::Index>(k)) = height;
+    });
     if (!(scale > 0.0)) return 0.0;
-    for (std::size_t k = 0; k < count; ++k) {
-      const std::uint32_t j = k == 0 ? centre : sheet[k - 1];
-      const Eigen::Vector3d d = (p[j] - p[centre]).cast<double>() / scale;
-      const double x = d.dot(plane.u), y = d.dot(plane.v);
-      a.row(static_cast<Eigen::Index>(k)) << x * x, x * y, y * y, x, y, 1.0;
-      z(static_cast<Eigen::Index>(k)) = d.dot(plane.normal);
-    }
     const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
     if (qr.rank() < 6) return -1.0;
     const double ssr = (a * qr.solve(z) - z).squaredNorm() * scale * scale;
@@ -124,7 +141,7 @@ struct SheetFit {
 // all). Returns the ids of `wide` in the group without the centre, sorted; empty when the
 // split is not below that bound. Fixed-size normal equations, and the 4-ring grown on from
 // the 2-ring already walked: a first version (QR, the walk from the start, serial) added
-// 0.5 s to a noisy 50k-point detect, this one 0.07-0.19 s (2 threads), nothing when clean.
+// 0.5 s to a noisy 50k-point detect; this one, at every sample, 0.06-0.08 s (2 threads).
 class WallSplit {
  public:
   const std::vector<std::uint32_t>& far_side(std::span<const Eigen::Vector3f> p, std::uint32_t centre,
@@ -132,29 +149,22 @@ class WallSplit {
     far_.clear();
     const std::size_t count = wide.size() + 1;
     if (count < 24) return far_;
-    double scale2 = 0.0;
-    for (std::uint32_t j : wide) scale2 += (p[j] - p[centre]).cast<double>().squaredNorm();
-    const double scale = std::sqrt(scale2 / static_cast<double>(wide.size()));
-    if (!(scale > 0.0)) return far_;
     row_.resize(count);
     Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
     Eigen::Matrix<double, 6, 1> atz = Eigen::Matrix<double, 6, 1>::Zero();
-    for (std::size_t k = 0; k < count; ++k) {
-      const std::uint32_t j = k == 0 ? centre : wide[k - 1];
-      const Eigen::Vector3d d = (p[j] - p[centre]).cast<double>() / scale;
-      const double x = d.dot(plane.u), y = d.dot(plane.v), z = d.dot(plane.normal);
-      Eigen::Matrix<double, 6, 1> a;
-      a << x * x, x * y, y * y, x, y, 1.0;
-      ata.selfadjointView<Eigen::Lower>().rankUpdate(a);
-      atz += a * z;
-      row_[k] = {a, z};
-    }
+    const double scale = quadric_rows(p, centre, wide, plane, [&](std::size_t k, const auto& terms, double height) {
+      ata.selfadjointView<Eigen::Lower>().rankUpdate(terms);
+      atz += terms * height;
+      row_[k] = {terms, height};
+    });
+    if (!(scale > 0.0)) return far_;
     const Eigen::LDLT<Eigen::Matrix<double, 6, 6>, Eigen::Lower> ldlt(ata);
     const Eigen::Matrix<double, 6, 1> d = ldlt.vectorD().cwiseAbs();
     if (ldlt.info() != Eigen::Success || !(d.minCoeff() > 1e-9 * d.maxCoeff())) return far_;
     const Eigen::Matrix<double, 6, 1> coef = ldlt.solve(atz);
     res_.resize(count);
-    for (std::size_t k = 0; k < count; ++k) res_[k] = {row_[k].first.dot(coef) - row_[k].second, static_cast<std::uint32_t>(k)};
+    for (std::size_t k = 0; k < count; ++k)
+      res_[k] = {row_[k].first.dot(coef) - row_[k].second, static_cast<std::uint32_t>(k)};
     std::sort(res_.begin(), res_.end());
     // Prefix sums of the sorted residuals and their squares: every split's sum of squares in O(1).
     sum_.assign(count + 1, 0.0);
@@ -271,8 +281,9 @@ CloudMeasure measure_cloud(const WorkingPoints& points, const Adjacency& adjacen
   // order: the same bits whatever the thread count.
   const std::size_t count = (n + stride - 1) / stride;
   std::vector<Sample> sample(count);
-  std::vector<std::uint32_t> edge_count(count + 1, 0);
-  for (std::size_t c = 0; c < count; ++c) edge_count[c + 1] = edge_count[c] + static_cast<std::uint32_t>(adjacency[c * stride].size());
+  std::vector<std::size_t> edge_count(count + 1, 0);
+  for (std::size_t c = 0; c < count; ++c)
+    edge_count[c + 1] = edge_count[c] + adjacency[c * stride].size();
   std::vector<double> edges(edge_count[count], 0.0);
   std::vector<SampleScratch> scratch(static_cast<std::size_t>(omp_get_max_threads()));
 #pragma omp parallel for schedule(dynamic, 64)
