@@ -32,7 +32,7 @@ struct CloudMeasure {
 // percentile of chi^2 with (points - 6) degrees of freedom; the noise is the square root of
 // the 15th percentile of these over the samples. Creases and facet edges of tessellated
 // parts leave large residuals at a minority of points, which a low percentile ignores; the
-// chi^2 divisor makes it unbiased for Gaussian noise. Measured (scripts and figures: docs/REAL_PARTS.md):
+// chi^2 divisor makes it unbiased for Gaussian noise. Measured (docs/REAL_PARTS.md):
 // clean corpus parts 0.000-0.010 s (the 2-ring plane median gave 0.03-1.8 s), noisy ones
 // within 3% of the truth at 0.1-1.0 s except the two thin-walled parts (TR12J_OCC +20% at
 // 0.1 s; at 1.0 s t13_data +8%, TR12J_OCC +17%: +37% and +53% before the split), the

@@ -286,26 +286,26 @@ CloudMeasure measure_cloud(const WorkingPoints& points, const Adjacency& adjacen
     edge_count[c + 1] = edge_count[c] + adjacency[c * stride].size();
   std::vector<double> edges(edge_count[count], 0.0);
   std::vector<SampleScratch> scratch(static_cast<std::size_t>(omp_get_max_threads()));
+  // The probes first (every kWallProbe-th sample, wall test on), then the others, tested
+  // only behind the gate: each sample is measured once.
+  const auto measure = [&](bool probes, bool wall_test) {
 #pragma omp parallel for schedule(dynamic, 64)
-  for (std::int64_t c = 0; c < static_cast<std::int64_t>(count); ++c) {
-    const auto i = static_cast<std::uint32_t>(static_cast<std::size_t>(c) * stride);
-    std::size_t e = edge_count[static_cast<std::size_t>(c)];
-    for (std::uint32_t j : adjacency[i]) edges[e++] = (points.p[i] - points.p[j]).cast<double>().norm();
-    sample[static_cast<std::size_t>(c)] = measure_sample(points.p, adjacency, i, c % kWallProbe == 0,
-                                                          scratch[static_cast<std::size_t>(omp_get_thread_num())]);
-  }
+    for (std::int64_t c = 0; c < static_cast<std::int64_t>(count); ++c) {
+      if ((c % kWallProbe == 0) != probes) continue;
+      const auto i = static_cast<std::uint32_t>(static_cast<std::size_t>(c) * stride);
+      std::size_t e = edge_count[static_cast<std::size_t>(c)];
+      for (std::uint32_t j : adjacency[i]) edges[e++] = (points.p[i] - points.p[j]).cast<double>().norm();
+      sample[static_cast<std::size_t>(c)] =
+          measure_sample(points.p, adjacency, i, wall_test, scratch[static_cast<std::size_t>(omp_get_thread_num())]);
+    }
+  };
+  measure(true, true);
   std::size_t probes = 0, split = 0;
   for (std::size_t c = 0; c < count; c += kWallProbe) probes += sample[c].one_sheet >= 0.0, split += sample[c].split;
-  if (static_cast<double>(split) > kWallGate * static_cast<double>(probes)) {
-#pragma omp parallel for schedule(dynamic, 64)
-    for (std::int64_t c = 0; c < static_cast<std::int64_t>(count); ++c)
-      if (c % kWallProbe != 0 && sample[static_cast<std::size_t>(c)].one_sheet >= 0.0)
-        sample[static_cast<std::size_t>(c)] =
-            measure_sample(points.p, adjacency, static_cast<std::uint32_t>(static_cast<std::size_t>(c) * stride), true,
-                           scratch[static_cast<std::size_t>(omp_get_thread_num())]);
-  } else {
-    for (Sample& x : sample) x.residual = x.one_sheet, x.split = false;
-  }
+  const bool walls = static_cast<double>(split) > kWallGate * static_cast<double>(probes);
+  if (!walls)
+    for (std::size_t c = 0; c < count; c += kWallProbe) sample[c].residual = sample[c].one_sheet, sample[c].split = false;
+  measure(false, walls);
   std::erase_if(edges, [](double l) { return !(l > 0.0); });
   std::vector<double> residuals;
   double nearest_sum = 0.0, tangent_sum = 0.0;
